@@ -1,0 +1,40 @@
+# One test executable per module folder and kind:
+#   tests/<module>/*_test.cpp     -> ramus_<module>_tests     (label "unit"; also run under sanitizers)
+#   tests/<module>/*_vk_test.cpp  -> ramus_<module>_vk_tests  (label "vulkan"; lavapipe + validation)
+# Tests that read ../shared/data skip with a message when it is absent.
+include(GoogleTest)
+
+file(GLOB_RECURSE RAMUS_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(ramus_test_support STATIC ${RAMUS_TEST_SUPPORT_SOURCES}
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/shared_data.h)
+target_link_libraries(ramus_test_support PUBLIC ramus_common GTest::gtest)
+target_compile_definitions(ramus_test_support PUBLIC
+    RAMUS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    RAMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RAMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+function(ramus_add_test_executable module kind label)
+    if(kind STREQUAL "vk")
+        file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_vk_test.cpp)
+        set(name ramus_${module}_vk_tests)
+    else()
+        file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+        list(FILTER sources EXCLUDE REGEX "_vk_test\\.cpp$")
+        set(name ramus_${module}_tests)
+    endif()
+    if(NOT sources)
+        return()
+    endif()
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE ramus_test_support GTest::gtest_main ${ARGN})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+        PROPERTIES LABELS ${label} TIMEOUT 900
+        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+ramus_add_test_executable(geometry unit unit ramus::geometry)
+ramus_add_test_executable(engine unit unit ramus::engine)
+ramus_add_test_executable(engine vk vulkan ramus::engine)
+ramus_add_test_executable(passes vk vulkan ramus::passes)
+ramus_add_test_executable(tools unit unit ramus_app)
+ramus_add_test_executable(tools vk vulkan ramus_app)

@@ -1,0 +1,15 @@
+# The `ramus` command line: the only code that links geometry and engine together.
+# tools/app/ holds the command implementations (a library, so tests/tools can drive them).
+file(GLOB_RECURSE RAMUS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_library(ramus_app STATIC ${RAMUS_APP_SOURCES})
+target_link_libraries(ramus_app PUBLIC ramus::geometry ramus::passes ramus::engine
+    CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
+if(RAMUS_BUILD_VIEWER)
+    target_link_libraries(ramus_app PUBLIC glfw)
+    target_compile_definitions(ramus_app PUBLIC RAMUS_HAVE_VIEWER=1)
+endif()
+
+add_executable(ramus main.cpp)
+target_link_libraries(ramus PRIVATE ramus_app)
+# The binary sits at build/ramus so the README's commands stay short.
+set_target_properties(ramus PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

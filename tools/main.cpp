@@ -1,0 +1,34 @@
+// `ramus`: parameterize and illustrate tree-like tubular surfaces (see README.md).
+#include "tools/app/commands.h"
+
+#include <cstdio>
+#include <exception>
+
+int main(int argc, char** argv) {
+    CLI::App app{"ramus: parameterization and illustrative rendering of vessel trees"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("ramus 0.1.0"));
+    ramus::app::CommandRun run;
+    ramus::app::add_param_command(app, run);
+    ramus::app::add_render_command(app, run);
+    ramus::app::add_view_command(app, run);
+    ramus::app::add_demo_command(app, run);
+    CLI::App* bench = app.add_subcommand("bench", "benchmarks (printed figures, CSV, SVG)");
+    bench->require_subcommand(1);
+    ramus::app::add_bench_geometry_command(*bench, run);
+    ramus::app::add_bench_jfa_command(*bench, run);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    }
+    try {
+        return run ? run() : 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ramus: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Builds Ramus and runs the whole test suite: once in Release, then the unit tests once more
+# under AddressSanitizer + UndefinedBehaviorSanitizer (RAMUS_SKIP_SANITIZE=1 skips that run).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DRAMUS_BUILD_TESTS=ON >/dev/null
+cmake --build build -j "$jobs"
+ctest --test-dir build --output-on-failure -j "$jobs"
+if [[ "${RAMUS_SKIP_SANITIZE:-0}" != 1 ]]; then
+    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRAMUS_BUILD_TESTS=ON \
+        -DRAMUS_SANITIZE=ON -DRAMUS_BUILD_VIEWER=OFF >/dev/null
+    cmake --build build-sanitize -j "$jobs"
+    # Leak checking is off: the Vulkan loader and Mesa keep process-lifetime allocations.
+    ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+        ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L unit
+fi
