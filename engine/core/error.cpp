@@ -2,8 +2,9 @@
 
 namespace ramus::engine {
 
-VulkanError::VulkanError(std::string_view call, VkResult result)
-    : Error(std::string(call) + " failed: " + vk_result_name(result)), result_(result) {}
+VulkanError VulkanError::call_failed(std::string_view call, VkResult result) {
+    return VulkanError(std::string(call) + " failed: " + vk_result_name(result), result);
+}
 
 const char* vk_result_name(VkResult result) noexcept {
     switch (result) {

@@ -26,7 +26,7 @@ public:
     explicit VulkanError(const std::string& message, VkResult result = VK_ERROR_UNKNOWN)
         : Error(message), result_(result) {}
     /// "<call> failed: <VK_RESULT_NAME>" for a failed call.
-    VulkanError(std::string_view call, VkResult result);
+    static VulkanError call_failed(std::string_view call, VkResult result);
     VkResult result() const noexcept { return result_; }
 
 private:
@@ -46,7 +46,7 @@ const char* vk_result_name(VkResult result) noexcept;
 /// non-error codes (VK_INCOMPLETE, VK_SUBOPTIMAL_KHR, VK_TIMEOUT ...) are returned to the caller.
 inline VkResult check_vk(VkResult result, const char* call) {
     if (result < 0) {
-        throw VulkanError(std::string_view(call), result);
+        throw VulkanError::call_failed(call, result);
     }
     return result;
 }
