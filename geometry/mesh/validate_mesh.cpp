@@ -1,0 +1,48 @@
+#include "geometry/mesh/validate_mesh.h"
+
+#include "geometry/error.h"
+
+#include <cmath>
+#include <string>
+
+namespace ramus::geometry {
+
+void validate_mesh(const Mesh& mesh, std::string_view name) {
+    const std::string prefix = std::string(name) + ": ";
+    if (mesh.V.rows() == 0) {
+        throw InvalidInput(prefix + "no vertices");
+    }
+    if (mesh.F.rows() == 0) {
+        throw InvalidInput(prefix + "no triangles");
+    }
+    for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) {
+        for (int k = 0; k < 3; ++k) {
+            const double x = mesh.V(i, k);
+            if (!std::isfinite(x)) {
+                throw InvalidInput(prefix + "vertex " + std::to_string(i) + " has a non-finite " +
+                                   "xyz"[k] + " coordinate (" + (std::isnan(x) ? "nan" : "inf") +
+                                   ")");
+            }
+        }
+    }
+    const Eigen::Index nv = mesh.V.rows();
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            const int v = mesh.F(f, k);
+            if (v < 0 || v >= nv) {
+                throw InvalidInput(prefix + "triangle " + std::to_string(f) +
+                                   " references vertex " + std::to_string(v) + " but there are " +
+                                   std::to_string(nv) + " vertices");
+            }
+        }
+    }
+    for (const auto& [field, values] : mesh.vertex_fields) {
+        if (values.size() != nv) {
+            throw InvalidInput(prefix + "vertex field '" + field + "' has " +
+                               std::to_string(values.size()) + " values for " + std::to_string(nv) +
+                               " vertices");
+        }
+    }
+}
+
+} // namespace ramus::geometry
