@@ -213,10 +213,11 @@ AccessInfo resolve_access(Access access, PassKind kind, bool is_image,
         if (!graphics && !compute) {
             impossible(access, kind, is_image);
         }
-        info.stages = shader_stages != 0 ? shader_stages
-                      : compute          ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT
-                                         : (VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-                                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
+        info.stages =
+            shader_stages != 0 ? shader_stages
+            : compute
+                ? VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT
+                : (VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
         info.access = VK_ACCESS_2_UNIFORM_READ_BIT;
         info.buffer_usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
         break;

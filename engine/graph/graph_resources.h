@@ -20,8 +20,8 @@ enum class SizeMode {
 struct ImageDesc {
     VkFormat format = VK_FORMAT_UNDEFINED;
     SizeMode size_mode = SizeMode::FrameRelative;
-    float scale_x = 1.0f; ///< FrameRelative only
-    float scale_y = 1.0f; ///< FrameRelative only
+    float scale_x = 1.0f;    ///< FrameRelative only
+    float scale_y = 1.0f;    ///< FrameRelative only
     VkExtent2D extent{0, 0}; ///< Absolute only
     std::uint32_t mip_levels = 1;
     std::uint32_t array_layers = 1;

@@ -9,8 +9,9 @@
 //
 // Usage:
 //   RenderGraph graph(backend);
-//   ImageHandle mask = graph.create_image("mask", ImageDesc::frame_relative(VK_FORMAT_R8G8B8A8_UNORM));
-//   graph.add_pass("raster", PassKind::Graphics,
+//   ImageHandle mask = graph.create_image("mask",
+//   ImageDesc::frame_relative(VK_FORMAT_R8G8B8A8_UNORM)); graph.add_pass("raster",
+//   PassKind::Graphics,
 //       [&](PassBuilder& b) { mask = b.write(mask, Access::ColorAttachment); },
 //       [=](PassContext& ctx) { /* vkCmdBeginRendering with ctx.image_view(mask) ... */ });
 //   graph.compile({1920, 1080});
@@ -186,9 +187,10 @@ public:
     void reset();
 
     // --- compilation and execution -----------------------------------------------------------
-    /// Validates, orders, culls, plans barriers and allocates transients for frame_extent (non-zero,
-    /// at most 16384 per side). Throws GraphError for a cycle (naming the passes and resources),
-    /// a read of a never-written resource (naming pass and resource) or an invalid description.
+    /// Validates, orders, culls, plans barriers and allocates transients for frame_extent
+    /// (non-zero, at most 16384 per side). Throws GraphError for a cycle (naming the passes and
+    /// resources), a read of a never-written resource (naming pass and resource) or an invalid
+    /// description.
     void compile(VkExtent2D frame_extent);
     /// Records the compiled frame into cmd. Throws GraphError when not compiled or changed since.
     void execute(VkCommandBuffer cmd, PassTimer* timer = nullptr);
