@@ -1,5 +1,5 @@
 # ramus_add_shaders(TARGET name SOURCES a.comp b.vert ...)
-# Compiles each GLSL file to SPIR-V at build time (glslangValidator, -Werror, with a depfile so
+# Compiles each GLSL file to SPIR-V at build time (glslangValidator 12 has no -Werror; with a depfile so
 # edits to included *.glsl files rebuild), embeds the words as C arrays, and builds a static
 # library `name` whose lookup function ramus::shaders::spirv("a.comp") returns them.
 # A shader compile error fails the build.
@@ -17,7 +17,7 @@ function(ramus_add_shaders)
         set(header ${out_dir}/${name}.h)
         add_custom_command(
             OUTPUT ${header}
-            COMMAND Vulkan::glslangValidator --target-env vulkan1.3 -Werror -g0
+            COMMAND Vulkan::glslangValidator --target-env vulkan1.3 -g0
                     -I${CMAKE_CURRENT_SOURCE_DIR} --vn ${var} --depfile ${header}.d -o ${header} ${abs}
             MAIN_DEPENDENCY ${abs}
             DEPENDS Vulkan::glslangValidator
