@@ -118,8 +118,7 @@ const Eigen::SparseMatrix<double>& CotanLaplacianAssembler::assemble(const Eigen
     return L_;
 }
 
-Eigen::SparseMatrix<double> cotan_laplacian(const Eigen::MatrixX3d& V,
-                                            const Eigen::MatrixX3i& F) {
+Eigen::SparseMatrix<double> cotan_laplacian(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
     CotanLaplacianAssembler assembler(F, V.rows());
     assembler.assemble(V);
     return assembler.matrix();

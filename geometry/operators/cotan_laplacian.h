@@ -1,9 +1,9 @@
 #pragma once
 // Cotangent Laplacian of a triangle mesh (Pinkall–Polthier 1993; Meyer et al. 2003), assembled in
-// O(#V + #F). Sign convention: negative semidefinite, (L u)_i = ½ Σ_j (cot α_ij + cot β_ij)(u_j − u_i):
-// off-diagonals +½(cot α + cot β), diagonal = −(row sum of off-diagonals), so L·1 = 0 and L = Lᵀ.
-// This is the *integrated* (weak) Laplacian: L = −Gᵀ·diag(face area)·G with G the per-face gradient
-// (geometry/operators/gradient.h) and ∇·(∇u) = L u with the divergence of divergence.h.
+// O(#V + #F). Sign convention: negative semidefinite, (L u)_i = ½ Σ_j (cot α_ij + cot β_ij)(u_j −
+// u_i): off-diagonals +½(cot α + cot β), diagonal = −(row sum of off-diagonals), so L·1 = 0 and L =
+// Lᵀ. This is the *integrated* (weak) Laplacian: L = −Gᵀ·diag(face area)·G with G the per-face
+// gradient (geometry/operators/gradient.h) and ∇·(∇u) = L u with the divergence of divergence.h.
 //
 // Needle guard: each face's doubled area is floored at 1e-6·(l0²+l1²+l2²) before cot = dot/area,
 // which keeps every element matrix positive semidefinite (obtuse faces still give negative

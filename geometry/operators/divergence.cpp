@@ -7,8 +7,8 @@
 namespace ramus::geometry {
 
 Eigen::VectorXd divergence_from_basis(const Eigen::MatrixX3d& basis, const Eigen::VectorXd& areas,
-                           const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& X,
-                           Eigen::Index vertex_count) {
+                                      const Eigen::MatrixX3i& F, const Eigen::MatrixX3d& X,
+                                      Eigen::Index vertex_count) {
     Eigen::VectorXd div = Eigen::VectorXd::Zero(vertex_count);
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         const Eigen::RowVector3d x = areas[f] * X.row(f);

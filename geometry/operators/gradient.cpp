@@ -30,8 +30,8 @@ Eigen::MatrixX3d gradient_basis(const Eigen::MatrixX3d& V, const Eigen::MatrixX3
     return B;
 }
 
-Eigen::MatrixX3d face_gradient_from_basis(const Eigen::MatrixX3d& basis,
-                                          const Eigen::MatrixX3i& F, const Eigen::VectorXd& u) {
+Eigen::MatrixX3d face_gradient_from_basis(const Eigen::MatrixX3d& basis, const Eigen::MatrixX3i& F,
+                                          const Eigen::VectorXd& u) {
     Eigen::MatrixX3d g(F.rows(), 3);
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         g.row(f) = u[F(f, 0)] * basis.row(3 * f) + u[F(f, 1)] * basis.row(3 * f + 1) +

@@ -12,8 +12,8 @@ namespace ramus::geometry {
 Eigen::MatrixX3d gradient_basis(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
 
 /// ∇u per face (#F×3) for a vertex function u (#V), from a precomputed gradient_basis.
-Eigen::MatrixX3d face_gradient_from_basis(const Eigen::MatrixX3d& basis,
-                                          const Eigen::MatrixX3i& F, const Eigen::VectorXd& u);
+Eigen::MatrixX3d face_gradient_from_basis(const Eigen::MatrixX3d& basis, const Eigen::MatrixX3i& F,
+                                          const Eigen::VectorXd& u);
 /// ∇u per face (#F×3). Throws InvalidInput on size mismatch or out-of-range indices.
 Eigen::MatrixX3d face_gradient(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                const Eigen::VectorXd& u);

@@ -165,13 +165,15 @@ Mesh make_uv_sphere(double radius, int segments, int rings) {
         const double th = kPi * k / rings;
         for (int i = 0; i < segments; ++i) {
             const double ph = 2.0 * kPi * i / segments;
-            v.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::sin(th) * std::sin(ph),
-                           radius * std::cos(th));
+            v.emplace_back(radius * std::sin(th) * std::cos(ph),
+                           radius * std::sin(th) * std::sin(ph), radius * std::cos(th));
         }
     }
     v.emplace_back(0, 0, -radius);
     const int south = static_cast<int>(v.size()) - 1;
-    auto at = [&](int k, int i) { return 1 + (k - 1) * segments + (i % segments); };
+    auto at = [&](int k, int i) {
+        return 1 + (k - 1) * segments + (i % segments);
+    };
     for (int i = 0; i < segments; ++i) {
         f.emplace_back(0, at(1, i), at(1, i + 1));
         for (int k = 1; k + 1 < rings; ++k) {
@@ -248,7 +250,9 @@ Mesh make_plane_patch(double width, double height, int nx, int ny, double jitter
             v.push_back(p);
         }
     }
-    auto at = [&](int i, int j) { return j * (nx + 1) + i; };
+    auto at = [&](int i, int j) {
+        return j * (nx + 1) + i;
+    };
     for (int j = 0; j < ny; ++j) {
         for (int i = 0; i < nx; ++i) {
             const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);

@@ -25,7 +25,8 @@ Mesh make_cylinder(double radius, double height, int segments, int stacks, bool 
                    int cap_rings = 1);
 
 /// Torus about the z axis: tube centre circle of radius `major` in the xy plane, tube radius
-/// `minor` < major; `major_segments` × `minor_segments` (≥ 3 each). Vertex (i, j) = i·minor_segments
+/// `minor` < major; `major_segments` × `minor_segments` (≥ 3 each). Vertex (i, j) =
+/// i·minor_segments
 /// + j at (R + r cos v) cos u, (R + r cos v) sin u, r sin v with u = 2πi/major_segments,
 /// v = 2πj/minor_segments (j = 0 is the outer equator).
 Mesh make_torus(double major, double minor, int major_segments, int minor_segments);

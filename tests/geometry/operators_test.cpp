@@ -25,8 +25,11 @@ Mesh random_closed_mesh(std::uint32_t seed) {
 }
 
 std::vector<Mesh> test_meshes() {
-    return {random_closed_mesh(1), random_closed_mesh(2), make_plane_patch(3.0, 2.0, 9, 7, 0.3, 5),
-            make_cylinder(1.0, 3.0, 17, 9, false), make_torus(3.0, 1.0, 24, 12),
+    return {random_closed_mesh(1),
+            random_closed_mesh(2),
+            make_plane_patch(3.0, 2.0, 9, 7, 0.3, 5),
+            make_cylinder(1.0, 3.0, 17, 9, false),
+            make_torus(3.0, 1.0, 24, 12),
             make_bent_tube(0.5, 2.0, 1.5, 2.0, 12, true, 3)};
 }
 
@@ -119,10 +122,10 @@ TEST(Gradient, ExactForLinearFunctionsOnEveryFace) {
         const Eigen::VectorXd u = m.V * a;
         const Eigen::MatrixX3d g = face_gradient(m.V, m.F, u);
         for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-            const Eigen::Vector3d n = (Eigen::Vector3d(m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0))))
-                                          .cross(Eigen::Vector3d(m.V.row(m.F(f, 2)) -
-                                                                 m.V.row(m.F(f, 0))))
-                                          .normalized();
+            const Eigen::Vector3d n =
+                (Eigen::Vector3d(m.V.row(m.F(f, 1)) - m.V.row(m.F(f, 0))))
+                    .cross(Eigen::Vector3d(m.V.row(m.F(f, 2)) - m.V.row(m.F(f, 0))))
+                    .normalized();
             const Eigen::Vector3d expect = a - a.dot(n) * n;
             EXPECT_LT((Eigen::Vector3d(g.row(f)) - expect).norm(), 1e-10);
         }

@@ -13,7 +13,8 @@ namespace {
 double signed_volume(const Mesh& m) {
     double v = 0.0;
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-        const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+        const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)),
+                              c = m.V.row(m.F(f, 2));
         v += a.dot(b.cross(c)) / 6.0;
     }
     return v;
@@ -26,7 +27,8 @@ int boundary_edges(const Mesh& m) {
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
         for (int k = 0; k < 3; ++k) {
             const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-            EXPECT_EQ(++directed[std::make_pair(a, b)], 1) << "inconsistent orientation at edge " << a << "-" << b;
+            EXPECT_EQ(++directed[std::make_pair(a, b)], 1)
+                << "inconsistent orientation at edge " << a << "-" << b;
         }
     }
     int open = 0;
@@ -77,7 +79,8 @@ TEST(Primitives, PlanePatchUpwardWithJitterInside) {
     EXPECT_EQ(m.F.rows(), 64);
     EXPECT_EQ(boundary_edges(m), 24);
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
-        const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+        const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)),
+                              c = m.V.row(m.F(f, 2));
         EXPECT_GT((b - a).cross(c - a).z(), 0.0);
     }
 }
