@@ -1,0 +1,290 @@
+#include "passes/jfa_pass.h"
+
+#include "engine/core/error.h"
+#include "engine/vulkan/context.h"
+#include "engine/vulkan/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ramus::passes {
+namespace {
+
+using engine::Access;
+using engine::ImageDesc;
+using engine::ImageHandle;
+using engine::PassBuilder;
+using engine::PassContext;
+using engine::PassKind;
+
+constexpr std::uint32_t kGroupX = 64; // LAVAPIPE.md: 64x1 workgroups were fastest
+constexpr std::uint32_t kSetsPerFrame = 40;
+
+struct StepPush {
+    std::int32_t origin[2];
+    std::int32_t size[2];
+    std::int32_t frame_max[2];
+    std::int32_t step;
+    float inv_depth_ref;
+    float two_a;
+};
+
+struct InitPush {
+    std::int32_t size[2];
+};
+
+/// Invocations covering n pixels along one axis with b pixels per invocation spaced k apart
+/// (see block_base() in common/jfa_step.glsl).
+std::uint32_t invocations(std::uint32_t n, std::uint32_t k, std::uint32_t b) {
+    if (b == 1) {
+        return n;
+    }
+    const std::uint32_t span = b * k;
+    const std::uint32_t groups = (n + span - 1) / span;
+    return (groups - 1) * k + std::min(k, n - (groups - 1) * span);
+}
+
+std::uint32_t div_up(std::uint32_t a, std::uint32_t b) {
+    return (a + b - 1) / b;
+}
+
+std::uint32_t variant_index(std::uint32_t bx, std::uint32_t by) {
+    return (bx == 2 ? 1u : 0u) + (by == 2 ? 2u : 0u);
+}
+
+engine::UniqueDescriptorSetLayout storage_layout(engine::Context& ctx, std::uint32_t first,
+                                                 std::uint32_t count,
+                                                 engine::DescriptorLayoutBuilder b = {}) {
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        b.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
+    }
+    return b.build(ctx);
+}
+
+void validate(const JfaParams& p) {
+    if (p.extent.width == 0 || p.extent.height == 0 || p.extent.width > 16384 ||
+        p.extent.height > 16384) {
+        throw engine::Error("jfa: frame extent " + std::to_string(p.extent.width) + "x" +
+                            std::to_string(p.extent.height) + " outside [1, 16384]");
+    }
+    if (p.extra_passes > 2) {
+        throw engine::Error("jfa: extra_passes must be 0, 1 or 2");
+    }
+    if (!std::isfinite(p.exponent) || p.exponent < 0.0f || p.exponent > 16.0f) {
+        throw engine::Error("jfa: exponent must be finite and in [0, 16]");
+    }
+    if (!std::isfinite(p.depth_ref) || p.depth_ref <= 0.0f) {
+        throw engine::Error("jfa: depth_ref must be positive and finite");
+    }
+    if (p.region.width != 0) {
+        const auto& r = p.region;
+        if (r.x < 0 || r.y < 0 || r.height == 0 || std::uint64_t(r.x) + r.width > p.extent.width ||
+            std::uint64_t(r.y) + r.height > p.extent.height) {
+            throw engine::Error("jfa: region " + std::to_string(r.x) + "," + std::to_string(r.y) +
+                                " " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                                " is not inside the frame");
+        }
+    }
+}
+
+} // namespace
+
+JfaRegion effective_region(const JfaParams& params) {
+    if (params.region.width == 0) {
+        return {0, 0, params.extent.width, params.extent.height};
+    }
+    return params.region;
+}
+
+std::vector<JfaStep> plan_jfa_steps(const JfaParams& params) {
+    validate(params);
+    const JfaRegion r = effective_region(params);
+    const std::uint32_t n = std::max(r.width, r.height);
+    // Largest step: n/2 rounded up to a power of two (ceil(log2 n) steps in all).
+    std::uint32_t top = 1;
+    while (top * 2 < n) {
+        top *= 2;
+    }
+    if (n <= 1) {
+        top = 0;
+    }
+    if (params.max_distance_px > 0) {
+        std::uint32_t k = 1;
+        while (2 * k - 1 < params.max_distance_px) {
+            k *= 2;
+        }
+        top = std::min(top, k);
+    }
+    std::vector<std::uint32_t> sizes;
+    for (std::uint32_t k = top; k >= 1; k /= 2) {
+        sizes.push_back(k);
+    }
+    for (std::uint32_t e = params.extra_passes; e >= 1; --e) {
+        sizes.push_back(1u << (e - 1));
+    }
+    std::vector<JfaStep> steps;
+    for (const std::uint32_t k : sizes) {
+        // Pick the blocking with the fewest taps loaded in all (taps per invocation times
+        // invocations); 2x blocking along an axis wastes slots when 2k exceeds the extent.
+        JfaStep best;
+        double best_cost = 0.0;
+        for (std::uint32_t by = 1; by <= 2; ++by) {
+            for (std::uint32_t bx = 1; bx <= 2; ++bx) {
+                const std::uint32_t ix = invocations(r.width, k, bx);
+                const std::uint32_t iy = invocations(r.height, k, by);
+                const double cost = double(ix) * iy * ((bx + 2) * (by + 2) * 2.0 + bx * by * 2.0);
+                if (best.invocations_x == 0 || cost < best_cost) {
+                    best = {k, bx, by, ix, iy};
+                    best_cost = cost;
+                }
+            }
+        }
+        steps.push_back(best);
+    }
+    return steps;
+}
+
+JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
+    sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
+    engine::DescriptorLayoutBuilder init_builder;
+    init_builder.binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT)
+        .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
+    init_layout_ = storage_layout(context, 2, 3, init_builder);
+    step_layout_ = storage_layout(context, 0, 3);
+    init_ = engine::ComputePipelineBuilder()
+                .shader("jfa_init.comp")
+                .set_layout(init_layout_.get())
+                .push_constants(sizeof(InitPush))
+                .build(context);
+    const char* names[4] = {"jfa_step_b11.comp", "jfa_step_b21.comp", "jfa_step_b12.comp",
+                            "jfa_step_b22.comp"};
+    for (int i = 0; i < 4; ++i) {
+        steps_[i] = engine::ComputePipelineBuilder()
+                        .shader(names[i])
+                        .set_layout(step_layout_.get())
+                        .push_constants(sizeof(StepPush))
+                        .build(context);
+    }
+    for (auto& pool : pools_) {
+        pool = engine::DescriptorPool(context, kSetsPerFrame,
+                                      {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSetsPerFrame * 3},
+                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
+    }
+}
+
+void JfaKernels::begin_frame() {
+    frame_ = (frame_ + 1) % kFramesInFlight;
+    pools_[frame_].reset();
+}
+
+VkDescriptorSet JfaKernels::init_set(VkImageView mask, VkImageView depth, VkImageView seed0,
+                                     VkImageView seed1, VkImageView keys) {
+    VkDescriptorSet set = pools_[frame_].allocate(init_layout_.get());
+    engine::DescriptorWriter()
+        .sampled_image(0, mask, sampler_.get())
+        .sampled_image(1, depth, sampler_.get())
+        .storage_image(2, seed0)
+        .storage_image(3, seed1)
+        .storage_image(4, keys)
+        .update(*context_, set);
+    return set;
+}
+
+VkDescriptorSet JfaKernels::step_set(VkImageView src, VkImageView dst, VkImageView keys) {
+    VkDescriptorSet set = pools_[frame_].allocate(step_layout_.get());
+    engine::DescriptorWriter()
+        .storage_image(0, src)
+        .storage_image(1, dst)
+        .storage_image(2, keys)
+        .update(*context_, set);
+    return set;
+}
+
+const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by) const {
+    return steps_[variant_index(bx, by)];
+}
+
+JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const JfaParams& params,
+                        const JfaInputs& inputs) {
+    const std::vector<JfaStep> steps = plan_jfa_steps(params);
+    const JfaRegion region = effective_region(params);
+    const VkExtent2D extent = params.extent;
+
+    engine::PingPong seeds =
+        graph.create_ping_pong("jfa.seeds", ImageDesc::frame_relative(VK_FORMAT_R32_UINT));
+    ImageHandle keys =
+        graph.create_image("jfa.keys", ImageDesc::frame_relative(VK_FORMAT_R32_SFLOAT));
+
+    // Seed init writes both images of the pair: pixels outside the region keep "no seed" in
+    // whichever image ends up holding the result.
+    struct InitData {
+        ImageHandle mask, depth, seed0, seed1, keys;
+    };
+    const InitData& init = graph.add_pass<InitData>(
+        "jfa.init", PassKind::Compute,
+        [&](PassBuilder& b, InitData& d) {
+            d.mask = b.read(inputs.mask, Access::Sampled);
+            d.depth = b.read(inputs.depth, Access::Sampled);
+            d.seed0 = b.write(seeds.target(), Access::StorageWrite);
+            d.seed1 = b.write(seeds.images[1], Access::StorageWrite);
+            d.keys = b.write(keys, Access::StorageWrite);
+        },
+        [&kernels, extent](PassContext& ctx, const InitData& d) {
+            kernels.begin_frame();
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkDescriptorSet set = kernels.init_set(
+                ctx.image_view(d.mask), ctx.image_view(d.depth), ctx.image_view(d.seed0),
+                ctx.image_view(d.seed1), ctx.image_view(d.keys));
+            const auto& p = kernels.init_pipeline();
+            p.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
+                                    nullptr);
+            const InitPush push{{std::int32_t(extent.width), std::int32_t(extent.height)}};
+            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
+                               &push);
+            vkCmdDispatch(cmd, div_up(extent.width, kGroupX), extent.height, 1);
+        });
+    seeds.images[1] = init.seed1;
+    seeds.advance(init.seed0);
+    keys = init.keys;
+
+    const float inv_ref = 1.0f / params.depth_ref;
+    const float two_a = 2.0f * params.exponent;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const JfaStep st = steps[i];
+        struct StepData {
+            ImageHandle src, dst, keys;
+        };
+        const StepData& sd = graph.add_pass<StepData>(
+            "jfa.step" + std::to_string(i) + ".k" + std::to_string(st.step), PassKind::Compute,
+            [&](PassBuilder& b, StepData& d) {
+                d.src = b.read(seeds.current(), Access::StorageRead);
+                d.keys = b.read(keys, Access::StorageRead);
+                d.dst = b.write(seeds.target(), Access::StorageWrite);
+            },
+            [&kernels, st, region, extent, inv_ref, two_a](PassContext& ctx, const StepData& d) {
+                VkCommandBuffer cmd = ctx.command_buffer();
+                const VkDescriptorSet set = kernels.step_set(
+                    ctx.image_view(d.src), ctx.image_view(d.dst), ctx.image_view(d.keys));
+                const auto& p = kernels.step_pipeline(st.block_x, st.block_y);
+                p.bind(cmd);
+                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set,
+                                        0, nullptr);
+                const StepPush push{
+                    {region.x, region.y},
+                    {std::int32_t(region.width), std::int32_t(region.height)},
+                    {std::int32_t(extent.width) - 1, std::int32_t(extent.height) - 1},
+                    std::int32_t(st.step),
+                    inv_ref,
+                    two_a};
+                vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
+                                   &push);
+                vkCmdDispatch(cmd, div_up(st.invocations_x, kGroupX), st.invocations_y, 1);
+            });
+        seeds.advance(sd.dst);
+    }
+    return {seeds.current(), keys, static_cast<std::uint32_t>(steps.size())};
+}
+
+} // namespace ramus::passes

@@ -1,0 +1,35 @@
+#version 460
+// JFA seed init (DESIGN.md frame step 3): contour pixels become seeds carrying their own
+// coordinate; every pixel gets its key (see common/jfa_common.glsl). Reads the mask (sampled,
+// a UNORM format holding 0 background, 0.5 surface, 1 contour as mask.png does) and the linear
+// view depth; writes both seed images of the ping-pong pair and the key image over the whole frame.
+#extension GL_GOOGLE_include_directive : require
+#include "common/jfa_common.glsl"
+
+layout(local_size_x = 64, local_size_y = 1) in;
+
+layout(set = 0, binding = 0) uniform sampler2D mask_tex;
+layout(set = 0, binding = 1) uniform sampler2D depth_tex;
+layout(set = 0, binding = 2, r32ui) uniform writeonly uimage2D seed_out;
+layout(set = 0, binding = 3, r32ui) uniform writeonly uimage2D seed_other; // "no seed" everywhere
+layout(set = 0, binding = 4, r32f) uniform writeonly image2D key_out;
+
+layout(push_constant) uniform Push {
+    ivec2 size;
+} pc;
+
+void main() {
+    const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (p.x >= pc.size.x || p.y >= pc.size.y) {
+        return;
+    }
+    const float m = texelFetch(mask_tex, p, 0).r;
+    const float z = texelFetch(depth_tex, p, 0).r;
+    const bool contour = m > 0.75;
+    const bool surface = !contour && m > 0.25;
+    // A contour pixel needs a positive depth to act as a seed (its -key is read as the depth).
+    const float zc = max(z, 1e-30);
+    imageStore(seed_out, p, uvec4(contour ? jfa_pack(p) : JFA_NO_SEED));
+    imageStore(seed_other, p, uvec4(JFA_NO_SEED));
+    imageStore(key_out, p, vec4(contour ? -zc : (surface ? z : 0.0)));
+}
