@@ -193,7 +193,9 @@ public:
                 throw IoError(name_ + ": PLY data has a malformed number '" + std::string(token) +
                               "'");
             }
-            return value;
+            // A float property holds a float: shortest-text writers rely on this rounding.
+            return type == PlyType::float32 ? static_cast<double>(static_cast<float>(value))
+                                            : value;
         }
         const std::size_t size = type_size(type);
         if (bytes_.size() - pos_ < size) {

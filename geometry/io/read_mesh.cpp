@@ -2,8 +2,12 @@
 
 #include "geometry/error.h"
 #include "geometry/io/detail/file_bytes.h"
+#include "geometry/io/gltf_reader.h"
 #include "geometry/io/obj_reader.h"
+#include "geometry/io/off_reader.h"
 #include "geometry/io/ply_reader.h"
+#include "geometry/io/stl_reader.h"
+#include "geometry/io/vtk_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -91,6 +95,16 @@ Mesh read_mesh(const std::filesystem::path& path) {
         return read_obj(path);
     case MeshFormat::ply:
         return read_ply(path);
+    case MeshFormat::stl:
+        return read_stl(path);
+    case MeshFormat::off:
+        return read_off(path);
+    case MeshFormat::gltf:
+        return read_gltf(path, false);
+    case MeshFormat::glb:
+        return read_gltf(path, true);
+    case MeshFormat::vtk:
+        return read_vtk(path);
     default:
         break;
     }
