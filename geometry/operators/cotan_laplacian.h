@@ -38,6 +38,10 @@ public:
     /// Index into the value array of the diagonal entry of each vertex.
     [[nodiscard]] const std::vector<int>& diagonal_slots() const { return diag_slot_; }
     [[nodiscard]] Eigen::Index nonzeros() const { return L_.nonZeros(); }
+    /// Per face f and corner k, entries 6f+2k and 6f+2k+1: the value slots of (i, j) and (j, i)
+    /// for the edge opposite corner k. An undirected edge whose slot occurs once is a boundary
+    /// edge.
+    [[nodiscard]] const std::vector<int>& edge_slots() const { return edge_slot_; }
 
 private:
     Eigen::MatrixX3i F_;

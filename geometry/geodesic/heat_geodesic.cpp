@@ -1,0 +1,259 @@
+#include "geometry/geodesic/heat_geodesic.h"
+
+#include "geometry/error.h"
+#include "geometry/operators/divergence.h"
+#include "geometry/operators/gradient.h"
+#include "geometry/operators/mass_matrix.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace ramus::geometry {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Connected components of the vertex graph of F (union-find with path halving).
+std::vector<int> vertex_components(const Eigen::MatrixX3i& F, Eigen::Index n) {
+    std::vector<int> parent(static_cast<size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int x) {
+        while (parent[x] != x) {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        return x;
+    };
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const int a = find(F(f, 0));
+        for (int k = 1; k < 3; ++k) {
+            const int b = find(F(f, k));
+            if (a != b) {
+                parent[b] = a;
+            }
+        }
+    }
+    for (Eigen::Index v = 0; v < n; ++v) {
+        parent[v] = find(static_cast<int>(v));
+    }
+    return parent;
+}
+
+} // namespace
+
+HeatGeodesicSolver::~HeatGeodesicSolver() = default;
+HeatGeodesicSolver::HeatGeodesicSolver(HeatGeodesicSolver&&) noexcept = default;
+HeatGeodesicSolver& HeatGeodesicSolver::operator=(HeatGeodesicSolver&&) noexcept = default;
+
+HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                                       const HeatGeodesicOptions& options)
+    : F_(F), options_(options) {
+    const Eigen::Index n = V.rows();
+    if (n == 0 || F.rows() == 0) {
+        throw InvalidInput("mesh has no triangles");
+    }
+    if (!V.allFinite()) {
+        throw InvalidInput("mesh has non-finite vertex coordinates");
+    }
+    if (!(options.time_factor > 0.0) || !std::isfinite(options.time_factor)) {
+        throw InvalidInput("heat time factor must be positive");
+    }
+    auto t0 = Clock::now();
+    CotanLaplacianAssembler assembler(F, n); // validates indices
+    assembler.assemble(V);
+    L_ = assembler.matrix();
+    basis_ = geometry::gradient_basis(V, F);
+    areas_ = geometry::face_areas(V, F);
+    mass_ = Eigen::VectorXd::Zero(n);
+    double edge_sum = 0.0;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            mass_[F(f, k)] += areas_[f] / 3.0;
+            edge_sum += (V.row(F(f, k)) - V.row(F(f, (k + 1) % 3))).norm();
+        }
+    }
+    h_ = edge_sum / (3.0 * static_cast<double>(F.rows()));
+    if (!(h_ > 0.0)) {
+        throw InvalidInput("mesh has zero mean edge length");
+    }
+    Eigen::Index unreferenced = 0;
+    for (Eigen::Index v = 0; v < n; ++v) {
+        unreferenced += mass_[v] > 0.0 ? 0 : 1;
+    }
+    if (unreferenced > 0) {
+        throw InvalidInput("mesh has " + std::to_string(unreferenced) +
+                           " vertices in no triangle (or only in point-like ones)");
+    }
+    t_ = options.time_factor * h_ * h_;
+    // Boundary edges: undirected edges (canonical slot: row < column) used by one face only.
+    {
+        std::vector<unsigned char> uses(static_cast<size_t>(L_.nonZeros()), 0);
+        const std::vector<int>& slots = assembler.edge_slots();
+        auto canonical = [&](Eigen::Index f, int k) {
+            const int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
+            return i < j ? slots[6 * f + 2 * k] : slots[6 * f + 2 * k + 1];
+        };
+        for (Eigen::Index f = 0; f < F.rows(); ++f) {
+            for (int k = 0; k < 3; ++k) {
+                unsigned char& u = uses[canonical(f, k)];
+                u = static_cast<unsigned char>(std::min(u + 1, 2));
+            }
+        }
+        boundary_.assign(static_cast<size_t>(n), 0);
+        for (Eigen::Index f = 0; f < F.rows(); ++f) {
+            for (int k = 0; k < 3; ++k) {
+                if (uses[canonical(f, k)] == 1) {
+                    boundary_[F(f, (k + 1) % 3)] = 1;
+                    boundary_[F(f, (k + 2) % 3)] = 1;
+                }
+            }
+        }
+        boundary_count_ = std::count(boundary_.begin(), boundary_.end(), 1);
+    }
+    timings_.operators = ms_since(t0);
+
+    t0 = Clock::now();
+    auto ordering = std::make_shared<const SharedPatternOrdering>(L_);
+    timings_.ordering = ms_since(t0);
+
+    t0 = Clock::now();
+    const Eigen::Index nnz = L_.nonZeros();
+    const double* Lv = L_.valuePtr();
+    const std::vector<int>& diag = assembler.diagonal_slots();
+    std::vector<double> values(static_cast<size_t>(nnz));
+    const bool want_neumann = options.boundary != HeatBoundary::dirichlet || !has_boundary();
+    const bool want_dirichlet = options.boundary != HeatBoundary::neumann && has_boundary();
+    // Heat step M − tL.
+    for (Eigen::Index k = 0; k < nnz; ++k) {
+        values[k] = -t_ * Lv[k];
+    }
+    for (Eigen::Index v = 0; v < n; ++v) {
+        values[diag[v]] += mass_[v];
+    }
+    if (want_neumann || options.boundary == HeatBoundary::average) {
+        heat_neumann_ = std::make_unique<SharedPatternLdlt>(ordering);
+        heat_neumann_->factorize(values.data());
+    }
+    if (want_dirichlet) {
+        // u = 0 on boundary vertices: their rows and columns become identity-like (diagonal kept),
+        // which keeps the pattern and the symmetry.
+        const int* outer = L_.outerIndexPtr();
+        const int* inner = L_.innerIndexPtr();
+        for (Eigen::Index j = 0; j < n; ++j) {
+            for (int k = outer[j]; k < outer[j + 1]; ++k) {
+                const int i = inner[k];
+                if (i != j && (boundary_[i] || boundary_[j])) {
+                    values[k] = 0.0;
+                }
+            }
+        }
+        heat_dirichlet_ = std::make_unique<SharedPatternLdlt>(ordering);
+        heat_dirichlet_->factorize(values.data());
+    }
+    // Poisson −L + εM.
+    const double eps = 1e-10 / t_;
+    for (Eigen::Index k = 0; k < nnz; ++k) {
+        values[k] = -Lv[k];
+    }
+    for (Eigen::Index v = 0; v < n; ++v) {
+        values[diag[v]] += eps * mass_[v];
+    }
+    poisson_ = std::make_unique<SharedPatternLdlt>(ordering);
+    poisson_->factorize(values.data());
+    timings_.factorize = ms_since(t0);
+}
+
+Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const {
+    const Eigen::Index n = vertex_count();
+    Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
+    bool source_on_boundary = false;
+    for (int s : sources) {
+        delta[s] = 1.0;
+        source_on_boundary = source_on_boundary || boundary_[s];
+    }
+    const bool use_dirichlet = heat_dirichlet_ && !source_on_boundary;
+    if (heat_neumann_ && (!use_dirichlet || options_.boundary == HeatBoundary::average)) {
+        Eigen::VectorXd u = heat_neumann_->solve(delta);
+        if (use_dirichlet) {
+            u = 0.5 * (u + heat_dirichlet_->solve(delta));
+        }
+        return u;
+    }
+    if (use_dirichlet) {
+        return heat_dirichlet_->solve(delta);
+    }
+    throw SolverError("no heat factorization applies to a source on the boundary with "
+                      "Dirichlet-only conditions");
+}
+
+Eigen::VectorXd HeatGeodesicSolver::distance(int source) const {
+    return distance(std::vector<int>{source});
+}
+
+Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) const {
+    const Eigen::Index n = vertex_count();
+    if (sources.empty()) {
+        throw InvalidInput("heat geodesic needs at least one source vertex");
+    }
+    for (int s : sources) {
+        if (s < 0 || s >= n) {
+            throw InvalidInput("source vertex " + std::to_string(s) + " out of range (mesh has " +
+                               std::to_string(n) + " vertices)");
+        }
+    }
+    const Eigen::VectorXd u = heat(sources);
+    Eigen::MatrixX3d X(F_.rows(), 3);
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+        const Eigen::RowVector3d g = u[F_(f, 0)] * basis_.row(3 * f) +
+                                     u[F_(f, 1)] * basis_.row(3 * f + 1) +
+                                     u[F_(f, 2)] * basis_.row(3 * f + 2);
+        const double len = g.norm();
+        X.row(f) = len > 0.0 && std::isfinite(len) ? Eigen::RowVector3d(-g / len)
+                                                   : Eigen::RowVector3d::Zero();
+    }
+    const Eigen::VectorXd div = divergence_from_basis(basis_, areas_, F_, X, n);
+    Eigen::VectorXd phi = solve_poisson(div);
+    // Other components get +inf; the shift uses the sources' own components.
+    const std::vector<int> comp = vertex_components(F_, n);
+    std::vector<char> reached_comp(static_cast<size_t>(n), 0);
+    for (int s : sources) {
+        reached_comp[comp[s]] = 1;
+    }
+    // Each source's component is shifted by its own source value (components are independent).
+    Eigen::VectorXd comp_shift =
+        Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+    for (int s : sources) {
+        comp_shift[comp[s]] = std::min(comp_shift[comp[s]], phi[s]);
+    }
+    for (Eigen::Index v = 0; v < n; ++v) {
+        if (!reached_comp[comp[v]]) {
+            phi[v] = std::numeric_limits<double>::infinity();
+            continue;
+        }
+        phi[v] -= comp_shift[comp[v]];
+        if (!std::isfinite(phi[v])) {
+            throw SolverError("heat geodesic produced non-finite distances");
+        }
+    }
+    return phi;
+}
+
+Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) const {
+    if (rhs.size() != vertex_count()) {
+        throw InvalidInput("Poisson right-hand side has the wrong length");
+    }
+    return poisson_->solve(-rhs);
+}
+
+Eigen::VectorXd heat_geodesic(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {
+    return HeatGeodesicSolver(mesh.V, mesh.F, options).distance(source);
+}
+
+} // namespace ramus::geometry

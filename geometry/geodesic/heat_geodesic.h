@@ -1,0 +1,106 @@
+#pragma once
+// Geodesic distance by the heat method (Crane, Weischedel, Wardetzky 2013, "Geodesics in Heat"):
+//   1. heat step      (M − tL) u = δ_s,       t = time_factor · h², h = mean edge length
+//   2. normalize      X = −∇u / |∇u|           per face
+//   3. Poisson        L φ = ∇·X               solved as (−L + εM) φ = −∇·X, ε = 1e-10 / t
+//   4. shift          G = φ − φ(s)            so G(source) = 0
+// with the cotan Laplacian L (NSD), lumped mass M, per-face gradient and integrated divergence of
+// geometry/operators. Meshes with boundary: the heat step is solved with Neumann and with
+// zero-Dirichlet conditions and the two are averaged (the paper's recommendation, Sec. 3.2);
+// a source on the boundary uses the Neumann solution alone. All factorizations are computed once
+// in the constructor (one AMD ordering shared by every matrix, simplicial LDLᵀ): each new source
+// costs back-substitutions and O(#F) work only.
+//
+// Preconditions: F indices in range; every vertex in some face (clean_mesh guarantees it).
+// Several connected components are allowed: vertices the heat never reaches (other components,
+// or beyond double-precision underflow of u) get G = +inf. ε regularizes the singular −L without
+// pinning a vertex (pinning would tie the factorization to a source); its relative effect on G
+// is about 1e-10·(diameter/h)², negligible below 10^4 edges across.
+#include "geometry/geodesic/shared_pattern_ldlt.h"
+#include "geometry/mesh/mesh.h"
+#include "geometry/operators/cotan_laplacian.h"
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace ramus::geometry {
+
+enum class HeatBoundary {
+    average,   ///< ½(Neumann + Dirichlet) heat solutions (default; Crane et al. Sec. 3.2)
+    neumann,   ///< zero normal derivative (the natural condition of L)
+    dirichlet, ///< u = 0 on the boundary
+};
+
+struct HeatGeodesicOptions {
+    /// t = time_factor · h² (h = mean edge length). 1 is the paper's choice; larger smooths.
+    double time_factor = 1.0;
+    HeatBoundary boundary = HeatBoundary::average;
+};
+
+/// Milliseconds spent in the constructor, per stage.
+struct HeatGeodesicSetupTimings {
+    double operators = 0.0; ///< Laplacian pattern + values, mass, gradient basis, boundary
+    double ordering = 0.0;  ///< AMD ordering + permuted pattern (once for all matrices)
+    double factorize = 0.0; ///< symbolic + numeric factorization of every matrix
+};
+
+class HeatGeodesicSolver {
+public:
+    /// Builds operators and factorizations for V (#V×3) and F (#F×3). Throws InvalidInput on
+    /// an empty mesh, bad indices, non-finite positions or unreferenced vertices; SolverError if a
+    /// factorization fails.
+    HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                       const HeatGeodesicOptions& options = {});
+    ~HeatGeodesicSolver();
+    HeatGeodesicSolver(HeatGeodesicSolver&&) noexcept;
+    HeatGeodesicSolver& operator=(HeatGeodesicSolver&&) noexcept;
+
+    /// Geodesic distance (#V, length units) from vertex `source`; G(source) = 0.
+    /// Throws InvalidInput when source is out of range. Not thread-safe (shared scratch).
+    [[nodiscard]] Eigen::VectorXd distance(int source) const;
+    /// Distance to the nearest of several sources (min over sources is 0).
+    [[nodiscard]] Eigen::VectorXd distance(const std::vector<int>& sources) const;
+
+    /// Solves L x = rhs in the least-squares sense for a right-hand side with zero sum (as every
+    /// integrated divergence has): x = (−L + εM)⁻¹(−rhs), defined up to a constant the caller
+    /// fixes. This reuses the Poisson factorization (the U coordinate's Eq. 2).
+    [[nodiscard]] Eigen::VectorXd solve_poisson(const Eigen::VectorXd& rhs) const;
+
+    [[nodiscard]] Eigen::Index vertex_count() const { return mass_.size(); }
+    [[nodiscard]] const Eigen::MatrixX3i& faces() const { return F_; }
+    /// ∇φ_c per face (#F·3×3, row 3f+c), see geometry/operators/gradient.h.
+    [[nodiscard]] const Eigen::MatrixX3d& gradient_basis() const { return basis_; }
+    /// Face areas (#F) and lumped vertex masses (#V), guarded as in the operators.
+    [[nodiscard]] const Eigen::VectorXd& face_areas() const { return areas_; }
+    [[nodiscard]] const Eigen::VectorXd& mass() const { return mass_; }
+    /// The cotan Laplacian (#V×#V).
+    [[nodiscard]] const Eigen::SparseMatrix<double>& laplacian() const { return L_; }
+    [[nodiscard]] double mean_edge_length() const { return h_; }
+    [[nodiscard]] double time_step() const { return t_; }
+    /// Vertices on a boundary edge (an edge with exactly one face).
+    [[nodiscard]] const std::vector<char>& boundary_vertices() const { return boundary_; }
+    [[nodiscard]] bool has_boundary() const { return boundary_count_ > 0; }
+    [[nodiscard]] const HeatGeodesicSetupTimings& setup_timings() const { return timings_; }
+
+private:
+    Eigen::VectorXd heat(const std::vector<int>& sources) const;
+
+    Eigen::MatrixX3i F_;
+    Eigen::SparseMatrix<double> L_;
+    Eigen::MatrixX3d basis_;
+    Eigen::VectorXd areas_, mass_;
+    std::vector<char> boundary_;
+    Eigen::Index boundary_count_ = 0;
+    double h_ = 0.0, t_ = 0.0;
+    HeatGeodesicOptions options_;
+    HeatGeodesicSetupTimings timings_;
+    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_;
+};
+
+/// One-shot: G from `source` on mesh (builds and discards a HeatGeodesicSolver).
+Eigen::VectorXd heat_geodesic(const Mesh& mesh, int source,
+                              const HeatGeodesicOptions& options = {});
+
+} // namespace ramus::geometry

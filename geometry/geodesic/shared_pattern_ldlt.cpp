@@ -1,0 +1,116 @@
+#include "geometry/geodesic/shared_pattern_ldlt.h"
+
+#include "geometry/error.h"
+
+#include <Eigen/OrderingMethods>
+#include <algorithm>
+#include <numeric>
+
+namespace ramus::geometry {
+
+SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern) {
+    const int n = static_cast<int>(pattern.rows());
+    if (pattern.rows() != pattern.cols() || !pattern.isCompressed()) {
+        throw SolverError("shared-pattern factorization needs a square compressed matrix");
+    }
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    Eigen::AMDOrdering<int> amd;
+    amd(pattern, pinv); // inverse permutation, as Eigen's simplicial solvers use it
+    perm_.resize(static_cast<size_t>(n));
+    if (pinv.size() == n) {
+        const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p = pinv.inverse();
+        for (int i = 0; i < n; ++i) {
+            perm_[i] = p.indices()[i];
+        }
+    } else {
+        std::iota(perm_.begin(), perm_.end(), 0);
+    }
+    // Entry (i, j) of A goes to (perm[i], perm[j]); keep the upper one of each symmetric pair.
+    const int* outer = pattern.outerIndexPtr();
+    const int* inner = pattern.innerIndexPtr();
+    std::vector<int> count(static_cast<size_t>(n) + 1, 0);
+    for (int j = 0; j < n; ++j) {
+        for (int k = outer[j]; k < outer[j + 1]; ++k) {
+            const int pi = perm_[inner[k]], pj = perm_[j];
+            if (pi <= pj) {
+                ++count[pj + 1];
+            }
+        }
+    }
+    for (int j = 0; j < n; ++j) {
+        count[j + 1] += count[j];
+    }
+    const int nnz = count[n];
+    std::vector<int> rows(static_cast<size_t>(nnz));
+    map_.resize(static_cast<size_t>(nnz));
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (int j = 0; j < n; ++j) {
+        for (int k = outer[j]; k < outer[j + 1]; ++k) {
+            const int pi = perm_[inner[k]], pj = perm_[j];
+            if (pi <= pj) {
+                rows[fill[pj]] = pi;
+                map_[fill[pj]] = k;
+                ++fill[pj];
+            }
+        }
+    }
+    // Sort each column by row, carrying the value map.
+    std::vector<std::pair<int, int>> col;
+    for (int j = 0; j < n; ++j) {
+        col.clear();
+        for (int k = count[j]; k < count[j + 1]; ++k) {
+            col.emplace_back(rows[k], map_[k]);
+        }
+        std::sort(col.begin(), col.end());
+        for (int k = count[j]; k < count[j + 1]; ++k) {
+            rows[k] = col[k - count[j]].first;
+            map_[k] = col[k - count[j]].second;
+        }
+    }
+    upper_.resize(n, n);
+    upper_.resizeNonZeros(nnz);
+    std::copy(count.begin(), count.end(), upper_.outerIndexPtr());
+    std::copy(rows.begin(), rows.end(), upper_.innerIndexPtr());
+    std::fill(upper_.valuePtr(), upper_.valuePtr() + nnz, 0.0);
+}
+
+SharedPatternLdlt::SharedPatternLdlt(std::shared_ptr<const SharedPatternOrdering> ordering)
+    : ordering_(std::move(ordering)), upper_(ordering_->permuted_upper()) {
+    ldlt_.analyzePattern(upper_);
+    scratch_.resize(ordering_->size());
+}
+
+void SharedPatternLdlt::factorize(const double* values) {
+    const std::vector<int>& map = ordering_->value_map();
+    double* dst = upper_.valuePtr();
+    for (size_t k = 0; k < map.size(); ++k) {
+        dst[k] = values[map[k]];
+    }
+    ldlt_.factorize(upper_);
+    if (ldlt_.info() != Eigen::Success || !(ldlt_.vectorD().minCoeff() > 0.0)) {
+        throw SolverError("sparse LDLT factorization failed (matrix not positive definite)");
+    }
+}
+
+void SharedPatternLdlt::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    const std::vector<int>& p = ordering_->perm();
+    const Eigen::Index n = ordering_->size();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch_[p[i]] = b[i];
+    }
+    ldlt_.matrixL().solveInPlace(scratch_);
+    scratch_.array() /= ldlt_.vectorD().array();
+    ldlt_.matrixU().solveInPlace(scratch_);
+    x.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x[i] = scratch_[p[i]];
+    }
+}
+
+Eigen::VectorXd SharedPatternLdlt::solve(const Eigen::VectorXd& b) const {
+    Eigen::VectorXd x;
+    solve(b, x);
+    return x;
+}
+
+} // namespace ramus::geometry

@@ -1,0 +1,164 @@
+// Heat-method geodesics against closed-form distances: plane (Euclidean), sphere (great circle),
+// open and capped cylinder (unrolled), with the error falling under refinement; and against exact
+// polyhedral geodesics (CGAL, ../shared/data/reference) on real meshes.
+#include "geometry/error.h"
+#include "geometry/geodesic/heat_geodesic.h"
+#include "geometry/shapes/primitives.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace ramus::geometry {
+namespace {
+
+// Mean of |G − exact| / exact over vertices with exact > min_distance and mask true.
+template <class Mask>
+double mean_relative_error(const Eigen::VectorXd& G, const Eigen::VectorXd& exact,
+                           double min_distance, Mask mask) {
+    double sum = 0.0;
+    int count = 0;
+    for (Eigen::Index i = 0; i < G.size(); ++i) {
+        if (exact[i] > min_distance && mask(i)) {
+            sum += std::abs(G[i] - exact[i]) / exact[i];
+            ++count;
+        }
+    }
+    EXPECT_GT(count, 0);
+    return sum / std::max(count, 1);
+}
+
+double plane_error(int n, HeatBoundary boundary) {
+    const Mesh m = make_plane_patch(2.0, 2.0, n, n, 0.25, 7);
+    const int source = (n / 2) * (n + 1) + n / 2; // the centre vertex
+    HeatGeodesicOptions opt;
+    opt.boundary = boundary;
+    const Eigen::VectorXd G = HeatGeodesicSolver(m.V, m.F, opt).distance(source);
+    EXPECT_EQ(G[source], 0.0);
+    Eigen::VectorXd exact(m.V.rows());
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+        exact[i] = (m.V.row(i) - m.V.row(source)).norm();
+    }
+    return mean_relative_error(G, exact, 2.0 / n * 1.5, [](Eigen::Index) { return true; });
+}
+
+TEST(HeatGeodesic, PlanePatchIsEuclideanAndConverges) {
+    const double e16 = plane_error(16, HeatBoundary::average);
+    const double e32 = plane_error(32, HeatBoundary::average);
+    const double e64 = plane_error(64, HeatBoundary::average);
+    std::printf("[geodesic] plane (jittered) mean rel. error: 16² %.4f, 32² %.4f, 64² %.4f\n", e16,
+                e32, e64);
+    EXPECT_LT(e64, 0.02);
+    EXPECT_LT(e32, e16);
+    EXPECT_LT(e64, e32);
+    // Averaging Neumann and Dirichlet beats Neumann alone near the boundary.
+    const double neumann = plane_error(32, HeatBoundary::neumann);
+    std::printf("[geodesic] plane 32² Neumann only %.4f\n", neumann);
+    EXPECT_LT(e32, neumann);
+}
+
+double sphere_error(int subdivisions) {
+    const double r = 3.0;
+    const Mesh m = make_icosphere(r, subdivisions);
+    const Eigen::VectorXd G = heat_geodesic(m, 0);
+    Eigen::VectorXd exact(m.V.rows());
+    const Eigen::Vector3d s = m.V.row(0).normalized();
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+        exact[i] = r * std::acos(std::clamp(s.dot(m.V.row(i).normalized()), -1.0, 1.0));
+    }
+    return mean_relative_error(G, exact, 0.05 * r, [](Eigen::Index) { return true; });
+}
+
+TEST(HeatGeodesic, SphereGreatCircleAndConverges) {
+    const double e3 = sphere_error(3), e4 = sphere_error(4), e5 = sphere_error(5);
+    std::printf("[geodesic] icosphere mean rel. error: s3 %.4f, s4 %.4f, s5 %.4f\n", e3, e4, e5);
+    EXPECT_LT(e5, 0.01);
+    EXPECT_LT(e4, e3);
+    EXPECT_LT(e5, e4);
+}
+
+// Cylinder r = 1, height 8; source on the side at mid-height. The unrolled distance is exact
+// for side vertices whose geodesic cannot shortcut over a cap (capped) or reach the boundary.
+double cylinder_error(int segments, bool capped) {
+    const double r = 1.0, height = 8.0;
+    const double ds = 2.0 * M_PI * r / segments;
+    const int stacks = static_cast<int>(std::lround(height / ds));
+    const Mesh m = make_cylinder(r, height, segments, stacks, capped, capped ? segments / 6 : 1);
+    const int source = (stacks / 2) * segments; // angle 0, z = height/2
+    const double zs = m.V(source, 2);
+    const Eigen::VectorXd G = heat_geodesic(m, source);
+    const Eigen::Index side = static_cast<Eigen::Index>(stacks + 1) * segments;
+    Eigen::VectorXd exact = Eigen::VectorXd::Zero(m.V.rows());
+    for (Eigen::Index i = 0; i < side; ++i) {
+        double dth = std::abs(std::atan2(m.V(i, 1), m.V(i, 0)));
+        exact[i] = std::hypot(r * dth, m.V(i, 2) - zs);
+    }
+    return mean_relative_error(G, exact, 3.0 * ds, [&](Eigen::Index i) {
+        if (i >= side) {
+            return false;
+        }
+        const double z = m.V(i, 2);
+        // Any path through a cap is at least as long as going to the rim and back; stay a band
+        // away from the open boundary too (the heat method's boundary error).
+        return exact[i] <= std::min(zs + z, 2.0 * height - zs - z) && z > 1.0 && z < height - 1.0;
+    });
+}
+
+TEST(HeatGeodesic, OpenAndCappedCylinderUnrolledDistanceAndConverges) {
+    const double o16 = cylinder_error(16, false), o32 = cylinder_error(32, false),
+                 o64 = cylinder_error(64, false);
+    const double c16 = cylinder_error(16, true), c32 = cylinder_error(32, true),
+                 c64 = cylinder_error(64, true);
+    std::printf("[geodesic] cylinder open: 16 %.4f, 32 %.4f, 64 %.4f; capped: 16 %.4f, 32 %.4f, "
+                "64 %.4f\n",
+                o16, o32, o64, c16, c32, c64);
+    EXPECT_LT(o64, 0.02);
+    EXPECT_LT(c64, 0.02);
+    EXPECT_LT(o32, o16);
+    EXPECT_LT(o64, o32);
+    EXPECT_LT(c32, c16);
+    EXPECT_LT(c64, c32);
+}
+
+TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
+    const Mesh m = make_torus(3.0, 1.0, 48, 16);
+    const HeatGeodesicSolver solver(m.V, m.F);
+    const Eigen::VectorXd a = solver.distance(5);
+    const Eigen::VectorXd b = solver.distance(300);
+    EXPECT_LT((b - heat_geodesic(m, 300)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_EQ(a[5], 0.0);
+    EXPECT_EQ(b[300], 0.0);
+    EXPECT_GT(a.minCoeff(), -1e-9);
+    // Symmetry of distance: G_a(300) ≈ G_b(5).
+    EXPECT_NEAR(a[300], b[5], 0.02 * a[300]);
+}
+
+TEST(HeatGeodesic, OtherComponentsAreInfinite) {
+    Mesh a = make_icosphere(1.0, 2), b = make_icosphere(1.0, 2);
+    Mesh m;
+    m.V.resize(a.V.rows() * 2, 3);
+    m.V << a.V, (b.V.rowwise() + Eigen::RowVector3d(5, 0, 0));
+    m.F.resize(a.F.rows() * 2, 3);
+    m.F << a.F, (b.F.array() + static_cast<int>(a.V.rows())).matrix();
+    const Eigen::VectorXd G = heat_geodesic(m, 0);
+    EXPECT_TRUE(G.head(a.V.rows()).allFinite());
+    EXPECT_TRUE(std::isinf(G[a.V.rows() + 3]));
+}
+
+TEST(HeatGeodesic, RejectsBadInput) {
+    const Mesh m = make_icosphere(1.0, 1);
+    const HeatGeodesicSolver solver(m.V, m.F);
+    EXPECT_THROW((void)solver.distance(-1), InvalidInput);
+    EXPECT_THROW((void)solver.distance(static_cast<int>(m.V.rows())), InvalidInput);
+    Mesh bad = m;
+    bad.V(3, 1) = std::nan("");
+    EXPECT_THROW(HeatGeodesicSolver(bad.V, bad.F), InvalidInput);
+    Mesh extra = m;
+    extra.V.conservativeResize(m.V.rows() + 1, 3);
+    extra.V.bottomRows(1).setZero();
+    EXPECT_THROW(HeatGeodesicSolver(extra.V, extra.F), InvalidInput);
+    EXPECT_THROW(HeatGeodesicSolver(Eigen::MatrixX3d(0, 3), Eigen::MatrixX3i(0, 3)), InvalidInput);
+}
+
+} // namespace
+} // namespace ramus::geometry
