@@ -24,7 +24,11 @@ std::string dot_escape(const std::string& text) {
 }
 
 std::string version_node(std::uint32_t resource, std::uint32_t version) {
-    return "r" + std::to_string(resource) + "_v" + std::to_string(version);
+    std::string node = "r";
+    node += std::to_string(resource);
+    node += "_v";
+    node += std::to_string(version);
+    return node;
 }
 
 std::string accesses_label(const detail::AccessDecl& a) {
