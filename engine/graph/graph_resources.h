@@ -53,7 +53,11 @@ struct BufferDesc {
 
 /// The synchronization state of an imported resource at the frame boundary: at the start of
 /// execute() it is in `initial`; after the last pass the graph records a barrier into `final`
-/// (skipped when final.stages is NONE and the layout does not change).
+/// (skipped when final.stages is NONE and the layout does not change; final.layout UNDEFINED
+/// keeps the last pass's layout). initial.access with write bits means "wait for and make
+/// available that write"; without, initial.stages are reads to wait for. When frames are
+/// recorded back to back without a fence between them, initial must name the previous frame's
+/// last write of the resource (e.g. TRANSFER / TRANSFER_WRITE for a readback target).
 struct ResourceState {
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED; ///< images only; UNDEFINED discards
     VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_NONE;

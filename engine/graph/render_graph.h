@@ -18,7 +18,10 @@
 //   graph.execute(cmd);
 //
 // Capture rules: setup runs immediately inside add_pass() (capture by reference is fine);
-// execute callbacks run at every execute() (capture handles by value).
+// execute callbacks run at every execute() (capture handles by value). The execute lambda is
+// built before setup runs, so handles it captures are the pre-setup versions: lookups accept any
+// version of a declared resource, so that works; to hand setup's results (e.g. pp.current())
+// to execute, use the add_pass<Data> variant.
 //
 // Data flow and versions: write(h) returns h with version + 1; the pass producing a version is
 // unique. A read of version k depends on its producer (RAW); a write of version k -> k+1 depends
