@@ -1,0 +1,63 @@
+#pragma once
+// Mesh cleaning before any computation (issue 3, "Mesh input and cleaning"): weld duplicate
+// vertices, drop degenerate and duplicate triangles, detect non-manifold edges and vertices,
+// select connected components, orient every triangle consistently and outward. Lengths are
+// relative to the bounding-box diagonal, so files in metres, millimetres or micrometres behave
+// the same. Vertex fields follow their vertices through welding and removal.
+#include "geometry/mesh/mesh.h"
+
+#include <string>
+
+namespace ramus::geometry {
+
+enum class ComponentSelection {
+    largest, ///< keep the component with the most triangles (first one on ties)
+    all,     ///< keep every component
+};
+
+struct CleanOptions {
+    /// Vertices closer than weld_tolerance × bbox diagonal are merged into the lowest-index one
+    /// (greedy, in index order). 0 merges only identical positions; < 0 disables welding.
+    double weld_tolerance = 1e-7;
+    /// A triangle is degenerate when |(b-a)×(c-a)| <= degenerate_tolerance × (longest edge)²,
+    /// i.e. its largest angle is within about this many radians of 180°, or it has a zero-length
+    /// edge. Needles with small but real angles (real vessel caps have 0.005°) are kept.
+    double degenerate_tolerance = 1e-12;
+    ComponentSelection components = ComponentSelection::largest;
+    /// Orient triangles consistently (breadth-first over manifold edges) and outward (positive
+    /// enclosed volume; open patches are closed with centroid fans over their boundary loops).
+    bool orient = true;
+};
+
+struct CleanReport {
+    long vertices_in = 0, faces_in = 0;   ///< before cleaning
+    long vertices_out = 0, faces_out = 0; ///< after cleaning
+    long vertices_welded = 0;             ///< vertices merged into another one
+    long vertices_removed_unreferenced = 0;
+    long faces_removed_degenerate = 0;
+    long faces_removed_duplicate = 0;  ///< same three vertices as an earlier face, any order
+    long faces_removed_components = 0; ///< in components that were not kept
+    long non_manifold_edges = 0;       ///< edges with more than two faces
+    long non_manifold_vertices = 0;    ///< vertices with more than one fan (bowties)
+    long components = 0;               ///< connected components found
+    long components_kept = 0;
+    long boundary_loops = 0;        ///< in the output mesh
+    long boundary_edges = 0;        ///< in the output mesh
+    long faces_flipped = 0;         ///< flipped to agree with their neighbours
+    long orientation_conflicts = 0; ///< manifold edges still inconsistent (non-orientable)
+    long flipped_to_outward = 0;    ///< orientation patches reversed to face outward
+    long faces_flipped_to_outward = 0;
+    double signed_volume = 0.0; ///< of the output (open boundaries closed by centroid fans)
+    double weld_distance = 0.0; ///< absolute welding distance used
+    /// #V_in: the output index of every input vertex (its weld target's), -1 if removed.
+    Eigen::VectorXi vertex_map;
+
+    /// Multi-line human-readable summary (for --verbose).
+    [[nodiscard]] std::string to_string() const;
+};
+
+/// Cleans `mesh` in place. Throws InvalidInput for unusable input (see validate_mesh) and
+/// TopologyError when no triangle survives.
+CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options = {});
+
+} // namespace ramus::geometry
