@@ -196,11 +196,15 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
 }
 
 Eigen::MatrixX3d face_min_curvature_direction(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                              const Curvature& curvature) {
+                                              const Curvature& curvature,
+                                              Eigen::VectorXd* anisotropy) {
     if (curvature.tensor.rows() != V.rows()) {
         throw InvalidInput("curvature belongs to another mesh");
     }
     Eigen::MatrixX3d C(F.rows(), 3);
+    if (anisotropy != nullptr) {
+        anisotropy->setZero(F.rows());
+    }
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         const Vec3 p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
         Vec3 fu = p1 - p0;
@@ -221,6 +225,10 @@ Eigen::MatrixX3d face_min_curvature_direction(const Eigen::MatrixX3d& V, const E
         double k1, k2, x, y;
         eig2(sum / 3.0, k1, k2, x, y);
         C.row(f) = x * fu + y * fv;
+        if (anisotropy != nullptr) {
+            const double denom = std::abs(k1) + std::abs(k2);
+            (*anisotropy)[f] = denom > 0.0 ? (k2 - k1) / denom : 0.0;
+        }
     }
     return C;
 }

@@ -33,7 +33,10 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
 
 /// Per-face unit minimal-curvature direction C (#F×3, in each face's plane) from a Curvature of
 /// the same mesh. Faces whose averaged tensor is isotropic get the direction of the first edge.
+/// If `anisotropy` is given it receives per face (κ_max − κ_min)/(|κ_min| + |κ_max|) ∈ [0, 1] of
+/// the averaged tensor: 1 on a cylinder, 0 where C is meaningless (umbilic or flat: caps, tips).
 Eigen::MatrixX3d face_min_curvature_direction(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                              const Curvature& curvature);
+                                              const Curvature& curvature,
+                                              Eigen::VectorXd* anisotropy = nullptr);
 
 } // namespace ramus::geometry

@@ -1,0 +1,151 @@
+#include "geometry/param/u_coordinate.h"
+
+#include "geometry/curvature/curvature.h"
+#include "geometry/error.h"
+#include "geometry/operators/divergence.h"
+#include "geometry/operators/gradient.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <string>
+#include <thread>
+
+namespace ramus::geometry {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+} // namespace
+
+UCoordinateSolver::~UCoordinateSolver() = default;
+
+UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
+    : V_(mesh.V), options_(options) {
+    if (options.smoothing_iterations < 0 || options.smoothing_iterations > 100000) {
+        throw InvalidInput("field smoothing iterations must be in [0, 100000]");
+    }
+    if (mesh.F.rows() == 0 || mesh.V.rows() == 0) {
+        throw InvalidInput("mesh has no triangles");
+    }
+    if (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= mesh.V.rows()) {
+        throw InvalidInput("triangle vertex index out of range");
+    }
+    if (!mesh.V.allFinite()) {
+        throw InvalidInput("mesh has non-finite vertex coordinates");
+    }
+    // Curvature does not depend on the source: estimate it while the factorizations run.
+    std::exception_ptr curvature_error;
+    auto curvature_job = [&] {
+        try {
+            const auto t0 = Clock::now();
+            const Curvature k = compute_curvature(mesh.V, mesh.F);
+            C_ = face_min_curvature_direction(mesh.V, mesh.F, k, &anisotropy_);
+            vertex_normals_ = k.normals;
+            mean_curvature_ = k.mean;
+            setup_.curvature = ms_since(t0);
+        } catch (...) {
+            curvature_error = std::current_exception();
+        }
+    };
+    const auto t0 = Clock::now();
+    std::thread worker;
+    if (options.parallel) {
+        worker = std::thread(curvature_job);
+    }
+    try {
+        heat_ = std::make_unique<HeatGeodesicSolver>(mesh.V, mesh.F, options.heat);
+    } catch (...) {
+        if (worker.joinable()) {
+            worker.join();
+        }
+        throw;
+    }
+    setup_.geodesic = ms_since(t0);
+    if (worker.joinable()) {
+        worker.join();
+    } else {
+        curvature_job();
+    }
+    if (curvature_error) {
+        std::rethrow_exception(curvature_error);
+    }
+    setup_.total = ms_since(t0);
+}
+
+UResult UCoordinateSolver::solve(int source) const {
+    const auto t_start = Clock::now();
+    UResult r;
+    r.source = source;
+    const Eigen::MatrixX3i& F = heat_->faces();
+    const Eigen::Index n = V_.rows();
+
+    auto t0 = Clock::now();
+    r.G = heat_->distance(source); // validates source
+    r.timings.geodesic = ms_since(t0);
+
+    t0 = Clock::now();
+    Eigen::MatrixX3d gradG = face_gradient_from_basis(heat_->gradient_basis(), F, r.G);
+    for (Eigen::Index f = 0; f < gradG.rows(); ++f) {
+        if (!gradG.row(f).allFinite()) {
+            gradG.row(f).setZero(); // faces of other components
+        }
+    }
+    const Eigen::MatrixX3d Z0 =
+        orient_field(C_, gradG, options_.isotropic_blend ? &anisotropy_ : nullptr);
+    r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
+                       options_.smoothing_iterations);
+    r.timings.field = ms_since(t0);
+
+    t0 = Clock::now();
+    // Faces outside the source's component carry no field (their U is +inf below).
+    Eigen::MatrixX3d Zs = r.Z;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        if (!std::isfinite(r.G[F(f, 0)])) {
+            Zs.row(f).setZero();
+        }
+    }
+    const Eigen::VectorXd div =
+        divergence_from_basis(heat_->gradient_basis(), heat_->face_areas(), F, Zs, n);
+    r.U = heat_->solve_poisson(div);
+    const double u0 = r.U[source];
+    double max_g = 0.0, max_u = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index v = 0; v < n; ++v) {
+        if (std::isfinite(r.G[v])) {
+            r.U[v] -= u0;
+            max_g = std::max(max_g, r.G[v]);
+            max_u = std::max(max_u, r.U[v]);
+        }
+    }
+    if (!(max_u > 0.0) || !std::isfinite(max_u)) {
+        throw SolverError("U is constant: the field Z has no potential growing from the source");
+    }
+    const double scale = max_g / max_u;
+    for (Eigen::Index v = 0; v < n; ++v) {
+        r.U[v] = std::isfinite(r.G[v]) ? r.U[v] * scale : std::numeric_limits<double>::infinity();
+    }
+    r.timings.poisson = ms_since(t0);
+    r.C = C_;
+    r.timings.total = ms_since(t_start);
+    return r;
+}
+
+UResult compute_u(const Mesh& mesh, int source, const UOptions& options) {
+    const auto t0 = Clock::now();
+    if (mesh.V.rows() > 0 && (source < 0 || source >= mesh.V.rows())) {
+        throw InvalidInput("source vertex " + std::to_string(source) + " out of range (mesh has " +
+                           std::to_string(mesh.V.rows()) + " vertices)");
+    }
+    const UCoordinateSolver solver(mesh, options);
+    UResult r = solver.solve(source);
+    r.timings.geodesic += solver.setup_timings().geodesic;
+    r.timings.curvature += solver.setup_timings().curvature;
+    r.timings.total = ms_since(t0);
+    return r;
+}
+
+} // namespace ramus::geometry
