@@ -58,6 +58,13 @@ struct PhysicalBuffer {
     std::uint64_t backend_id = 0;
 };
 
+/// Device memory the backend allocated for aliased transient images (see supports_aliasing()).
+struct GraphMemory {
+    VkDeviceMemory memory = VK_NULL_HANDLE; ///< informative (the fake backend's is a dummy)
+    VkDeviceSize size = 0;
+    std::uint64_t backend_id = 0;
+};
+
 /// Abstract provider of physical resources. create_* must return non-null handles or throw
 /// (engine::VulkanError / engine::Error); destroy_* receives exactly what create_* returned.
 class GraphBackend {
@@ -68,6 +75,22 @@ public:
     virtual void destroy_image(const PhysicalImage& image) = 0;
     virtual PhysicalBuffer create_buffer(const PhysicalBufferDesc& desc) = 0;
     virtual void destroy_buffer(const PhysicalBuffer& buffer) = 0;
+
+    // --- Optional memory aliasing (added after the first version; the defaults disable it) ---
+    // With supports_aliasing() true, the graph puts transient images whose lifetimes in the frame
+    // do not overlap into one allocation (at offset 0) and plans the aliasing barriers.
+
+    virtual bool supports_aliasing() const { return false; }
+    /// The memory requirements of an image created from desc (vkGetImageMemoryRequirements).
+    virtual VkMemoryRequirements image_memory_requirements(const PhysicalImageDesc& desc);
+    /// Device-local memory of requirements.size bytes of a type in memoryTypeBits.
+    virtual GraphMemory allocate_memory(const VkMemoryRequirements& requirements);
+    /// Frees memory after the graph destroyed every image created in it.
+    virtual void free_memory(const GraphMemory& memory);
+    /// An image (and view of the whole image) bound to memory at offset; the graph destroys it
+    /// with destroy_image(), which must then leave the memory allocated.
+    virtual PhysicalImage create_aliased_image(const PhysicalImageDesc& desc,
+                                               const GraphMemory& memory, VkDeviceSize offset);
 
     /// Records one barrier batch. The default calls vkCmdPipelineBarrier2 (Vulkan 1.3 core);
     /// tests override it to capture barriers without a device.

@@ -66,9 +66,15 @@ void describe_batch(std::ostringstream& out, const BarrierBatch& batch) {
     }
     for (std::size_t i = 0; i < batch.memory.size(); ++i) {
         const VkMemoryBarrier2& b = batch.memory[i];
-        out << "    execution " << batch.memory_resources[i] << " | src "
-            << stage_flags_name(b.srcStageMask) << " | dst " << stage_flags_name(b.dstStageMask)
-            << "\n";
+        if (b.srcAccessMask == 0 && b.dstAccessMask == 0) {
+            out << "    execution " << batch.memory_resources[i] << " | src "
+                << stage_flags_name(b.srcStageMask) << " | dst " << stage_flags_name(b.dstStageMask)
+                << "\n";
+        } else {
+            out << "    memory " << batch.memory_resources[i] << " | src "
+                << scope(b.srcStageMask, b.srcAccessMask) << " | dst "
+                << scope(b.dstStageMask, b.dstAccessMask) << "\n";
+        }
     }
 }
 
@@ -148,6 +154,9 @@ std::string RenderGraph::describe_plan() const {
             out << ", unused";
         } else {
             out << ", physical " << (d.is_image ? "image " : "buffer ") << s.resource_slot[r];
+            if (d.is_image && s.image_slots[s.resource_slot[r]].block != kInvalidGraphIndex) {
+                out << " in memory block " << s.image_slots[s.resource_slot[r]].block;
+            }
         }
         out << "\n";
     }
@@ -156,6 +165,16 @@ std::string RenderGraph::describe_plan() const {
         const PlannedPass& p = s.plan[i];
         out << "  " << i << " " << p.name << " (" << pass_kind_name(p.kind) << ")\n";
         describe_batch(out, p.barriers);
+    }
+    if (!s.blocks.empty()) {
+        out << "memory blocks:\n";
+        for (std::size_t b = 0; b < s.blocks.size(); ++b) {
+            out << "  " << b << ": " << s.blocks[b].requirements.size << " bytes, images";
+            for (std::uint32_t slot : s.blocks[b].slots) {
+                out << " " << slot;
+            }
+            out << "\n";
+        }
     }
     if (!s.final_barriers.empty()) {
         out << "final:\n";

@@ -54,11 +54,22 @@ struct PassDecl {
 struct ImageSlot {
     PhysicalImageDesc desc;
     PhysicalImage image;
+    std::uint32_t block = kInvalidGraphIndex; ///< aliasing memory block, or none (own memory)
+    bool resolution_dependent = false;
+};
+
+/// Memory shared by aliased image slots (created at offset 0).
+struct MemoryBlock {
+    GraphMemory memory;
+    VkMemoryRequirements requirements{};
+    std::vector<std::uint32_t> slots; ///< indices into GraphState::image_slots
+    bool resolution_dependent = false;
 };
 
 struct BufferSlot {
     PhysicalBufferDesc desc;
     PhysicalBuffer buffer;
+    bool resolution_dependent = false;
 };
 
 /// The resource index behind each barrier of a batch (so imports can change handles).
@@ -90,6 +101,9 @@ struct GraphState {
     // Physical transients (kept across reset() and compile() while their description matches).
     std::vector<ImageSlot> image_slots;
     std::vector<BufferSlot> buffer_slots;
+    std::vector<MemoryBlock> blocks;
+    bool aliasing_enabled = true;
+    bool aliasing_active = false;
 
     const ResourceDecl& image_decl(ImageHandle h) const;
     const ResourceDecl& buffer_decl(BufferHandle h) const;

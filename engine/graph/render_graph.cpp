@@ -319,9 +319,25 @@ RenderGraph::~RenderGraph() {
     for (const detail::ImageSlot& slot : state_->image_slots) {
         state_->backend->destroy_image(slot.image);
     }
+    for (const detail::MemoryBlock& block : state_->blocks) {
+        state_->backend->free_memory(block.memory);
+    }
     for (const detail::BufferSlot& slot : state_->buffer_slots) {
         state_->backend->destroy_buffer(slot.buffer);
     }
+}
+
+void RenderGraph::set_memory_aliasing(bool enabled) {
+    state_->aliasing_enabled = enabled;
+    state_->compiled = false;
+}
+
+bool RenderGraph::memory_aliasing_active() const {
+    return state_->aliasing_active;
+}
+
+std::size_t RenderGraph::memory_block_count() const {
+    return state_->blocks.size();
 }
 
 namespace {
@@ -713,7 +729,9 @@ void RenderGraph::compile(VkExtent2D frame) {
     struct Slot {
         PhysicalImageDesc image;
         PhysicalBufferDesc buffer;
+        std::uint32_t first = 0;
         std::uint32_t last = 0;
+        bool resolution_dependent = false;
     };
     std::vector<Slot> image_slots;
     std::vector<Slot> buffer_slots;
@@ -728,10 +746,13 @@ void RenderGraph::compile(VkExtent2D frame) {
                      [&](std::uint32_t a, std::uint32_t b) { return first_use[a] < first_use[b]; });
     for (std::uint32_t r : transients) {
         const detail::ResourceDecl& d = s.resources[r];
+        const bool resolution_dependent = d.is_image ? d.image.size_mode == SizeMode::FrameRelative
+                                                     : d.buffer.bytes_per_pixel != 0;
         std::vector<Slot>& slots = d.is_image ? image_slots : buffer_slots;
         std::uint32_t chosen = kInvalidGraphIndex;
         for (std::uint32_t j = 0; j < slots.size() && chosen == kInvalidGraphIndex; ++j) {
-            if (slots[j].last >= first_use[r]) {
+            if (slots[j].last >= first_use[r] ||
+                slots[j].resolution_dependent != resolution_dependent) {
                 continue;
             }
             const bool same = d.is_image ? (slots[j].image.format == d.image.format &&
@@ -747,6 +768,8 @@ void RenderGraph::compile(VkExtent2D frame) {
         if (chosen == kInvalidGraphIndex) {
             chosen = static_cast<std::uint32_t>(slots.size());
             Slot slot;
+            slot.first = first_use[r];
+            slot.resolution_dependent = resolution_dependent;
             if (d.is_image) {
                 slot.image.format = d.image.format;
                 slot.image.extent = extents[r];
@@ -773,18 +796,96 @@ void RenderGraph::compile(VkExtent2D frame) {
         slot_of[r] = chosen;
     }
 
-    // 7. Match the slots with the physical resources held; destroy the rest, create the missing.
+    // 7. Aliasing: image slots whose lifetimes do not overlap share a memory block (same
+    // resolution dependence, compatible memory types). Slots are in first-use order.
+    const bool aliasing = s.aliasing_enabled && s.backend->supports_aliasing();
+    struct PlannedBlock {
+        VkMemoryRequirements requirements{};
+        std::vector<std::uint32_t> slots;
+        std::uint32_t last = 0;
+        bool resolution_dependent = false;
+    };
+    std::vector<PlannedBlock> planned_blocks;
+    std::vector<std::uint32_t> block_of(image_slots.size(), kInvalidGraphIndex);
+    if (aliasing) {
+        for (std::uint32_t j = 0; j < image_slots.size(); ++j) {
+            const VkMemoryRequirements req =
+                s.backend->image_memory_requirements(image_slots[j].image);
+            std::uint32_t chosen = kInvalidGraphIndex;
+            for (std::uint32_t b = 0; b < planned_blocks.size() && chosen == kInvalidGraphIndex;
+                 ++b) {
+                const PlannedBlock& pb = planned_blocks[b];
+                if (pb.last < image_slots[j].first &&
+                    pb.resolution_dependent == image_slots[j].resolution_dependent &&
+                    (pb.requirements.memoryTypeBits & req.memoryTypeBits) != 0) {
+                    chosen = b;
+                }
+            }
+            if (chosen == kInvalidGraphIndex) {
+                chosen = static_cast<std::uint32_t>(planned_blocks.size());
+                PlannedBlock pb;
+                pb.requirements = req;
+                pb.resolution_dependent = image_slots[j].resolution_dependent;
+                planned_blocks.push_back(pb);
+            } else {
+                VkMemoryRequirements& br = planned_blocks[chosen].requirements;
+                br.size = std::max(br.size, req.size);
+                br.alignment = std::max(br.alignment, req.alignment);
+                br.memoryTypeBits &= req.memoryTypeBits;
+            }
+            planned_blocks[chosen].slots.push_back(j);
+            planned_blocks[chosen].last = image_slots[j].last;
+            block_of[j] = chosen;
+        }
+    }
+
+    // 8. Match the slots (and blocks) with the physical resources held; destroy the rest, create
+    // the missing.
     {
         std::vector<detail::ImageSlot> old = std::move(s.image_slots);
+        std::vector<detail::MemoryBlock> old_blocks = std::move(s.blocks);
         s.image_slots.clear();
+        s.blocks.clear();
         std::vector<bool> taken(old.size(), false);
+        std::vector<bool> block_taken(old_blocks.size(), false);
         std::vector<int> match(image_slots.size(), -1);
-        for (std::size_t j = 0; j < image_slots.size(); ++j) {
-            for (std::size_t k = 0; k < old.size(); ++k) {
-                if (!taken[k] && old[k].desc == image_slots[j].image) {
-                    taken[k] = true;
-                    match[j] = static_cast<int>(k);
-                    break;
+        std::vector<int> block_match(planned_blocks.size(), -1);
+        if (!aliasing) {
+            for (std::size_t j = 0; j < image_slots.size(); ++j) {
+                for (std::size_t k = 0; k < old.size(); ++k) {
+                    if (!taken[k] && old[k].block == kInvalidGraphIndex &&
+                        old[k].resolution_dependent == image_slots[j].resolution_dependent &&
+                        old[k].desc == image_slots[j].image) {
+                        taken[k] = true;
+                        match[j] = static_cast<int>(k);
+                        break;
+                    }
+                }
+            }
+        } else {
+            // A block is kept when its requirements and images are exactly the same.
+            for (std::size_t b = 0; b < planned_blocks.size(); ++b) {
+                const PlannedBlock& pb = planned_blocks[b];
+                for (std::size_t k = 0; k < old_blocks.size(); ++k) {
+                    const detail::MemoryBlock& ob = old_blocks[k];
+                    bool same = !block_taken[k] &&
+                                ob.resolution_dependent == pb.resolution_dependent &&
+                                ob.requirements.size == pb.requirements.size &&
+                                ob.requirements.alignment == pb.requirements.alignment &&
+                                ob.requirements.memoryTypeBits == pb.requirements.memoryTypeBits &&
+                                ob.slots.size() == pb.slots.size();
+                    for (std::size_t i = 0; same && i < pb.slots.size(); ++i) {
+                        same = old[ob.slots[i]].desc == image_slots[pb.slots[i]].image;
+                    }
+                    if (same) {
+                        block_taken[k] = true;
+                        block_match[b] = static_cast<int>(k);
+                        for (std::size_t i = 0; i < pb.slots.size(); ++i) {
+                            match[pb.slots[i]] = static_cast<int>(ob.slots[i]);
+                            taken[ob.slots[i]] = true;
+                        }
+                        break;
+                    }
                 }
             }
         }
@@ -793,33 +894,70 @@ void RenderGraph::compile(VkExtent2D frame) {
                 s.backend->destroy_image(old[k].image);
             }
         }
-        // Keep the held ones owned by the state at every step so nothing leaks on a throw.
+        for (std::size_t k = 0; k < old_blocks.size(); ++k) {
+            if (!block_taken[k]) {
+                s.backend->free_memory(old_blocks[k].memory);
+            }
+        }
         std::vector<detail::ImageSlot> fresh(image_slots.size());
         std::vector<bool> filled(image_slots.size(), false);
+        std::vector<detail::MemoryBlock> fresh_blocks(planned_blocks.size());
+        std::vector<bool> block_filled(planned_blocks.size(), false);
         for (std::size_t j = 0; j < image_slots.size(); ++j) {
             if (match[j] >= 0) {
                 fresh[j] = old[static_cast<std::size_t>(match[j])];
                 fresh[j].desc.debug_name = image_slots[j].image.debug_name;
+                fresh[j].block = block_of[j];
                 filled[j] = true;
+            }
+            fresh[j].resolution_dependent = image_slots[j].resolution_dependent;
+        }
+        for (std::size_t b = 0; b < planned_blocks.size(); ++b) {
+            fresh_blocks[b].resolution_dependent = planned_blocks[b].resolution_dependent;
+            fresh_blocks[b].requirements = planned_blocks[b].requirements;
+            fresh_blocks[b].slots = planned_blocks[b].slots;
+            if (block_match[b] >= 0) {
+                fresh_blocks[b].memory =
+                    old_blocks[static_cast<std::size_t>(block_match[b])].memory;
+                block_filled[b] = true;
             }
         }
         try {
+            for (std::size_t b = 0; b < planned_blocks.size(); ++b) {
+                if (!block_filled[b]) {
+                    fresh_blocks[b].memory =
+                        s.backend->allocate_memory(planned_blocks[b].requirements);
+                    block_filled[b] = true;
+                }
+            }
             for (std::size_t j = 0; j < image_slots.size(); ++j) {
                 if (!filled[j]) {
                     fresh[j].desc = image_slots[j].image;
-                    fresh[j].image = s.backend->create_image(fresh[j].desc);
+                    fresh[j].block = block_of[j];
+                    fresh[j].image = aliasing
+                                         ? s.backend->create_aliased_image(
+                                               fresh[j].desc, fresh_blocks[block_of[j]].memory, 0)
+                                         : s.backend->create_image(fresh[j].desc);
                     filled[j] = true;
                 }
             }
         } catch (...) {
+            // Nothing half-made stays behind: free what this compile holds, then report.
             for (std::size_t j = 0; j < fresh.size(); ++j) {
                 if (filled[j]) {
-                    s.image_slots.push_back(fresh[j]);
+                    s.backend->destroy_image(fresh[j].image);
+                }
+            }
+            for (std::size_t b = 0; b < fresh_blocks.size(); ++b) {
+                if (block_filled[b]) {
+                    s.backend->free_memory(fresh_blocks[b].memory);
                 }
             }
             throw;
         }
         s.image_slots = std::move(fresh);
+        s.blocks = std::move(fresh_blocks);
+        s.aliasing_active = aliasing;
     }
     {
         std::vector<detail::BufferSlot> old = std::move(s.buffer_slots);
@@ -828,7 +966,9 @@ void RenderGraph::compile(VkExtent2D frame) {
         std::vector<int> match(buffer_slots.size(), -1);
         for (std::size_t j = 0; j < buffer_slots.size(); ++j) {
             for (std::size_t k = 0; k < old.size(); ++k) {
-                if (!taken[k] && old[k].desc == buffer_slots[j].buffer) {
+                if (!taken[k] &&
+                    old[k].resolution_dependent == buffer_slots[j].resolution_dependent &&
+                    old[k].desc == buffer_slots[j].buffer) {
                     taken[k] = true;
                     match[j] = static_cast<int>(k);
                     break;
@@ -848,6 +988,7 @@ void RenderGraph::compile(VkExtent2D frame) {
                 fresh[j].desc.debug_name = buffer_slots[j].buffer.debug_name;
                 filled[j] = true;
             }
+            fresh[j].resolution_dependent = buffer_slots[j].resolution_dependent;
         }
         try {
             for (std::size_t j = 0; j < buffer_slots.size(); ++j) {
@@ -873,26 +1014,33 @@ void RenderGraph::compile(VkExtent2D frame) {
     s.resource_usage = usage;
     s.extent = frame;
 
-    // 8. Barriers. States are per physical resource: transient slots first, then imports. The
-    // first run finds each slot's state at the end of the frame, which is where the next frame
-    // (same queue) starts from; the second run plans with it.
-    const std::size_t image_state_count = image_slots.size() + resource_count;
+    // 9. Barriers. States are per piece of memory: transient image slots (or aliasing blocks)
+    // and buffer slots first, then imports. The first run finds each one's state at the end of
+    // the frame, which is where the next frame (same queue) starts from; the second run plans
+    // with it.
+    const std::size_t transient_image_states =
+        aliasing ? planned_blocks.size() : image_slots.size();
+    const std::size_t image_state_count = transient_image_states + resource_count;
     const std::size_t buffer_state_count = buffer_slots.size() + resource_count;
     const auto state_index = [&](std::uint32_t r) -> std::size_t {
         const bool img = s.resources[r].is_image;
         if (s.resources[r].imported) {
-            return (img ? image_slots.size() : buffer_slots.size()) + r;
+            return (img ? transient_image_states : buffer_slots.size()) + r;
         }
-        return slot_of[r];
+        return img && aliasing ? block_of[slot_of[r]] : slot_of[r];
     };
-    std::vector<detail::SyncState> end_images(image_slots.size());
+    std::vector<detail::SyncState> end_images(transient_image_states);
     std::vector<detail::SyncState> end_buffers(buffer_slots.size());
+    std::vector<VkImage> end_last_image(transient_image_states, VK_NULL_HANDLE);
     for (int run = 0; run < 2; ++run) {
         std::vector<detail::SyncState> images(image_state_count);
         std::vector<detail::SyncState> buffers(buffer_state_count);
+        // The image that last used each transient image state (aliasing switches images).
+        std::vector<VkImage> last_image(image_state_count, VK_NULL_HANDLE);
         if (run == 1) {
             std::copy(end_images.begin(), end_images.end(), images.begin());
             std::copy(end_buffers.begin(), end_buffers.end(), buffers.begin());
+            std::copy(end_last_image.begin(), end_last_image.end(), last_image.begin());
         }
         for (std::uint32_t r = 0; r < resource_count; ++r) {
             const detail::ResourceDecl& d = s.resources[r];
@@ -915,10 +1063,28 @@ void RenderGraph::compile(VkExtent2D frame) {
                 const detail::ResourceDecl& d = s.resources[a.resource];
                 const bool discard = !d.imported && !seen[a.resource];
                 seen[a.resource] = true;
-                detail::SyncState& st = (d.is_image ? images : buffers)[state_index(a.resource)];
+                const std::size_t si = state_index(a.resource);
+                detail::SyncState& st = (d.is_image ? images : buffers)[si];
+                BarrierBatch& out = planned.barriers;
+                if (d.is_image && !d.imported) {
+                    const VkImage image = s.image_slots[slot_of[a.resource]].image.image;
+                    const VkPipelineStageFlags2 wait = st.write_stages | st.read_stages;
+                    if (discard && last_image[si] != VK_NULL_HANDLE && last_image[si] != image &&
+                        wait != 0) {
+                        // Another image used this memory: an image barrier covers only its own
+                        // image, so a global barrier orders the memory.
+                        detail::SyncBarrier alias;
+                        alias.src_stages = wait;
+                        alias.src_access = st.write_access;
+                        alias.dst_stages = a.info.stages;
+                        alias.dst_access = a.info.access;
+                        out.memory.push_back(make_memory_barrier(alias));
+                        out.memory_resources.push_back(d.name);
+                    }
+                    last_image[si] = image;
+                }
                 const detail::SyncBarrier b =
                     detail::plan_access(st, a.info, d.is_image, a.write, discard);
-                BarrierBatch& out = planned.barriers;
                 switch (b.kind) {
                 case detail::SyncKind::None:
                     break;
@@ -958,6 +1124,9 @@ void RenderGraph::compile(VkExtent2D frame) {
             std::copy(images.begin(),
                       images.begin() + static_cast<std::ptrdiff_t>(end_images.size()),
                       end_images.begin());
+            std::copy(last_image.begin(),
+                      last_image.begin() + static_cast<std::ptrdiff_t>(end_last_image.size()),
+                      end_last_image.begin());
             std::copy(buffers.begin(),
                       buffers.begin() + static_cast<std::ptrdiff_t>(end_buffers.size()),
                       end_buffers.begin());
@@ -1119,7 +1288,10 @@ std::size_t RenderGraph::physical_buffer_count() const {
 VkDeviceSize RenderGraph::transient_memory_bytes() const {
     VkDeviceSize total = 0;
     for (const detail::ImageSlot& slot : state_->image_slots) {
-        total += slot.image.memory_bytes;
+        total += slot.block == kInvalidGraphIndex ? slot.image.memory_bytes : 0;
+    }
+    for (const detail::MemoryBlock& block : state_->blocks) {
+        total += block.requirements.size;
     }
     for (const detail::BufferSlot& slot : state_->buffer_slots) {
         total += slot.buffer.memory_bytes;

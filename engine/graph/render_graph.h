@@ -32,6 +32,11 @@
 // Culling: passes that write an imported resource or call side_effect() are roots; a pass is kept
 // when a kept pass depends on it. Culled passes get no barriers and do not execute.
 //
+// Aliasing (when the backend supports it): after the identical-description reuse, transient
+// images whose lifetimes do not overlap share one memory block (the largest requirement of its
+// images); the first use of an image in a block that another image used before also gets a
+// global VkMemoryBarrier2 ordering it after that image's accesses.
+//
 // Barriers (one queue): for each physical resource the planner tracks layout, the last write's
 // stages/access and the reads since; it emits an image/buffer barrier for RAW (unless the reader
 // stages already see the write), WAW and every layout transition, and a VkMemoryBarrier2 with no
@@ -185,6 +190,14 @@ public:
     void set_imported_image(ImageHandle h, VkImage image, VkImageView view);
     void set_imported_buffer(BufferHandle h, VkBuffer buffer);
 
+    /// Memory aliasing of transient images (on by default; effective only when the backend's
+    /// supports_aliasing() is true). Takes effect at the next compile().
+    void set_memory_aliasing(bool enabled);
+    /// Whether the last compile() placed images in shared memory blocks.
+    bool memory_aliasing_active() const;
+    /// Number of aliasing memory blocks currently held (0 without aliasing).
+    std::size_t memory_block_count() const;
+
     /// Drops all passes and resources but keeps the physical resources for the next compile()
     /// (a graph rebuilt every frame reuses them).
     void reset();
@@ -212,7 +225,8 @@ public:
     /// Number of physical transient images / buffers currently held.
     std::size_t physical_image_count() const;
     std::size_t physical_buffer_count() const;
-    /// Sum of PhysicalImage/PhysicalBuffer::memory_bytes of the transients currently held.
+    /// Device memory of the transients currently held: PhysicalImage/PhysicalBuffer::memory_bytes,
+    /// with aliased images counted by their memory blocks' sizes.
     VkDeviceSize transient_memory_bytes() const;
 
     const std::string& image_name(ImageHandle h) const;

@@ -89,6 +89,55 @@ private:
     std::uintptr_t next_ = 1;
 };
 
+// FakeBackend with memory aliasing: requirements are the texel bytes rounded up to 4 KiB; every
+// aliased image records the memory it was placed in.
+class AliasingFakeBackend : public FakeBackend {
+public:
+    bool supports_aliasing() const override { return true; }
+    VkMemoryRequirements image_memory_requirements(const PhysicalImageDesc& desc) override {
+        const VkDeviceSize bytes = VkDeviceSize{desc.extent.width} * desc.extent.height *
+                                   bytes_per_texel(desc.format) * desc.array_layers;
+        return {(bytes + 4095) / 4096 * 4096, 4096, 0x1};
+    }
+    GraphMemory allocate_memory(const VkMemoryRequirements& req) override {
+        GraphMemory m;
+        m.size = req.size;
+        m.backend_id = ++next_memory_;
+        allocated.push_back(req.size);
+        live_memory.insert(m.backend_id);
+        return m;
+    }
+    void free_memory(const GraphMemory& memory) override {
+        ASSERT_EQ(live_memory.count(memory.backend_id), 1u);
+        for (const auto& [image, mem] : memory_of) {
+            EXPECT_NE(mem, memory.backend_id) << "memory freed while an image lives in it";
+        }
+        live_memory.erase(memory.backend_id);
+        ++freed;
+    }
+    PhysicalImage create_aliased_image(const PhysicalImageDesc& desc, const GraphMemory& memory,
+                                       VkDeviceSize offset) override {
+        EXPECT_EQ(live_memory.count(memory.backend_id), 1u);
+        EXPECT_LE(image_memory_requirements(desc).size + offset, memory.size);
+        PhysicalImage out = create_image(desc);
+        out.memory_bytes = 0;
+        memory_of[out.image] = memory.backend_id;
+        return out;
+    }
+    void destroy_image(const PhysicalImage& image) override {
+        memory_of.erase(image.image);
+        FakeBackend::destroy_image(image);
+    }
+
+    std::vector<VkDeviceSize> allocated;
+    std::set<std::uint64_t> live_memory;
+    std::map<VkImage, std::uint64_t> memory_of;
+    int freed = 0;
+
+private:
+    std::uint64_t next_memory_ = 0;
+};
+
 constexpr VkExtent2D kFullHd{1920, 1080};
 
 // A dummy command buffer: the fake backend records barriers, callbacks only log.
@@ -1254,6 +1303,111 @@ final:
 )";
     const std::string plan = graph.describe_plan();
     EXPECT_EQ(plan, expected) << plan;
+}
+
+TEST(RenderGraphAliasing, VFrameImagesWithDisjointLifetimesShareMemory) {
+    const VkDeviceSize plane = VkDeviceSize{1920} * 1080 * 4; // 8294400 = 2025 * 4096
+    VkDeviceSize without = 0;
+    {
+        AliasingFakeBackend backend;
+        RenderGraph graph(backend);
+        graph.set_memory_aliasing(false);
+        declare_v_frame(graph, kFullHd);
+        graph.compile(kFullHd);
+        EXPECT_FALSE(graph.memory_aliasing_active());
+        without = graph.transient_memory_bytes();
+        EXPECT_EQ(without, 6 * plane); // mask, depth, zbuffer, jfa[0], jfa[1], v
+    }
+    AliasingFakeBackend backend;
+    RenderGraph graph(backend);
+    declare_v_frame(graph, kFullHd);
+    graph.compile(kFullHd);
+    ASSERT_TRUE(graph.memory_aliasing_active());
+    // zbuffer lives in the mask pass only, jfa[0] from the init to step 1, v after: one block.
+    EXPECT_EQ(graph.memory_block_count(), 4u);
+    EXPECT_EQ(graph.transient_memory_bytes(), 4 * plane);
+    EXPECT_EQ(backend.allocated.size(), 4u);
+    // Every image lives in some block; find zbuffer's, jfa[0]'s and v's through the plan listing.
+    EXPECT_EQ(backend.memory_of.size(), 6u);
+    const std::string plan = graph.describe_plan();
+    EXPECT_NE(plan.find("image zbuffer: D32_SFLOAT 1920x1080, physical image 2 in memory block 2"),
+              std::string::npos)
+        << plan;
+    EXPECT_NE(plan.find("image jfa[0]: R32_UINT 1920x1080, physical image 3 in memory block 2"),
+              std::string::npos);
+    EXPECT_NE(plan.find("image v: R32_SFLOAT 1920x1080, physical image 5 in memory block 2"),
+              std::string::npos);
+    // jfa[0] takes over zbuffer's memory: a global barrier after the depth writes, and the
+    // discard transition of the new image.
+    const PlannedPass& init = planned(graph, "jfa init");
+    const VkMemoryBarrier2* m = execution_barrier(init, "jfa[0]");
+    ASSERT_NE(m, nullptr);
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    EXPECT_EQ(m->srcStageMask, tests);
+    EXPECT_EQ(m->srcAccessMask, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    EXPECT_EQ(m->dstStageMask, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(m->dstAccessMask, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    const VkImageMemoryBarrier2* i = image_barrier(init, "jfa[0]");
+    ASSERT_NE(i, nullptr);
+    EXPECT_EQ(i->oldLayout, VK_IMAGE_LAYOUT_UNDEFINED);
+    EXPECT_EQ(i->srcStageMask, tests);
+    // v after jfa[0] (last read by the final step, written by the one before).
+    const VkMemoryBarrier2* mv = execution_barrier(planned(graph, "v resolve"), "v");
+    ASSERT_NE(mv, nullptr);
+    EXPECT_EQ(mv->srcStageMask, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    EXPECT_EQ(mv->srcAccessMask, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    // Next frame: zbuffer's first use follows v's last use (composite's sampled read).
+    const VkMemoryBarrier2* mz = execution_barrier(planned(graph, "mask"), "zbuffer");
+    ASSERT_NE(mz, nullptr);
+    EXPECT_EQ(mz->srcStageMask, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
+    // Images that never share memory with another image get no such barrier.
+    EXPECT_EQ(execution_barrier(planned(graph, "mask"), "mask"), nullptr);
+    EXPECT_EQ(execution_barrier(planned(graph, "jfa step 1024"), "jfa[1]"), nullptr);
+}
+
+TEST(RenderGraphAliasing, ResizeReallocatesOnlyResolutionDependentBlocks) {
+    AliasingFakeBackend backend;
+    {
+        RenderGraph graph(backend);
+        ImageHandle a = graph.create_image("a", ImageDesc::frame_relative(VK_FORMAT_R32_SFLOAT));
+        ImageHandle b = graph.create_image("b", ImageDesc::frame_relative(VK_FORMAT_R8_UNORM));
+        ImageHandle lut =
+            graph.create_image("lut", ImageDesc::absolute(VK_FORMAT_R32_SFLOAT, {1920, 1080}));
+        ImageHandle out = graph.import_image("out", imported_output());
+        graph.add_pass("make a", PassKind::Compute,
+                       [&](PassBuilder& p) { a = p.write(a, Access::StorageWrite); }, {});
+        graph.add_pass("a to b", PassKind::Compute,
+                       [&](PassBuilder& p) {
+                           p.read(a, Access::Sampled);
+                           b = p.write(b, Access::StorageWrite);
+                           lut = p.write(lut, Access::StorageWrite);
+                       },
+                       {});
+        graph.add_pass("b to out", PassKind::Compute,
+                       [&](PassBuilder& p) {
+                           p.read(b, Access::Sampled);
+                           p.read(lut, Access::Sampled);
+                           out = p.write(out, Access::StorageWrite);
+                       },
+                       {});
+        graph.compile(kFullHd);
+        // a (A..B) and b (B..C) overlap; lut is absolute: never with the frame-relative ones.
+        EXPECT_EQ(graph.memory_block_count(), 3u);
+        graph.compile(kFullHd);
+        EXPECT_EQ(backend.allocated.size(), 3u);
+        EXPECT_EQ(backend.freed, 0);
+        const VkImage lut_image = graph.physical_image(lut).image;
+        graph.compile({640, 480});
+        EXPECT_EQ(backend.freed, 2);
+        ASSERT_EQ(backend.allocated.size(), 5u);
+        EXPECT_EQ(backend.allocated[3], VkDeviceSize{640} * 480 * 4);
+        EXPECT_EQ(backend.allocated[4], VkDeviceSize{640} * 480); // a multiple of 4 KiB
+        EXPECT_EQ(graph.physical_image(lut).image, lut_image);
+        EXPECT_EQ(backend.live_memory.size(), 3u);
+    }
+    EXPECT_TRUE(backend.live_memory.empty());
+    EXPECT_TRUE(backend.live_images.empty());
 }
 
 } // namespace
