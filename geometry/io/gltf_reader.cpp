@@ -24,7 +24,7 @@ bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, 
 
 std::string first_line(const std::string& s) {
     std::string line = s.substr(0, s.find('\n'));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '.')) {
         line.pop_back();
     }
     return line;

@@ -1,0 +1,198 @@
+// Bad input: every case must end in one clear one-line IoError/InvalidInput naming the file —
+// never a crash, a hang or an allocation sized by a lying header (the ASan CI run would catch
+// one as allocation-size-too-big).
+#include "geometry/error.h"
+#include "geometry/io/detail/byte_order.h"
+#include "geometry/io/read_mesh.h"
+#include "geometry/io/write_mesh.h"
+#include "io_test_support.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+
+namespace ramus::geometry {
+namespace {
+
+using test::TempDir;
+
+template <typename E>
+void expect_error(const std::filesystem::path& path, const char* hint = "") {
+    try {
+        (void)read_mesh(path);
+        ADD_FAILURE() << path << ": no error thrown " << hint;
+    } catch (const E& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.filename().string()), std::string::npos)
+            << "message does not name the file: " << what;
+        EXPECT_EQ(what.find('\n'), std::string::npos) << "message is not one line: " << what;
+        EXPECT_FALSE(what.empty());
+        EXPECT_NE(what.back(), '.') << what;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << path << ": wrong exception type: " << e.what() << " " << hint;
+    }
+}
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const char* kExtensions[] = {".ply", ".obj", ".stl", ".off", ".glb", ".gltf", ".vtk"};
+
+TEST(IoBadInput, MissingEmptyAndDirectory) {
+    TempDir dir;
+    for (const char* ext : kExtensions) {
+        expect_error<IoError>(dir.file(std::string("missing") + ext), ext);
+        expect_error<IoError>(dir.write(std::string("empty") + ext, ""), ext);
+        std::filesystem::create_directory(dir.file(std::string("folder") + ext));
+        expect_error<IoError>(dir.file(std::string("folder") + ext), ext);
+    }
+    expect_error<IoError>(dir.write("noise.xyz", "hello world\n"));
+}
+
+TEST(IoBadInput, TruncatedFilesOfEveryWrittenFormat) {
+    TempDir dir;
+    for (const char* ext : {".ply", ".stl", ".glb", ".vtk", ".obj", ".off"}) {
+        const auto full = dir.file(std::string("full") + ext);
+        write_mesh(full, test::octahedron());
+        const std::string bytes = slurp(full);
+        // Cut mid-way: binary formats lose data, text formats end inside a line/element.
+        const std::string cut = bytes.substr(0, bytes.size() * 2 / 3);
+        const auto path = dir.write(std::string("cut") + ext, cut);
+        try {
+            (void)read_mesh(path);
+            // A text file cut at a line end can still be a valid smaller mesh only for OBJ.
+            EXPECT_STREQ(ext, ".obj") << "truncated " << ext << " was accepted";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(path.filename().string()), std::string::npos);
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+        }
+    }
+    expect_error<IoError>(dir.write("header.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"));
+}
+
+TEST(IoBadInput, HeadersClaimingTwoToThe31Elements) {
+    TempDir dir;
+    expect_error<Error>(dir.write("v.ply", "ply\nformat binary_little_endian 1.0\n"
+                                           "element vertex 2147483648\nproperty float x\n"
+                                           "property float y\nproperty float z\n"
+                                           "element face 1\n"
+                                           "property list uchar int vertex_indices\n"
+                                           "end_header\n0123456789"));
+    expect_error<IoError>(dir.write("f.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                             "property float x\nproperty float y\n"
+                                             "property float z\nelement face 2147483648\n"
+                                             "property list uchar int vertex_indices\n"
+                                             "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+    expect_error<IoError>(dir.write("list.ply", "ply\nformat binary_little_endian 1.0\n"
+                                                "element vertex 0\n"
+                                                "property float x\nproperty float y\n"
+                                                "property float z\nelement face 1\n"
+                                                "property list uint int vertex_indices\n"
+                                                "end_header\n\xff\xff\xff\x7f"));
+    std::string stl(80, ' ');
+    io_detail::store(stl, std::uint32_t{0x80000000u}, false);
+    expect_error<IoError>(dir.write("big.stl", stl));
+    expect_error<IoError>(dir.write("big.off", "OFF\n2147483648 2147483648 0\n0 0 0\n"));
+    expect_error<IoError>(dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\nBINARY\n"
+                                               "DATASET POLYDATA\nPOINTS 2147483647 float\n"));
+    expect_error<IoError>(dir.write("cells.vtk",
+                                    "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                    "DATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                    "POLYGONS 1 2147483647\n3 0 1 2\n"));
+}
+
+TEST(IoBadInput, NonFiniteCoordinates) {
+    TempDir dir;
+    expect_error<InvalidInput>(dir.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"));
+    expect_error<InvalidInput>(dir.write("inf.off", "OFF\n3 1 0\n0 0 0\n1 inf 0\n0 1 0\n"
+                                                    "3 0 1 2\n"));
+    expect_error<InvalidInput>(dir.write("nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                                    "property float x\nproperty float y\n"
+                                                    "property float z\nelement face 1\n"
+                                                    "property list uchar int vertex_indices\n"
+                                                    "end_header\n0 0 0\n1 0 -inf\n0 1 0\n"
+                                                    "3 0 1 2\n"));
+    expect_error<InvalidInput>(dir.write("nan.stl", "solid s\nfacet normal 0 0 1\nouter loop\n"
+                                                    "vertex 0 0 0\nvertex NaN 0 0\n"
+                                                    "vertex 0 1 0\nendloop\nendfacet\n"
+                                                    "endsolid s\n"));
+    Mesh m = test::octahedron();
+    m.V(3, 2) = std::numeric_limits<double>::infinity();
+    write_mesh(dir.file("inf.ply"), m);
+    expect_error<InvalidInput>(dir.file("inf.ply"));
+}
+
+TEST(IoBadInput, IndicesOutOfRange) {
+    TempDir dir;
+    expect_error<InvalidInput>(dir.write("big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"));
+    expect_error<InvalidInput>(dir.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"));
+    expect_error<InvalidInput>(dir.write("neg.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n"));
+    expect_error<InvalidInput>(dir.write("big.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n"
+                                                    "3 0 1 3\n"));
+    expect_error<InvalidInput>(dir.write("big.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                                    "property float x\nproperty float y\n"
+                                                    "property float z\nelement face 1\n"
+                                                    "property list uchar int vertex_indices\n"
+                                                    "end_header\n0 0 0\n1 0 0\n0 1 0\n"
+                                                    "3 0 1 -5\n"));
+    expect_error<InvalidInput>(dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                                    "DATASET POLYDATA\nPOINTS 3 float\n"
+                                                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
+                                                    "3 0 1 9\n"));
+    // A GLB whose index data points past the vertices.
+    write_mesh(dir.file("ok.glb"), test::octahedron());
+    std::string glb = slurp(dir.file("ok.glb"));
+    const std::size_t json_length = io_detail::load<std::uint32_t>(
+        reinterpret_cast<const unsigned char*>(glb.data()) + 12, false);
+    const std::size_t bin = 12 + 8 + json_length + 8;
+    const std::size_t first_index = bin + 6 * 12; // after 6 float3 positions
+    glb.replace(first_index, 4, std::string("\x40\x00\x00\x00", 4));
+    expect_error<InvalidInput>(dir.write("bad_index.glb", glb));
+}
+
+TEST(IoBadInput, NoTriangles) {
+    TempDir dir;
+    expect_error<InvalidInput>(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"));
+    expect_error<InvalidInput>(dir.write("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"));
+    expect_error<InvalidInput>(dir.write("none.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"));
+    expect_error<InvalidInput>(dir.write("none.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                                     "property float x\nproperty float y\n"
+                                                     "property float z\nelement face 0\n"
+                                                     "property list uchar int vertex_indices\n"
+                                                     "end_header\n0 0 0\n1 0 0\n0 1 0\n"));
+    expect_error<InvalidInput>(dir.write("noface.ply", "ply\nformat ascii 1.0\n"
+                                                       "element vertex 1\nproperty float x\n"
+                                                       "property float y\nproperty float z\n"
+                                                       "end_header\n0 0 0\n"));
+    expect_error<InvalidInput>(dir.write("empty.stl", "solid s\nendsolid s\n"));
+    std::string stl(80, ' ');
+    io_detail::store(stl, std::uint32_t{0}, false);
+    expect_error<InvalidInput>(dir.write("zero.stl", stl));
+}
+
+TEST(IoBadInput, MalformedContent) {
+    TempDir dir;
+    expect_error<IoError>(dir.write("word.obj", "v 0 zero 0\nf 1 2 3\n"));
+    expect_error<IoError>(dir.write("two.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n"));
+    expect_error<IoError>(dir.write("magic.ply", "plx\nformat ascii 1.0\nend_header\n"));
+    expect_error<IoError>(dir.write("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                                "property quad x\nend_header\n0\n"));
+    expect_error<IoError>(dir.write("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                                 "property float x\nelement face 0\n"
+                                                 "property list uchar int vertex_indices\n"
+                                                 "end_header\n0\n"));
+    expect_error<IoError>(dir.write("facet.stl", "solid s\nfacet normal 0 0 1\nouter loop\n"
+                                                 "vertex 0 0 0\nvertex 1 0 0\nendloop\n"
+                                                 "endfacet\nendsolid s\n"));
+    expect_error<IoError>(dir.write("short.stl", std::string("\x01\x02\x03", 3)));
+    expect_error<IoError>(dir.write("magic.off", "FOO\n3 1 0\n"));
+    expect_error<IoError>(dir.write("garbage.glb", std::string(200, '\x07')));
+    expect_error<IoError>(dir.write("garbage.gltf", "{ not json"));
+    expect_error<IoError>(dir.write("grid.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                                "DATASET STRUCTURED_GRID\n"));
+}
+
+} // namespace
+} // namespace ramus::geometry
