@@ -15,7 +15,8 @@
 namespace ramus::engine {
 
 /// A physical image to create: 2D, optimal tiling, one sample, exclusive sharing, initial layout
-/// UNDEFINED, a view of the whole image (type 2D, or 2D_ARRAY when array_layers > 1) with aspect.
+/// UNDEFINED, a view of the whole image (type 2D, or 2D_ARRAY when array_layers > 1) with aspect;
+/// no view (VK_NULL_HANDLE) when the usage allows none (transfer-only images).
 struct PhysicalImageDesc {
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{0, 0};
