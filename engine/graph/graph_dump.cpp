@@ -160,12 +160,6 @@ std::string RenderGraph::describe_plan() const {
         }
         out << "\n";
     }
-    out << "passes:\n";
-    for (std::size_t i = 0; i < s.plan.size(); ++i) {
-        const PlannedPass& p = s.plan[i];
-        out << "  " << i << " " << p.name << " (" << pass_kind_name(p.kind) << ")\n";
-        describe_batch(out, p.barriers);
-    }
     if (!s.blocks.empty()) {
         out << "memory blocks:\n";
         for (std::size_t b = 0; b < s.blocks.size(); ++b) {
@@ -175,6 +169,12 @@ std::string RenderGraph::describe_plan() const {
             }
             out << "\n";
         }
+    }
+    out << "passes:\n";
+    for (std::size_t i = 0; i < s.plan.size(); ++i) {
+        const PlannedPass& p = s.plan[i];
+        out << "  " << i << " " << p.name << " (" << pass_kind_name(p.kind) << ")\n";
+        describe_batch(out, p.barriers);
     }
     if (!s.final_barriers.empty()) {
         out << "final:\n";

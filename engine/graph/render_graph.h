@@ -9,11 +9,12 @@
 //
 // Usage:
 //   RenderGraph graph(backend);
-//   ImageHandle mask = graph.create_image("mask",
-//   ImageDesc::frame_relative(VK_FORMAT_R8G8B8A8_UNORM)); graph.add_pass("raster",
-//   PassKind::Graphics,
+//   auto fmt = ImageDesc::frame_relative(VK_FORMAT_R8G8B8A8_UNORM);
+//   ImageHandle mask = graph.create_image("mask", fmt);
+//   graph.add_pass(
+//       "raster", PassKind::Graphics,
 //       [&](PassBuilder& b) { mask = b.write(mask, Access::ColorAttachment); },
-//       [=](PassContext& ctx) { /* vkCmdBeginRendering with ctx.image_view(mask) ... */ });
+//       [=](PassContext& ctx) { /* vkCmdBeginRendering with ctx.image_view(mask) */ });
 //   graph.compile({1920, 1080});
 //   graph.execute(cmd);
 //
@@ -30,7 +31,8 @@
 // written"); version 0 of an import is the imported content.
 //
 // Culling: passes that write an imported resource or call side_effect() are roots; a pass is kept
-// when a kept pass depends on it. Culled passes get no barriers and do not execute.
+// when a kept pass needs its data (RAW or WAW; a WAR ordering alone keeps nothing). Culled passes
+// get no barriers, no physical resources and do not execute.
 //
 // Aliasing (when the backend supports it): after the identical-description reuse, transient
 // images whose lifetimes do not overlap share one memory block (the largest requirement of its
@@ -41,7 +43,8 @@
 // stages/access and the reads since; it emits an image/buffer barrier for RAW (unless the reader
 // stages already see the write), WAW and every layout transition, and a VkMemoryBarrier2 with no
 // access bits (execution dependency) for WAR without a layout change. Two reads in the same layout
-// need nothing. The first use of a transient in a frame transitions from UNDEFINED with the
+// need nothing once the write is visible to their stages (a read in a new stage gets its own RAW
+// barrier). The first use of a transient in a frame transitions from UNDEFINED with the
 // frame's last use of that physical resource as source (the previous frame on the same queue).
 // Imported resources start in their ImportedImage/Buffer::initial state; final barriers after the
 // last pass put them into their `final` state.
