@@ -254,6 +254,8 @@ void Context::create_instance(const ContextConfig& config) {
                               VK_ERROR_EXTENSION_NOT_PRESENT);
         }
         RAMUS_VK_CHECK(create(instance_, &messenger, nullptr, &messenger_));
+        set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+            vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
     }
 }
 
@@ -449,6 +451,18 @@ void Context::submit_once(const std::function<void(VkCommandBuffer)>& record) {
         throw VulkanError("GPU work did not finish within 10 minutes", VK_TIMEOUT);
     }
     RAMUS_VK_CHECK(waited);
+}
+
+void Context::set_debug_name(VkObjectType type, std::uint64_t handle,
+                             const std::string& name) const {
+    if (!set_object_name_ || name.empty() || handle == 0) {
+        return;
+    }
+    VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+    info.objectType = type;
+    info.objectHandle = handle;
+    info.pObjectName = name.c_str();
+    set_object_name_(device_, &info);
 }
 
 void Context::wait_idle() {

@@ -125,6 +125,9 @@ public:
 
     Allocator& allocator() noexcept { return *allocator_; }
 
+    /// Names an object for validation messages (no-op without validation).
+    void set_debug_name(VkObjectType type, std::uint64_t handle, const std::string& name) const;
+
     /// Records commands with `record` into a fresh primary command buffer, submits it on the
     /// queue and waits for its fence (throws VulkanError on failure or after 10 minutes).
     void submit_once(const std::function<void(VkCommandBuffer)>& record);
@@ -141,6 +144,7 @@ private:
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};

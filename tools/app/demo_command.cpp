@@ -1,14 +1,75 @@
-// `ramus demo` — placeholder until its issue lands; replaced by the real command.
+// `ramus demo [--out DIR] [--size WxH] [--verbose] [--validate]`: the built-in default — the
+// generated demo vessel tree (geometry/shapes/tube_tree.h), rendered shaded into DIR/demo.png.
 #include "tools/app/commands.h"
 
-#include <stdexcept>
+#include "engine/core/error.h"
+#include "engine/vulkan/context.h"
+#include "geometry/shapes/tube_tree.h"
+#include "tools/app/cli_options.h"
+#include "tools/app/frame_renderer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
 
 namespace ramus::app {
+namespace {
+
+struct DemoArgs {
+    std::string out = "out";
+    std::string size = "1280x720";
+    bool verbose = false;
+    bool validate = false;
+};
+
+int run_demo(const DemoArgs& args) {
+    FrameOptions options;
+    const ImageSize size = parse_image_size(args.size);
+    options.width = size.width;
+    options.height = size.height;
+    options.camera.up = engine::UpAxis::Z; // the generated trees grow along +Z
+    const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
+    engine::Context context(
+        engine::ContextConfig{}.validation(args.validate).print_devices(args.verbose));
+    const std::filesystem::path path = std::filesystem::path(args.out) / "demo.png";
+    {
+        const engine::GpuMesh mesh = upload_mesh(context, tree.mesh);
+        FrameRenderer renderer(context);
+        const RenderedFrame frame = renderer.render(mesh, options);
+        write_frame_png(path, frame);
+        if (args.verbose) {
+            for (const engine::ScopeTiming& t : frame.gpu_timings) {
+                std::fprintf(stderr, "ramus: gpu %-12s %8.2f ms\n", t.name.c_str(), t.gpu_ms);
+            }
+            std::fprintf(stderr, "ramus: frame %ux%u in %.2f ms (wall)\n", frame.width,
+                         frame.height, frame.wall_ms);
+        }
+    }
+    if (args.validate && context.validation_message_count() > 0) {
+        throw engine::VulkanError(std::to_string(context.validation_message_count()) +
+                                  " Vulkan validation messages");
+    }
+    std::printf("%s\n", path.string().c_str());
+    return 0;
+}
+
+} // namespace
+
 void add_demo_command(CLI::App& root, CommandRun& run) {
-    CLI::App* sub = root.add_subcommand("demo", "demo (not built yet)");
-    sub->allow_extras();
-    sub->callback([&run] {
-        run = [] () -> int { throw std::runtime_error("'ramus demo' is not implemented yet"); };
+    auto args = std::make_shared<DemoArgs>();
+    CLI::App* sub =
+        root.add_subcommand("demo", "render the built-in demo vessel tree into DIR/demo.png");
+    sub->add_option("--out", args->out, "output directory (default out/)");
+    sub->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 1280x720)");
+    sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
+    sub->add_flag("--validate", args->validate,
+                  "enable the Khronos validation layer; any message is an error");
+    sub->callback([&run, args] {
+        run = [args] {
+            return run_demo(*args);
+        };
     });
 }
+
 } // namespace ramus::app

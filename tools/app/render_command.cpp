@@ -1,14 +1,108 @@
-// `ramus render` — placeholder until its issue lands; replaced by the real command.
+// `ramus render MESH --out FILE.png [--size WxH] [--camera az,el[,dist]] [--attribute NAME]
+//               [--verbose] [--validate] [--graph FILE.dot]`
+// Headless: reads the mesh, renders the shaded frame on the Vulkan device and writes the PNG.
 #include "tools/app/commands.h"
 
-#include <stdexcept>
+#include "engine/core/error.h"
+#include "engine/vulkan/context.h"
+#include "geometry/io/read_mesh.h"
+#include "tools/app/cli_options.h"
+#include "tools/app/frame_renderer.h"
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
 
 namespace ramus::app {
+namespace {
+
+struct RenderArgs {
+    std::string mesh;
+    std::string out;
+    std::string size = "1280x720";
+    std::string camera;
+    std::string attribute;
+    std::string graph;
+    std::string up = "y";
+    bool verbose = false;
+    bool validate = false;
+};
+
+int run_render(const RenderArgs& args) {
+    // Cheap argument checks first, so bad input fails before any device work.
+    FrameOptions options;
+    const ImageSize size = parse_image_size(args.size);
+    options.width = size.width;
+    options.height = size.height;
+    if (!args.camera.empty()) {
+        options.camera = parse_camera(args.camera);
+    }
+    options.camera.up = parse_up_axis(args.up);
+    const geometry::Mesh mesh = geometry::read_mesh(args.mesh);
+    if (args.verbose) {
+        std::fprintf(stderr, "ramus: %s: %lld vertices, %lld triangles\n", args.mesh.c_str(),
+                     static_cast<long long>(mesh.vertex_count()),
+                     static_cast<long long>(mesh.face_count()));
+    }
+    if (!args.attribute.empty()) {
+        options.shade.colour_by_attribute = true;
+    }
+
+    engine::Context context(
+        engine::ContextConfig{}.validation(args.validate).print_devices(args.verbose));
+    int status = 0;
+    {
+        const engine::GpuMesh gpu_mesh = upload_mesh(context, mesh, args.attribute);
+        FrameRenderer renderer(context);
+        const RenderedFrame frame = renderer.render(gpu_mesh, options);
+        write_frame_png(args.out, frame);
+        if (!args.graph.empty()) {
+            std::ofstream dot(args.graph);
+            dot << renderer.graphviz();
+            if (!dot) {
+                throw engine::Error("cannot write " + args.graph);
+            }
+        }
+        if (args.verbose) {
+            for (const engine::ScopeTiming& t : frame.gpu_timings) {
+                std::fprintf(stderr, "ramus: gpu %-12s %8.2f ms\n", t.name.c_str(), t.gpu_ms);
+            }
+            std::fprintf(stderr, "ramus: frame %ux%u in %.2f ms (wall)\n", frame.width,
+                         frame.height, frame.wall_ms);
+        }
+        std::printf("%s\n", args.out.c_str());
+    }
+    if (args.validate && context.validation_message_count() > 0) {
+        throw engine::VulkanError(std::to_string(context.validation_message_count()) +
+                                  " Vulkan validation messages");
+    }
+    return status;
+}
+
+} // namespace
+
 void add_render_command(CLI::App& root, CommandRun& run) {
-    CLI::App* sub = root.add_subcommand("render", "render (not built yet)");
-    sub->allow_extras();
-    sub->callback([&run] {
-        run = [] () -> int { throw std::runtime_error("'ramus render' is not implemented yet"); };
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* sub = root.add_subcommand("render", "render a mesh headless into a PNG");
+    sub->add_option("mesh", args->mesh, "mesh file (.obj .ply .stl .off .gltf .glb .vtk)")
+        ->required();
+    sub->add_option("--out", args->out, "output PNG file")->required();
+    sub->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 1280x720)");
+    sub->add_option("--camera", args->camera,
+                    "orbit camera azimuth,elevation[,distance] (degrees; default 30,20, framed)");
+    sub->add_option("--attribute", args->attribute,
+                    "colour by this vertex field (e.g. u) with a diverging ramp");
+    sub->add_option("--up", args->up, "world axis pointing up on screen: y (default) or z");
+    sub->add_option("--graph", args->graph, "write the frame's render graph as Graphviz dot");
+    sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
+    sub->add_flag("--validate", args->validate,
+                  "enable the Khronos validation layer; any message is an error");
+    sub->callback([&run, args] {
+        run = [args] {
+            return run_render(*args);
+        };
     });
 }
+
 } // namespace ramus::app

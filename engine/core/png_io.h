@@ -1,0 +1,25 @@
+#pragma once
+// PNG output and input of 8-bit images through stb_image_write (the implementation is in Debian's
+// libstb).
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+namespace ramus::engine {
+
+/// Writes width x height pixels of `channels` (1..4) bytes each, rows top first, tightly packed.
+/// Throws Error on a size mismatch or when the file cannot be written.
+void write_png(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+               std::uint32_t channels, std::span<const std::uint8_t> pixels);
+
+/// Reads an 8-bit PNG as RGBA (4 channels). Throws Error when unreadable.
+struct Rgba8Image {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<std::uint8_t> pixels; ///< width*height*4, rows top first
+};
+Rgba8Image read_png_rgba(const std::filesystem::path& path);
+
+} // namespace ramus::engine

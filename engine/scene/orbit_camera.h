@@ -1,0 +1,40 @@
+#pragma once
+// Orbit camera around a bounding box: the eye sits at `distance` from the box centre in the
+// direction given by azimuth (degrees about the up axis) and elevation (degrees above the plane
+// normal to the up axis, clamped to ±89). distance <= 0 means "frame the box": the
+// smallest distance at which all eight box corners project inside the view with a 5% margin.
+// Perspective, vertical field of view 35 degrees, Vulkan clip space (y down, depth 0..1),
+// right-handed view space (camera looks along -Z; linear view depth is -z_view).
+#include "engine/scene/gpu_mesh.h"
+
+#include <glm/glm.hpp>
+
+namespace ramus::engine {
+
+/// Which world axis points up on screen.
+enum class UpAxis { Y, Z };
+
+struct OrbitCameraSpec {
+    float azimuth_deg = 30.0f;
+    float elevation_deg = 20.0f;
+    float distance = 0.0f; ///< <= 0: frame the bounds
+    float fov_y_deg = 35.0f;
+    /// Y: azimuth about +Y, 0 = eye on +Z. Z: azimuth about +Z, 0 = eye on -Y (front view).
+    UpAxis up = UpAxis::Y;
+};
+
+struct CameraMatrices {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 eye{0.0f};
+    float near_plane = 0.1f;
+    float far_plane = 100.0f;
+    float tan_half_fov_x = 0.0f;
+    float tan_half_fov_y = 0.0f;
+    float distance = 0.0f; ///< the distance used (after framing)
+};
+
+/// Throws Error for a non-positive aspect ratio or a non-finite spec.
+CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, float aspect);
+
+} // namespace ramus::engine

@@ -1,0 +1,27 @@
+#version 460
+// Mask/depth raster pass: writes the G-buffer the later passes read.
+//   location 0 (RGBA16F): view-space unit normal, facing the camera; alpha 1 = surface coverage
+//   location 1 (R32F):    linear view depth (distance along the view axis, > 0)
+//   location 2 (R32F):    the interpolated per-vertex attribute (e.g. U)
+#extension GL_GOOGLE_include_directive : require
+#include "common/mesh_raster.glsl"
+
+layout(location = 0) in vec3 v_normal;
+layout(location = 1) in float v_depth;
+layout(location = 2) in float v_attribute;
+
+layout(location = 0) out vec4 out_normal;
+layout(location = 1) out float out_depth;
+layout(location = 2) out float out_attribute;
+
+void main() {
+    const float len = length(v_normal);
+    vec3 n = len > 1e-20 ? v_normal / len : vec3(0.0, 0.0, 1.0);
+    // Back faces (seen inside open tubes) are lit from the viewer's side.
+    if (!gl_FrontFacing) {
+        n = -n;
+    }
+    out_normal = vec4(n, 1.0);
+    out_depth = v_depth;
+    out_attribute = v_attribute;
+}

@@ -1,0 +1,179 @@
+#include "tools/app/frame_renderer.h"
+
+#include "engine/core/error.h"
+#include "engine/core/png_io.h"
+#include "engine/vulkan/context.h"
+#include "engine/vulkan/transfer.h"
+
+#include <chrono>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace ramus::app {
+
+Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+    Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(V.rows(), 3);
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const Eigen::Vector3d a = V.row(F(f, 0));
+        const Eigen::Vector3d b = V.row(F(f, 1));
+        const Eigen::Vector3d c = V.row(F(f, 2));
+        // |(b-a)x(c-a)| is twice the area: the unnormalized face normal is area-weighted.
+        const Eigen::RowVector3d n = (b - a).cross(c - a).transpose();
+        for (int k = 0; k < 3; ++k) {
+            N.row(F(f, k)) += n;
+        }
+    }
+    for (Eigen::Index v = 0; v < N.rows(); ++v) {
+        const double len = N.row(v).norm();
+        if (len > 0.0) {
+            N.row(v) /= len;
+        }
+    }
+    return N;
+}
+
+std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
+                                              const std::string& attribute_field) {
+    const Eigen::Index n = mesh.V.rows();
+    const Eigen::VectorXd* attribute = nullptr;
+    if (!attribute_field.empty()) {
+        const auto it = mesh.vertex_fields.find(attribute_field);
+        if (it == mesh.vertex_fields.end()) {
+            throw std::invalid_argument("mesh has no vertex field '" + attribute_field + "'");
+        }
+        attribute = &it->second;
+    } else if (const auto it = mesh.vertex_fields.find("u"); it != mesh.vertex_fields.end()) {
+        attribute = &it->second;
+    }
+    if (attribute && attribute->size() != n) {
+        throw std::invalid_argument("vertex field length does not match the vertex count");
+    }
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n) {
+                throw std::invalid_argument("mesh face index out of range");
+            }
+        }
+    }
+    const Eigen::MatrixX3d N = area_weighted_normals(mesh.V, mesh.F);
+    std::vector<engine::MeshVertex> out(static_cast<std::size_t>(n));
+    for (Eigen::Index v = 0; v < n; ++v) {
+        engine::MeshVertex& mv = out[static_cast<std::size_t>(v)];
+        for (int k = 0; k < 3; ++k) {
+            mv.position[k] = static_cast<float>(mesh.V(v, k));
+            mv.normal[k] = static_cast<float>(N(v, k));
+        }
+        mv.attribute = attribute ? static_cast<float>((*attribute)(v)) : 0.0f;
+    }
+    return out;
+}
+
+std::vector<std::uint32_t> mesh_indices(const geometry::Mesh& mesh) {
+    std::vector<std::uint32_t> out;
+    out.reserve(static_cast<std::size_t>(mesh.F.rows()) * 3);
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            if (mesh.F(f, k) < 0) {
+                throw std::invalid_argument("mesh has a negative face index");
+            }
+            out.push_back(static_cast<std::uint32_t>(mesh.F(f, k)));
+        }
+    }
+    return out;
+}
+
+engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh,
+                            const std::string& attribute_field) {
+    const std::vector<engine::MeshVertex> vertices = mesh_vertices(mesh, attribute_field);
+    const std::vector<std::uint32_t> indices = mesh_indices(mesh);
+    return engine::GpuMesh(context, vertices, indices);
+}
+
+FrameRenderer::FrameRenderer(engine::Context& context)
+    : context_(context), backend_(context), mask_depth_(context), shade_(context),
+      timestamps_(context, 8), graph_(std::make_unique<engine::RenderGraph>(backend_)) {}
+
+FrameRenderer::~FrameRenderer() {
+    // The graph's physical resources go back to the backend before the backend itself.
+    graph_.reset();
+}
+
+RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOptions& options) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    if (options.width == 0 || options.height == 0) {
+        throw engine::Error("frame size must be non-zero");
+    }
+    const VkDeviceSize bytes = VkDeviceSize{options.width} * options.height * 4;
+    if (!readback_ || readback_.size() != bytes) {
+        readback_ = engine::Buffer();
+        readback_ = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   engine::MemoryUsage::Readback);
+    }
+    const float aspect = float(options.width) / float(options.height);
+    const engine::CameraMatrices camera =
+        engine::orbit_camera(options.camera, mesh.bounds(), aspect);
+
+    engine::RenderGraph& graph = *graph_;
+    graph.reset();
+    const passes::MaskDepthInputs inputs = passes::import_mesh(graph, mesh);
+    const passes::MaskDepthOutputs targets =
+        passes::add_mask_depth_pass(graph, mask_depth_, {camera}, inputs);
+    passes::ShadeParams shade = options.shade;
+    shade.tan_half_fov_x = camera.tan_half_fov_x;
+    shade.tan_half_fov_y = camera.tan_half_fov_y;
+    shade.attribute_min = mesh.attribute_min();
+    shade.attribute_max = mesh.attribute_max();
+    const engine::ImageHandle shaded = passes::add_shade_pass(
+        graph, shade_, shade, {targets.normal, targets.depth, targets.attribute});
+
+    engine::ImportedBuffer host{};
+    host.buffer = readback_.handle();
+    host.size = readback_.size();
+    host.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.final.access = VK_ACCESS_2_HOST_READ_BIT;
+    engine::BufferHandle readback = graph.import_buffer("readback", host);
+    graph.add_pass(
+        "readback", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) {
+            b.read(shaded, engine::Access::TransferSrc);
+            readback = b.write(readback, engine::Access::TransferDst);
+        },
+        [shaded, readback](engine::PassContext& ctx) {
+            engine::cmd_copy_image_to_buffer(ctx.command_buffer(), ctx.image(shaded),
+                                             VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(shaded),
+                                             ctx.buffer(readback));
+        });
+    graph.compile({options.width, options.height});
+
+    timestamps_.reset();
+    context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
+
+    RenderedFrame frame;
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.rgba.resize(bytes);
+    std::memcpy(frame.rgba.data(), readback_.mapped(), bytes);
+    frame.gpu_timings = timestamps_.results();
+    frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return frame;
+}
+
+std::string FrameRenderer::graphviz() const {
+    return graph_->to_graphviz();
+}
+
+void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame) {
+    if (path.has_parent_path()) {
+        std::error_code ec;
+        std::filesystem::create_directories(path.parent_path(), ec);
+        if (ec) {
+            throw engine::Error("cannot create directory " + path.parent_path().string() + ": " +
+                                ec.message());
+        }
+    }
+    engine::write_png(path, frame.width, frame.height, 4, frame.rgba);
+}
+
+} // namespace ramus::app

@@ -1,0 +1,83 @@
+#pragma once
+// Frame composition for `ramus render` and `ramus demo`: a geometry::Mesh becomes a GpuMesh
+// (float positions, area-weighted vertex normals, one attribute), and each frame is a render
+// graph of mask/depth raster -> headlight shading -> readback into a host buffer, executed in one
+// submission. Deterministic: no time-dependent input, no multisampling.
+#include "engine/scene/gpu_mesh.h"
+#include "engine/scene/orbit_camera.h"
+#include "engine/vulkan/buffer.h"
+#include "engine/vulkan/graph_backend.h"
+#include "engine/vulkan/graph_timestamps.h"
+#include "geometry/mesh/mesh.h"
+#include "passes/mask_depth_pass.h"
+#include "passes/shade_pass.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace ramus::app {
+
+/// Area-weighted vertex normals (#V×3, unit length; (0,0,0) for vertices of only degenerate
+/// triangles): the sum over incident triangles of (b−a)×(c−a), normalized.
+Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
+
+/// The GPU vertices of a mesh. attribute_field names a vertex field used as the attribute
+/// (empty: "u" when present, else 0). Throws std::invalid_argument for an unknown field.
+std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
+                                              const std::string& attribute_field = {});
+/// F as 32-bit indices (throws std::invalid_argument for negative indices).
+std::vector<std::uint32_t> mesh_indices(const geometry::Mesh& mesh);
+
+/// Uploads a mesh (throws engine::Error for an empty mesh).
+engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh,
+                            const std::string& attribute_field = {});
+
+struct FrameOptions {
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    engine::OrbitCameraSpec camera;
+    /// Shading parameters; the field-of-view tangents and attribute range are filled in.
+    passes::ShadeParams shade;
+};
+
+struct RenderedFrame {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<std::uint8_t> rgba;               ///< width*height*4 bytes, sRGB, rows top first
+    std::vector<engine::ScopeTiming> gpu_timings; ///< per executed pass
+    double wall_ms = 0.0; ///< graph build + compile + record + submit + wait (no PNG encoding)
+};
+
+class FrameRenderer {
+public:
+    /// The context must outlive the renderer.
+    explicit FrameRenderer(engine::Context& context);
+    ~FrameRenderer();
+    FrameRenderer(const FrameRenderer&) = delete;
+    FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+    /// Renders one frame of the mesh (sizes as validated by parse_image_size).
+    RenderedFrame render(const engine::GpuMesh& mesh, const FrameOptions& options);
+    /// Graphviz dot of the last rendered frame's graph.
+    std::string graphviz() const;
+
+private:
+    engine::Context& context_;
+    engine::VulkanGraphBackend backend_;
+    passes::MaskDepthKernels mask_depth_;
+    passes::ShadeKernels shade_;
+    engine::GraphTimestamps timestamps_;
+    engine::Buffer readback_;
+    std::unique_ptr<engine::RenderGraph> graph_; // after backend_: destroyed first
+};
+
+/// Writes a rendered frame as PNG (creating the parent directory), throws engine::Error.
+void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame);
+
+} // namespace ramus::app
