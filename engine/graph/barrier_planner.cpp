@@ -40,10 +40,12 @@ SyncState imported_state(const ResourceState& initial) {
 }
 
 SyncBarrier plan_access(SyncState& state, const AccessInfo& info, bool is_image, bool is_write,
-                        bool discard) {
+                        bool discard, const AccessInfo* read_scope) {
+    // A read's barrier serves the whole run of reads that follow it in the same layout.
+    const AccessInfo& scope = (read_scope != nullptr && !is_write) ? *read_scope : info;
     SyncBarrier b;
-    b.dst_stages = info.stages;
-    b.dst_access = info.access;
+    b.dst_stages = scope.stages;
+    b.dst_access = scope.access;
     const bool layout_change = is_image && (discard || state.layout != info.layout);
     if (layout_change) {
         // A layout transition is a write: it waits for every earlier access and makes the last
@@ -62,9 +64,9 @@ SyncBarrier plan_access(SyncState& state, const AccessInfo& info, bool is_image,
         } else {
             // Earlier writes were made available by this barrier; later readers in other stages
             // wait for the transition (at the reader's stages) and the original writers.
-            state.write_stages |= info.stages;
+            state.write_stages |= scope.stages;
             state.read_stages = info.stages;
-            state.visible.assign(1, {info.stages, info.access});
+            state.visible.assign(1, {scope.stages, scope.access});
         }
         return b;
     }
@@ -96,7 +98,7 @@ SyncBarrier plan_access(SyncState& state, const AccessInfo& info, bool is_image,
         b.kind = is_image ? SyncKind::Image : SyncKind::Buffer;
         b.src_stages = state.write_stages;
         b.src_access = state.write_access;
-        state.visible.emplace_back(info.stages, info.access);
+        state.visible.emplace_back(scope.stages, scope.access);
     }
     state.read_stages |= info.stages;
     return b;

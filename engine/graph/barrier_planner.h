@@ -43,9 +43,11 @@ VkAccessFlags2 write_bits(VkAccessFlags2 access) noexcept;
 SyncState imported_state(const ResourceState& initial);
 
 /// Plans the barrier before an access and advances the state. discard: the content is not
-/// needed (first use of a transient in the frame): images transition from UNDEFINED.
+/// needed (first use of a transient in the frame): images transition from UNDEFINED. read_scope
+/// (reads only; null: info): the union of this read and the reads that follow it in the same
+/// layout before the next write, so that one barrier makes the write visible to all of them.
 SyncBarrier plan_access(SyncState& state, const AccessInfo& info, bool is_image, bool is_write,
-                        bool discard);
+                        bool discard, const AccessInfo* read_scope = nullptr);
 
 /// Plans the barrier after the last pass that puts an import into its final state.
 SyncBarrier plan_final(SyncState& state, const ResourceState& final, bool is_image);

@@ -1029,6 +1029,37 @@ void RenderGraph::compile(VkExtent2D frame) {
         }
         return img && aliasing ? block_of[slot_of[r]] : slot_of[r];
     };
+    // Read runs: consecutive reads of one resource version in one layout (in execution order)
+    // share the first one's barrier, whose destination scope covers them all.
+    std::vector<std::vector<AccessInfo>> read_scope(order.size());
+    {
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> open_run(
+            resource_count, {kInvalidGraphIndex, 0}); // (order position, access index)
+        for (std::uint32_t i = 0; i < order.size(); ++i) {
+            const detail::PassDecl& pass = s.passes[order[i]];
+            read_scope[i].resize(pass.accesses.size());
+            for (std::uint32_t k = 0; k < pass.accesses.size(); ++k) {
+                const detail::AccessDecl& a = pass.accesses[k];
+                read_scope[i][k] = a.info;
+                auto& run = open_run[a.resource];
+                if (a.write) {
+                    run.first = kInvalidGraphIndex;
+                    continue;
+                }
+                if (run.first != kInvalidGraphIndex) {
+                    const detail::AccessDecl& head =
+                        s.passes[order[run.first]].accesses[run.second];
+                    if (head.version == a.version && head.info.layout == a.info.layout) {
+                        AccessInfo& scope = read_scope[run.first][run.second];
+                        scope.stages |= a.info.stages;
+                        scope.access |= a.info.access;
+                        continue;
+                    }
+                }
+                run = {i, k};
+            }
+        }
+    }
     std::vector<detail::SyncState> end_images(transient_image_states);
     std::vector<detail::SyncState> end_buffers(buffer_slots.size());
     std::vector<VkImage> end_last_image(transient_image_states, VK_NULL_HANDLE);
@@ -1052,14 +1083,16 @@ void RenderGraph::compile(VkExtent2D frame) {
         std::vector<bool> seen(resource_count, false);
         std::vector<PlannedPass> plan;
         std::vector<detail::BatchResources> plan_resources;
-        for (std::uint32_t p : order) {
+        for (std::uint32_t pos = 0; pos < order.size(); ++pos) {
+            const std::uint32_t p = order[pos];
             const detail::PassDecl& pass = s.passes[p];
             PlannedPass planned;
             planned.id = PassId{p};
             planned.name = pass.name;
             planned.kind = pass.kind;
             detail::BatchResources batch_resources;
-            for (const detail::AccessDecl& a : pass.accesses) {
+            for (std::uint32_t k = 0; k < pass.accesses.size(); ++k) {
+                const detail::AccessDecl& a = pass.accesses[k];
                 const detail::ResourceDecl& d = s.resources[a.resource];
                 const bool discard = !d.imported && !seen[a.resource];
                 seen[a.resource] = true;
@@ -1083,8 +1116,8 @@ void RenderGraph::compile(VkExtent2D frame) {
                     }
                     last_image[si] = image;
                 }
-                const detail::SyncBarrier b =
-                    detail::plan_access(st, a.info, d.is_image, a.write, discard);
+                const detail::SyncBarrier b = detail::plan_access(st, a.info, d.is_image, a.write,
+                                                                  discard, &read_scope[pos][k]);
                 switch (b.kind) {
                 case detail::SyncKind::None:
                     break;

@@ -324,7 +324,7 @@ TEST(RenderGraphBarriers, NoBarrierBetweenTwoSampledReadsInOneLayout) {
     EXPECT_NE(image_barrier(planned(graph, "read 2"), "c"), nullptr);
 }
 
-TEST(RenderGraphBarriers, ReadInANewStageAfterAReadStillNeedsTheWriteMadeVisible) {
+TEST(RenderGraphBarriers, ReadsOfOneVersionInTwoStagesShareOneBarrier) {
     FakeBackend backend;
     RenderGraph graph(backend);
     ImageHandle depth =
@@ -347,14 +347,18 @@ TEST(RenderGraphBarriers, ReadInANewStageAfterAReadStillNeedsTheWriteMadeVisible
                    },
                    {});
     graph.compile(kFullHd);
-    // Same layout, but the first barrier only made the write visible to the compute stage.
-    const VkImageMemoryBarrier2* b = image_barrier(planned(graph, "fragment read"), "depth");
+    // The first read's barrier makes the write visible to both readers' stages; the fragment
+    // read in the later pass needs nothing more.
+    const VkImageMemoryBarrier2* b = image_barrier(planned(graph, "compute read"), "depth");
     ASSERT_NE(b, nullptr);
-    EXPECT_EQ(b->oldLayout, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    EXPECT_EQ(b->oldLayout, VK_IMAGE_LAYOUT_GENERAL);
     EXPECT_EQ(b->newLayout, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    EXPECT_EQ(b->srcStageMask, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT);
     EXPECT_EQ(b->srcAccessMask, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    EXPECT_EQ(b->dstStageMask, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
+    EXPECT_EQ(b->dstStageMask,
+              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT);
     EXPECT_EQ(b->dstAccessMask, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    EXPECT_EQ(barriers_for(planned(graph, "fragment read"), "depth"), 0u);
 }
 
 TEST(RenderGraphBarriers, ReadAfterWriteOnBuffersForIndirectDraw) {
