@@ -1,14 +1,122 @@
-// `ramus param` — placeholder until its issue lands; replaced by the real command.
+// `ramus param MESH [--root VERTEX|auto] [--out FILE.(ply|vtk|glb|obj)] [--report FILE.json]
+//  [--ascii] [--component largest|all] [--verbose]`: the object-space half of the paper —
+// G, U (and features) per vertex of the cleaned mesh, written with the JSON report of DESIGN.md.
 #include "tools/app/commands.h"
 
+#include "geometry/error.h"
+#include "geometry/io/write_mesh.h"
+#include "tools/app/param_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace ramus::app {
+namespace {
+
+struct ParamArgs {
+    std::string mesh;
+    std::string root = "auto";
+    std::string out;
+    std::string report;
+    std::string component = "largest";
+    int smoothing = geometry::kDefaultFieldSmoothingIterations;
+    bool ascii = false;
+    bool verbose = false;
+};
+
+int run_param_command(const ParamArgs& args) {
+    ParamRequest request;
+    request.mesh = args.mesh;
+    if (args.root != "auto") {
+        std::size_t used = 0;
+        long value = -1;
+        try {
+            value = std::stol(args.root, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used != args.root.size()) {
+            throw std::invalid_argument("--root must be a vertex index or 'auto', not '" +
+                                        args.root + "'");
+        }
+        request.root = value;
+    }
+    if (args.component == "all") {
+        request.components = geometry::ComponentSelection::all;
+    } else if (args.component != "largest") {
+        throw std::invalid_argument("--component must be 'largest' or 'all'");
+    }
+    request.options.smoothing_iterations = args.smoothing;
+    // ~2 KiB per triangle covers the factorizations and temporaries of the pipeline.
+    const auto file_size = std::filesystem::exists(args.mesh)
+                               ? std::filesystem::file_size(args.mesh)
+                               : std::uintmax_t{0};
+    prepare_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(file_size * 16, 4ull << 30)));
+
+    const ParamResult result = run_param(request);
+    if (args.verbose) {
+        std::fprintf(stderr, "%s\n", result.clean.to_string().c_str());
+        const ParamTimings& t = result.timings;
+        std::fprintf(stderr,
+                     "ramus: %ld vertices, %ld triangles, root %d (%s); ms: load %.1f geodesic "
+                     "%.1f curvature %.1f field %.1f poisson %.1f total %.1f\n",
+                     static_cast<long>(result.mesh.V.rows()),
+                     static_cast<long>(result.mesh.F.rows()), result.roots.front(),
+                     result.root_source.c_str(), t.load, t.geodesic, t.curvature, t.field,
+                     t.poisson, t.total);
+    }
+    if (!args.out.empty()) {
+        geometry::ParamFields fields;
+        fields.geodesic = result.G;
+        fields.u = result.U;
+        fields.feature = result.feature;
+        geometry::WriteOptions options;
+        options.ascii = args.ascii;
+        geometry::write_param_mesh(args.out, result.mesh, fields, options);
+    }
+    if (!args.report.empty()) {
+        std::ofstream out(args.report);
+        out << param_report_json(result).dump(2) << "\n";
+        if (!out) {
+            throw geometry::IoError("cannot write report '" + args.report + "'");
+        }
+    }
+    if (args.out.empty() && args.report.empty()) {
+        std::printf("%s\n", param_report_json(result).dump(2).c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
 void add_param_command(CLI::App& root, CommandRun& run) {
-    CLI::App* sub = root.add_subcommand("param", "param (not built yet)");
-    sub->allow_extras();
-    sub->callback([&run] {
-        run = [] () -> int { throw std::runtime_error("'ramus param' is not implemented yet"); };
+    auto args = std::make_shared<ParamArgs>();
+    CLI::App* sub = root.add_subcommand(
+        "param", "compute the U coordinate (and G) of a mesh: PLY/VTK/GLB/OBJ + JSON report");
+    sub->add_option("mesh", args->mesh, "input mesh (.obj .ply .stl .off .gltf .glb .vtk)")
+        ->required();
+    sub->add_option("--root", args->root,
+                    "source vertex: an index into the input file's vertices, or 'auto'")
+        ->capture_default_str();
+    sub->add_option("--out", args->out, "output mesh with G and U (.ply .vtk .glb .obj)");
+    sub->add_option("--report", args->report, "JSON report (counts, root, features, timings)");
+    sub->add_flag("--ascii", args->ascii, "text PLY/VTK instead of binary");
+    sub->add_option("--component", args->component, "largest | all")->capture_default_str();
+    sub->add_option("--smoothing", args->smoothing,
+                    "Laplacian smoothing iterations of the field Z (rings)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 10000));
+    sub->add_flag("--verbose", args->verbose, "print cleaning counts and timings to stderr");
+    sub->callback([&run, args] {
+        run = [args] {
+            return run_param_command(*args);
+        };
     });
 }
+
 } // namespace ramus::app
