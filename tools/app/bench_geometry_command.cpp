@@ -1,14 +1,253 @@
-// `ramus bench geometry` — placeholder until its issue lands; replaced by the real command.
+// `ramus bench geometry [MESH...] [--repeats N]`: per-stage times of the U pipeline (load,
+// geodesic, curvature, field, poisson) for each mesh, measured in a fresh child process per mesh
+// (the first run, page faults included) and as the median of warm repeats in that process; a new
+// source on an already factored mesh (UCoordinateSolver::solve); peak resident memory (getrusage).
+// Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles) or `tree:T` (the
+// generated Y tube tree with about T triangles). Without MESH: the real meshes in
+// ../shared/data/meshes.
 #include "tools/app/commands.h"
 
+#include "geometry/error.h"
+#include "geometry/io/read_mesh.h"
+#include "geometry/mesh/clean.h"
+#include "geometry/param/u_coordinate.h"
+#include "geometry/shapes/primitives.h"
+#include "geometry/shapes/tube_tree.h"
+#include "tools/app/param_report.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
 
 namespace ramus::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct BenchArgs {
+    std::vector<std::string> meshes;
+    int repeats = 5;
+    std::string child; // internal: run one mesh and print a JSON line
+};
+
+double median(std::vector<double> v) {
+    if (v.empty()) {
+        return 0.0;
+    }
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+geometry::Mesh load_bench_mesh(const std::string& spec) {
+    if (spec.rfind("torus:", 0) == 0) {
+        int nu = 0, nv = 0;
+        if (std::sscanf(spec.c_str() + 6, "%dx%d", &nu, &nv) != 2 || nu < 3 || nv < 3 ||
+            nu > 20000 || nv > 20000) {
+            throw std::invalid_argument("torus bench mesh must be torus:NUxNV with 3..20000 each");
+        }
+        return geometry::make_torus(3.0, 1.0, nu, nv);
+    }
+    if (spec.rfind("tree:", 0) == 0) {
+        geometry::TubeTreeOptions opt;
+        opt.target_triangles = std::stoi(spec.substr(5));
+        if (opt.target_triangles < 1000 || opt.target_triangles > 4000000) {
+            throw std::invalid_argument("tree bench mesh must be tree:T with 1000 <= T <= 4e6");
+        }
+        return geometry::make_tube_tree(geometry::TubeShape::binary3, opt).mesh;
+    }
+    geometry::Mesh m = geometry::read_mesh(spec);
+    geometry::clean_mesh(m);
+    return m;
+}
+
+nlohmann::json stage_json(const geometry::UTimings& t) {
+    return {{"geodesic", t.geodesic},
+            {"curvature", t.curvature},
+            {"field", t.field},
+            {"poisson", t.poisson},
+            {"total", t.total}};
+}
+
+// One mesh, in this (fresh) process.
+int run_child(const BenchArgs& args) {
+    prepare_heap(0);
+    const auto t0 = Clock::now();
+    const geometry::Mesh mesh = load_bench_mesh(args.child);
+    const double load = ms_since(t0);
+    const int source = 0;
+    const geometry::UResult first = geometry::compute_u(mesh, source);
+    std::vector<double> g, c, f, p, total;
+    for (int i = 0; i < args.repeats; ++i) {
+        const geometry::UResult r = geometry::compute_u(mesh, source);
+        g.push_back(r.timings.geodesic);
+        c.push_back(r.timings.curvature);
+        f.push_back(r.timings.field);
+        p.push_back(r.timings.poisson);
+        total.push_back(r.timings.total);
+    }
+    const geometry::UCoordinateSolver solver(mesh);
+    std::vector<double> again;
+    for (int i = 0; i < std::max(3, args.repeats); ++i) {
+        const int s = static_cast<int>((static_cast<long long>(i + 1) * 7919) % mesh.V.rows());
+        again.push_back(solver.solve(s).timings.total);
+    }
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    nlohmann::json out = {{"mesh", args.child},
+                          {"vertices", mesh.V.rows()},
+                          {"triangles", mesh.F.rows()},
+                          {"load_ms", load},
+                          {"first", stage_json(first.timings)},
+                          {"warm",
+                           {{"geodesic", median(g)},
+                            {"curvature", median(c)},
+                            {"field", median(f)},
+                            {"poisson", median(p)},
+                            {"total", median(total)}}},
+                          {"new_source_ms", median(again)},
+                          {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
+    std::printf("%s\n", out.dump().c_str());
+    return 0;
+}
+
+// Runs `self bench geometry --child SPEC --repeats N`, returns its stdout.
+std::string run_in_child(const std::string& spec, int repeats) {
+    int fds[2];
+    if (pipe(fds) != 0) {
+        throw std::runtime_error("bench: cannot create a pipe");
+    }
+    const pid_t pid = fork();
+    if (pid < 0) {
+        throw std::runtime_error("bench: cannot fork");
+    }
+    if (pid == 0) {
+        dup2(fds[1], STDOUT_FILENO);
+        close(fds[0]);
+        close(fds[1]);
+        const std::string reps = std::to_string(repeats);
+        execl("/proc/self/exe", "ramus", "bench", "geometry", "--child", spec.c_str(), "--repeats",
+              reps.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    close(fds[1]);
+    std::string text;
+    char buf[4096];
+    ssize_t n;
+    while ((n = read(fds[0], buf, sizeof buf)) > 0) {
+        text.append(buf, static_cast<size_t>(n));
+    }
+    close(fds[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        return {};
+    }
+    return text;
+}
+
+std::vector<std::string> default_meshes() {
+    std::vector<std::filesystem::path> dirs;
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        dirs.push_back(exe.parent_path() / ".." / ".." / "shared" / "data" / "meshes");
+    }
+    dirs.push_back(std::filesystem::current_path() / ".." / "shared" / "data" / "meshes");
+    for (const auto& d : dirs) {
+        if (!std::filesystem::is_directory(d, ec)) {
+            continue;
+        }
+        std::vector<std::string> out;
+        for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
+            if (e.path().extension() == ".ply") {
+                out.push_back(std::filesystem::weakly_canonical(e.path()).string());
+            }
+        }
+        std::sort(out.begin(), out.end());
+        if (!out.empty()) {
+            return out;
+        }
+    }
+    return {};
+}
+
+int run_bench(const BenchArgs& args) {
+    if (!args.child.empty()) {
+        return run_child(args);
+    }
+    std::vector<std::string> meshes = args.meshes.empty() ? default_meshes() : args.meshes;
+    if (meshes.empty()) {
+        throw std::invalid_argument("no meshes given and none found in ../shared/data/meshes");
+    }
+    std::printf("U pipeline, ms (first = fresh process, warm = median of %d); source vertex 0\n",
+                args.repeats);
+    std::printf("%-28s %9s | %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s | %7s %7s\n", "mesh",
+                "triangles", "geo1", "curv1", "field1", "pois1", "total1", "geo", "curv", "field",
+                "pois", "total", "newsrc", "MiB");
+    int failures = 0;
+    for (const std::string& spec : meshes) {
+        const std::string text = run_in_child(spec, args.repeats);
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(text);
+        } catch (const std::exception&) {
+            std::printf("%-28s failed (see stderr)\n", spec.c_str());
+            ++failures;
+            continue;
+        }
+        const auto& a = j["first"];
+        const auto& w = j["warm"];
+        std::string name = std::filesystem::path(spec).stem().string();
+        if (name.empty() || spec.find(':') != std::string::npos) {
+            name = spec;
+        }
+        std::printf("%-28s %9ld | %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f | "
+                    "%7.1f %7.0f\n",
+                    name.substr(0, 28).c_str(), j["triangles"].get<long>(),
+                    a["geodesic"].get<double>(), a["curvature"].get<double>(),
+                    a["field"].get<double>(), a["poisson"].get<double>(), a["total"].get<double>(),
+                    w["geodesic"].get<double>(), w["curvature"].get<double>(),
+                    w["field"].get<double>(), w["poisson"].get<double>(), w["total"].get<double>(),
+                    j["new_source_ms"].get<double>(), j["peak_rss_mib"].get<double>());
+        std::fflush(stdout);
+    }
+    std::printf(
+        "(curvature runs on a second thread during factorization: total < sum of stages)\n");
+    return failures == 0 ? 0 : 1;
+}
+
+} // namespace
+
 void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
-    CLI::App* sub = bench.add_subcommand("geometry", "geometry benchmark (not built yet)");
-    sub->allow_extras();
-    sub->callback([&run] {
-        run = [] () -> int { throw std::runtime_error("'ramus bench geometry' is not implemented yet"); };
+    auto args = std::make_shared<BenchArgs>();
+    CLI::App* sub = bench.add_subcommand(
+        "geometry", "time the U pipeline per stage (fresh process and warm), new-source cost, "
+                    "peak memory");
+    sub->add_option("meshes", args->meshes,
+                    "mesh files, torus:NUxNV or tree:T (default: ../shared/data/meshes/*.ply)");
+    sub->add_option("--repeats", args->repeats, "warm repeats per mesh")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
+    sub->add_option("--child", args->child, "internal: benchmark one mesh in this process")
+        ->group("");
+    sub->callback([&run, args] {
+        run = [args] {
+            return run_bench(*args);
+        };
     });
 }
+
 } // namespace ramus::app
