@@ -423,7 +423,7 @@ std::vector<TubeSegment> tube_shape_segments(TubeShape shape) {
         for (int i = 0; i <= 24; ++i) {
             const double a = bend * i / 24.0;
             seg.points.emplace_back(R - R * std::cos(a), 0.0, R * std::sin(a));
-            seg.radii.push_back(1.0);
+            seg.radii.push_back(1.0 - 0.3 * i / 24.0);
         }
         s.push_back(seg);
         break;

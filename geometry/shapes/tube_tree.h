@@ -94,7 +94,7 @@ enum class TubeShape {
     y,          ///< a trunk and two children
     binary3,    ///< three levels: trunk, 2, 4 (4 tips, 3 junctions)
     wide_trunk, ///< trunk radius 2.5, two children of radius 0.6 and 0.5
-    bent,       ///< one tube bent by 120° (no junction, one tip)
+    bent,       ///< one tube bent by 120°, radius 1 → 0.7 (no junction, one tip)
 };
 
 /// Centre lines of a fixed shape.

@@ -48,7 +48,7 @@ void validate(const Mesh& mesh, const ContractionOptions& o) {
         !(o.max_laplace_weight >= o.initial_laplace_weight) || !(o.attraction_weight > 0.0) ||
         !(o.max_attraction_weight >= o.attraction_weight) || !(o.area_ratio_stop >= 0.0) ||
         !(o.min_area_decrease >= 0.0 && o.min_area_decrease < 1.0) || o.max_iterations < 1 ||
-        o.max_iterations > 1000 || !(o.max_cotan_weight > 0.0) ||
+        o.stall_patience < 0 || o.max_iterations > 1000 || !(o.max_cotan_weight > 0.0) ||
         !(o.min_cotan_weight <= o.max_cotan_weight)) {
         throw InvalidInput("contraction: invalid options");
     }
@@ -108,6 +108,9 @@ ContractionResult contract_mesh(const Mesh& mesh, const ContractionOptions& opti
     Eigen::MatrixX3d rhs(n, 3);
     Eigen::VectorXd wh2(n);
     double wl = options.initial_laplace_weight;
+    Eigen::MatrixX3d best = P;
+    double best_ratio = 1.0;
+    int stalled = 0;
     for (int iter = 0; iter < options.max_iterations; ++iter) {
         // L on the current positions, cotangent weights clamped, diagonal = −(column sum).
         assembler.assemble_values(P, L.valuePtr());
@@ -182,25 +185,31 @@ ContractionResult contract_mesh(const Mesh& mesh, const ContractionOptions& opti
         }
         const Eigen::Vector3d box = next.colwise().maxCoeff() - next.colwise().minCoeff();
         if ((box.array() > 1.2 * box0.array() + 1e-12).any()) {
-            break; // diverging: keep the previous positions
+            break; // diverging: keep the best positions so far
         }
         Eigen::VectorXd next_ring;
         const double area = one_ring_areas(next, F, next_ring);
-        const double previous = result.area_ratio.empty() ? 1.0 : result.area_ratio.back();
-        if (area / area0 > (1.0 - options.min_area_decrease) * previous) {
-            break; // stalled: keep the previous positions
-        }
+        const double ratio = area / area0;
+        const bool improved = ratio <= (1.0 - options.min_area_decrease) * best_ratio;
         P = std::move(next);
         ring = std::move(next_ring);
-        result.area_ratio.push_back(area / area0);
+        result.area_ratio.push_back(ratio);
         result.iterations = iter + 1;
-        if (area / area0 < options.area_ratio_stop) {
+        if (improved) {
+            best_ratio = ratio;
+            best = P;
+            result.best_iteration = iter + 1;
+            stalled = 0;
+        } else if (++stalled > options.stall_patience) {
+            break; // contraction has stalled: the best positions are kept
+        }
+        if (ratio < options.area_ratio_stop) {
             break;
         }
         wl = std::min(wl * options.laplace_weight_growth, options.max_laplace_weight);
     }
     result.iterate_ms = ms_since(t_iter);
-    result.positions = std::move(P);
+    result.positions = std::move(best);
     return result;
 }
 

@@ -49,15 +49,18 @@ struct ContractionOptions {
     double max_attraction_weight = 1e4;
     /// Stop once total area / original area falls below this.
     double area_ratio_stop = 1e-3;
-    /// Stop, keeping the positions before the step, when a step shrinks the total area by less
-    /// than this fraction (contraction has stalled; further steps only slide and degrade).
+    /// A step counts as progress when it shrinks the smallest total area so far by at least this
+    /// fraction.
     double min_area_decrease = 0.0;
+    /// Steps without a new smallest area tolerated before stopping (noise can make the area
+    /// rise for a step while wide parts still contract). The smallest-area positions are kept.
+    int stall_patience = 2;
     /// Iteration cap.
     int max_iterations = 10;
     /// Edge weights ω = cot α + cot β are clamped to [min_cotan_weight, max_cotan_weight]: the
     /// guard for the needle and obtuse triangles contraction makes (a negative ω of a flattened
     /// triangle tends to −∞ and throws vertices off; with ω ≥ 0, −L is positive semidefinite).
-    double min_cotan_weight = -1e3;
+    double min_cotan_weight = 0.0;
     double max_cotan_weight = 1e3;
 };
 
@@ -67,6 +70,8 @@ struct ContractionResult {
     int iterations = 0;
     /// Total area after each iteration over the original area (length = iterations).
     std::vector<double> area_ratio;
+    /// The iteration whose positions are returned (the smallest area; 0 = the input).
+    int best_iteration = 0;
     /// Wall time: pattern build + analysis, and the iterations, in milliseconds.
     double setup_ms = 0.0;
     double iterate_ms = 0.0;

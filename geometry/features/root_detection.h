@@ -1,0 +1,105 @@
+#pragma once
+// Automatic end-points and root of a tree-like mesh (paper Section 3, "Object-space: Root-point").
+//
+// 1. Thin the mesh by mesh contraction (Au et al. 2008, geometry/skeleton/mesh_contraction.h).
+// 2. Sphere test on the contracted points p_i: gather the contracted points within r = k·ē
+//    (ē the mean edge length of the contracted mesh, k = 3) with a k-d tree (nanoflann);
+//    n_i = (the farthest of them) − p_i; p_i is an end-point candidate when every gathered point
+//    lies in the half space {q : (q − p_i)·n_i ≥ −τ·r} (τ a small tolerance for the points that
+//    collapsed onto p_i itself).
+//    Each merged tip point must pass the same test again at 2r, 3r and at twice the local tube
+//    radius (multi-scale check against under-contracted junction spurs and domes).
+// 3. Candidates are merged into one end-point per tip: connected components of candidate
+//    vertices on the mesh, joined further when their contracted points lie within r of each
+//    other (r is the test's own scale: two candidate sets closer than one test ball see the same
+//    tip). The end-point is represented by the original-mesh vertex on the tip's axis (the
+//    vertex maximizing its offset along the tip direction minus its distance from the axis).
+// 4. Root = the end-point whose absolute mean curvature, averaged (area-weighted) over the
+//    original-surface vertices within a small radius of it (1.5 tube radii), is minimal — the
+//    widest vessel end. Mean curvature is the cotangent mean-curvature normal |L·x| / (2·A) (Meyer
+//    et al. 2003).
+//
+// Open meshes: each boundary loop is an end-point (kind loop), represented by the loop vertex
+// nearest the loop centroid; sphere-test candidates that belong to a loop's contracted end are
+// dropped. With loops only, the root is the loop of largest mean radius (the inlet convention of
+// vessel toolkits). With caps and loops, the paper's rule is applied to all ends: a loop's mean
+// curvature is averaged over the tube wall next to it (boundary vertices excluded).
+//
+// Input: a triangle mesh (any orientation; several components and boundaries are fine). Lengths
+// in the mesh's units; every radius is relative to the mesh (edge lengths, bounding box).
+#include "geometry/mesh/mesh.h"
+#include "geometry/skeleton/mesh_contraction.h"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace ramus::geometry {
+
+enum class EndpointKind { cap, loop };
+
+struct Endpoint {
+    /// Representative vertex of the input mesh, and its position.
+    int vertex = -1;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    EndpointKind kind = EndpointKind::cap;
+    /// Loop: mean distance of the loop's vertices from its centroid. Cap: a rough tube radius
+    /// (mean distance between original and contracted points near the tip; retraction inflates it).
+    double radius = 0.0;
+    /// The averaged absolute mean curvature (1/length); 0 for loops of a mesh without caps.
+    double mean_curvature = 0.0;
+    /// Cap: number of sphere-test candidate vertices merged into it. Loop: loop vertex count.
+    int support = 0;
+};
+
+struct RootDetectionOptions {
+    ContractionOptions contraction{.system = ContractionSystem::implicit_flow};
+    /// Sphere radius factor k: r = k·ē (paper: 3).
+    double k = 3.0;
+    /// τ: tolerance of the half-space test as a fraction of r.
+    double half_space_tolerance = 0.05;
+    /// Clusters with fewer candidate vertices are dropped.
+    int min_cluster_size = 1;
+    /// Each cluster's tip point must also pass the sphere test at radii 2r, 3r, ... up to
+    /// (1 + verify_scales)·r. A real tip ends a curve at every scale; under-contracted patches
+    /// at junction crotches and domes pass at r only.
+    int verify_scales = 2;
+    /// ... and at verify_radius × the tip's estimated tube radius (the mean distance between
+    /// original and contracted points near it): a tip ends a branch longer than its width,
+    /// the spurs contraction leaves at junctions do not.
+    double verify_radius = 2.0;
+    /// Mean curvature is averaged within this multiple of the end's estimated tube radius (at
+    /// least 2 mean edge lengths): it must see the tube wall next to the end, not only the cap,
+    /// which may be flat (SimVascular caps) whatever the vessel's width.
+    double curvature_radius = 1.5;
+    /// Threads for the sphere test (0: hardware concurrency, at most 8).
+    int threads = 0;
+};
+
+struct RootDetectionTimings {
+    double contraction_ms = 0.0;
+    double sphere_test_ms = 0.0; ///< k-d tree, sphere tests, clustering, representatives
+    double curvature_ms = 0.0;
+    double total_ms = 0.0;
+};
+
+struct RootDetection {
+    std::vector<Endpoint> endpoints;
+    /// Index into endpoints of the root (−1 only when no end-point was found).
+    int root = -1;
+    /// The root's representative vertex (−1 when none).
+    int root_vertex = -1;
+    /// Per vertex: 1 where the sphere test flagged the contracted point as a candidate.
+    std::vector<char> candidates;
+    /// The contracted positions (#V×3).
+    Eigen::MatrixX3d contracted;
+    int contraction_iterations = 0;
+    /// The sphere radius r used.
+    double sphere_radius = 0.0;
+    RootDetectionTimings timings;
+};
+
+/// End-points and root of `mesh`. Throws InvalidInput for an empty/non-finite mesh or bad
+/// options, SolverError if the contraction's factorization fails.
+[[nodiscard]] RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options = {});
+
+} // namespace ramus::geometry
