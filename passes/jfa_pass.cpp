@@ -26,12 +26,13 @@ struct StepPush {
     std::int32_t size[2];
     std::int32_t frame_max[2];
     std::int32_t step;
-    float inv_depth_ref;
-    float two_a;
+    float background_a;
 };
 
 struct InitPush {
     std::int32_t size[2];
+    float inv_depth_ref;
+    float two_a;
 };
 
 /// Invocations covering n pixels along one axis with b pixels per invocation spaced k apart
@@ -67,6 +68,9 @@ void validate(const JfaParams& p) {
         p.extent.height > 16384) {
         throw engine::Error("jfa: frame extent " + std::to_string(p.extent.width) + "x" +
                             std::to_string(p.extent.height) + " outside [1, 16384]");
+    }
+    if (p.max_block != 1 && p.max_block != 2) {
+        throw engine::Error("jfa: max_block must be 1 or 2");
     }
     if (p.extra_passes > 2) {
         throw engine::Error("jfa: extra_passes must be 0, 1 or 2");
@@ -129,8 +133,8 @@ std::vector<JfaStep> plan_jfa_steps(const JfaParams& params) {
         // invocations); 2x blocking along an axis wastes slots when 2k exceeds the extent.
         JfaStep best;
         double best_cost = 0.0;
-        for (std::uint32_t by = 1; by <= 2; ++by) {
-            for (std::uint32_t bx = 1; bx <= 2; ++bx) {
+        for (std::uint32_t by = 1; by <= params.max_block; by *= 2) {
+            for (std::uint32_t bx = 1; bx <= params.max_block; bx *= 2) {
                 const std::uint32_t ix = invocations(r.width, k, bx);
                 const std::uint32_t iy = invocations(r.height, k, by);
                 const double cost = double(ix) * iy * ((bx + 2) * (by + 2) * 2.0 + bx * by * 2.0);
@@ -157,15 +161,6 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
                 .set_layout(init_layout_.get())
                 .push_constants(sizeof(InitPush))
                 .build(context);
-    const char* names[4] = {"jfa_step_b11.comp", "jfa_step_b21.comp", "jfa_step_b12.comp",
-                            "jfa_step_b22.comp"};
-    for (int i = 0; i < 4; ++i) {
-        steps_[i] = engine::ComputePipelineBuilder()
-                        .shader(names[i])
-                        .set_layout(step_layout_.get())
-                        .push_constants(sizeof(StepPush))
-                        .build(context);
-    }
     for (auto& pool : pools_) {
         pool = engine::DescriptorPool(context, kSetsPerFrame,
                                       {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSetsPerFrame * 3},
@@ -201,8 +196,16 @@ VkDescriptorSet JfaKernels::step_set(VkImageView src, VkImageView dst, VkImageVi
     return set;
 }
 
-const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by) const {
-    return steps_[variant_index(bx, by)];
+const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by) {
+    engine::Pipeline& p = steps_[variant_index(bx, by)];
+    if (!p) {
+        p = engine::ComputePipelineBuilder()
+                .shader("jfa_step_b" + std::to_string(bx) + std::to_string(by) + ".comp")
+                .set_layout(step_layout_.get())
+                .push_constants(sizeof(StepPush))
+                .build(*context_);
+    }
+    return p;
 }
 
 JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const JfaParams& params,
@@ -230,7 +233,8 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
             d.seed1 = b.write(seeds.images[1], Access::StorageWrite);
             d.keys = b.write(keys, Access::StorageWrite);
         },
-        [&kernels, extent](PassContext& ctx, const InitData& d) {
+        [&kernels, extent, inv_ref = 1.0f / params.depth_ref,
+         two_a = 2.0f * params.exponent](PassContext& ctx, const InitData& d) {
             kernels.begin_frame();
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkDescriptorSet set = kernels.init_set(
@@ -240,7 +244,8 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
                                     nullptr);
-            const InitPush push{{std::int32_t(extent.width), std::int32_t(extent.height)}};
+            const InitPush push{
+                {std::int32_t(extent.width), std::int32_t(extent.height)}, inv_ref, two_a};
             vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                                &push);
             vkCmdDispatch(cmd, div_up(extent.width, kGroupX), extent.height, 1);
@@ -249,8 +254,7 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
     seeds.advance(init.seed0);
     keys = init.keys;
 
-    const float inv_ref = 1.0f / params.depth_ref;
-    const float two_a = 2.0f * params.exponent;
+    const float background_a = params.exponent > 0.0f ? 1.0f : 0.0f;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const JfaStep st = steps[i];
         struct StepData {
@@ -263,7 +267,7 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                 d.keys = b.read(keys, Access::StorageRead);
                 d.dst = b.write(seeds.target(), Access::StorageWrite);
             },
-            [&kernels, st, region, extent, inv_ref, two_a](PassContext& ctx, const StepData& d) {
+            [&kernels, st, region, extent, background_a](PassContext& ctx, const StepData& d) {
                 VkCommandBuffer cmd = ctx.command_buffer();
                 const VkDescriptorSet set = kernels.step_set(
                     ctx.image_view(d.src), ctx.image_view(d.dst), ctx.image_view(d.keys));
@@ -276,15 +280,15 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                     {std::int32_t(region.width), std::int32_t(region.height)},
                     {std::int32_t(extent.width) - 1, std::int32_t(extent.height) - 1},
                     std::int32_t(st.step),
-                    inv_ref,
-                    two_a};
+                    background_a};
                 vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                                    &push);
                 vkCmdDispatch(cmd, div_up(st.invocations_x, kGroupX), st.invocations_y, 1);
             });
         seeds.advance(sd.dst);
     }
-    return {seeds.current(), keys, static_cast<std::uint32_t>(steps.size())};
+    return {seeds.current(), keys, static_cast<std::uint32_t>(steps.size()), params.depth_ref,
+            params.exponent};
 }
 
 } // namespace ramus::passes

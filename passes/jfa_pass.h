@@ -6,8 +6,14 @@
 //         depth (sampled; R32_SFLOAT linear view depth, > 0 on surface and contour pixels)
 // Writes: seeds (graph ping-pong pair "jfa.seeds", R32_UINT: nearest eligible contour pixel
 //               packed x | y << 16, 0xffffffff = none; storage image)
-//         keys  ("jfa.keys", R32_SFLOAT: 0 background, +depth surface, -depth contour)
-// Queue:  compute. Shaders: jfa_init.comp, jfa_step_b{11,21,12,22}.comp (64x1 workgroups).
+//         keys  ("jfa.keys", R32_SFLOAT: 0 background, +w(depth) surface, -w(depth) contour with
+//               w(z) = (z / depth_ref)^(2a), see shaders/common/jfa_common.glsl)
+// Queue:  compute. Shaders: jfa_init.comp, jfa_step_b{1,2}{1,2}.comp (64x1 workgroups).
+//
+// Register blocking: an invocation owns BX x BY pixels spaced k apart whose 3x3 taps overlap, so
+// the seeds and seed weights of (BX+2)(BY+2) taps serve 9 BX BY candidates; on lavapipe the cost
+// follows the 32-bit values loaded per pixel (LAVAPIPE.md). The result is identical to the
+// one-pixel-per-invocation JFA.
 //
 // Ranking (exact within what the JFA propagates): a contour pixel is its own seed; a surface pixel
 // takes the nearest seed (pixels, Euclidean) whose depth is larger than its own (no pixel refers to
@@ -54,6 +60,10 @@ struct JfaParams {
     JfaRegion region{};
     /// JFA+k: extra steps after the last step of size 1 (0, 1 or 2).
     std::uint32_t extra_passes = 0;
+    /// Largest register blocking per axis (1 or 2 pixels per invocation); 1 gives the classic
+    /// one-pixel-per-invocation JFA (for comparisons). Measured on lavapipe at 1080p: 2x2 is
+    /// ~1.5x faster than 1x1; 4x1, 4x2 and 4x4 were slower than 2x2 (register pressure).
+    std::uint32_t max_block = 2;
 };
 
 struct JfaInputs {
@@ -64,7 +74,9 @@ struct JfaInputs {
 struct JfaOutputs {
     engine::ImageHandle seeds; ///< the ping-pong image holding the final seeds
     engine::ImageHandle keys;
-    std::uint32_t steps = 0; ///< JFA step dispatches recorded (without init)
+    std::uint32_t steps = 0;    ///< JFA step dispatches recorded (without init)
+    float key_depth_ref = 1.0f; ///< the key encoding, for add_v_resolve_pass
+    float key_exponent = 3.0f;
 };
 
 /// One planned step: size k and the pixels-per-invocation blocking (BX x BY, 1 or 2 each).
@@ -96,7 +108,8 @@ public:
                              VkImageView seed1, VkImageView keys);
     VkDescriptorSet step_set(VkImageView src, VkImageView dst, VkImageView keys);
     const engine::Pipeline& init_pipeline() const { return init_; }
-    const engine::Pipeline& step_pipeline(std::uint32_t bx, std::uint32_t by) const;
+    /// Created on first use (each costs an LLVM compile on lavapipe).
+    const engine::Pipeline& step_pipeline(std::uint32_t bx, std::uint32_t by);
 
 private:
     engine::Context* context_;

@@ -15,6 +15,8 @@ using engine::ImageHandle;
 struct Push {
     std::int32_t size[2];
     float pixel_scale[2];
+    float depth_ref;
+    float two_a;
 };
 
 } // namespace
@@ -72,6 +74,9 @@ VResolveOutputs add_v_resolve_pass(engine::RenderGraph& graph, VResolveKernels& 
         ps.offset < 0.0f || (ps.scale == 0.0f && ps.offset == 0.0f)) {
         throw engine::Error("v_resolve: pixel scale must be finite, non-negative and non-zero");
     }
+    if (!(params.key_depth_ref > 0.0f) || !(params.key_exponent >= 0.0f)) {
+        throw engine::Error("v_resolve: key encoding must have depth_ref > 0 and exponent >= 0");
+    }
     ImageHandle v =
         graph.create_image("v", engine::ImageDesc::frame_relative(VK_FORMAT_R32_SFLOAT));
     struct Data {
@@ -84,7 +89,8 @@ VResolveOutputs add_v_resolve_pass(engine::RenderGraph& graph, VResolveKernels& 
             d.keys = b.read(inputs.keys, Access::StorageRead);
             d.v = b.write(v, Access::StorageWrite);
         },
-        [&kernels, extent, ps](engine::PassContext& ctx, const Data& d) {
+        [&kernels, extent, ps, ref = params.key_depth_ref,
+         two_a = 2.0f * params.key_exponent](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkDescriptorSet set = kernels.next_set(
                 ctx.image_view(d.seeds), ctx.image_view(d.keys), ctx.image_view(d.v));
@@ -93,7 +99,9 @@ VResolveOutputs add_v_resolve_pass(engine::RenderGraph& graph, VResolveKernels& 
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
                                     nullptr);
             const Push push{{std::int32_t(extent.width), std::int32_t(extent.height)},
-                            {ps.scale, ps.offset}};
+                            {ps.scale, ps.offset},
+                            ref,
+                            two_a};
             vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                                &push);
             vkCmdDispatch(cmd, (extent.width + 63) / 64, extent.height, 1);

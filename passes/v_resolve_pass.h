@@ -36,6 +36,10 @@ PixelScale orthographic_pixel_scale(float view_height, std::uint32_t height);
 struct VResolveParams {
     VkExtent2D extent{0, 0}; ///< the frame size the graph is compiled with
     PixelScale pixel_scale{};
+    /// The JFA's key encoding (JfaOutputs::key_depth_ref, key_exponent): keys hold
+    /// w(z) = (z / depth_ref)^(2 exponent), or z for exponent 0.
+    float key_depth_ref = 1.0f;
+    float key_exponent = 3.0f;
 };
 
 struct VResolveInputs {

@@ -16,6 +16,8 @@ layout(set = 0, binding = 4, r32f) uniform writeonly image2D key_out;
 
 layout(push_constant) uniform Push {
     ivec2 size;
+    float inv_depth_ref;
+    float two_a;
 } pc;
 
 void main() {
@@ -27,9 +29,9 @@ void main() {
     const float z = texelFetch(depth_tex, p, 0).r;
     const bool contour = m > 0.75;
     const bool surface = !contour && m > 0.25;
-    // A contour pixel needs a positive depth to act as a seed (its -key is read as the depth).
-    const float zc = max(z, 1e-30);
+    // Weights stay positive and finite: a seed needs a non-zero key.
+    const float wz = clamp(jfa_weight(max(z, 1e-30), pc.inv_depth_ref, pc.two_a), 1e-37, 1e37);
     imageStore(seed_out, p, uvec4(contour ? jfa_pack(p) : JFA_NO_SEED));
     imageStore(seed_other, p, uvec4(JFA_NO_SEED));
-    imageStore(key_out, p, vec4(contour ? -zc : (surface ? z : 0.0)));
+    imageStore(key_out, p, vec4(contour ? -wz : (surface && z > 0.0 ? wz : 0.0)));
 }

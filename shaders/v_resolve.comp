@@ -17,6 +17,8 @@ layout(set = 0, binding = 2, r32f) uniform writeonly image2D v_out;
 layout(push_constant) uniform Push {
     ivec2 size;
     vec2 pixel_scale;
+    float depth_ref; // the JFA's key encoding (common/jfa_common.glsl)
+    float two_a;
 } pc;
 
 void main() {
@@ -26,7 +28,8 @@ void main() {
     }
     const uint s = imageLoad(seed_in, p).x;
     const ivec2 q = jfa_unpack(s);
-    const float z = -imageLoad(key_img, min(q, pc.size - 1)).x;
+    const float z =
+        jfa_depth_of_weight(-imageLoad(key_img, min(q, pc.size - 1)).x, pc.depth_ref, pc.two_a);
     const vec2 d = vec2(q - p);
     const float v = length(d) * (pc.pixel_scale.x * z + pc.pixel_scale.y);
     imageStore(v_out, p, vec4(s == JFA_NO_SEED ? JFA_INF : v));

@@ -5,10 +5,10 @@
 // shared, so a 2x2 block loads 16 seeds + 16 seed depths instead of 4 * (9 + 9): on lavapipe the
 // cost follows the 32-bit values fetched per pixel (LAVAPIPE.md).
 //
-// Includers define BX and BY (1 or 2, 4) before including. Taps are clamped to the region
+// Includers define BX and BY (1 or 2) before including. Taps are clamped to the region
 // (branchless); the region is the part of the frame the JFA covers (all of it in full mode).
 // Ranking: surface pixels minimise d^2 among seeds with depth > own depth; contour pixels keep
-// themselves (distance 0); background pixels minimise d^2 * (d_seed / d_ref)^(2a).
+// themselves (distance 0); background pixels minimise d^2 * w_seed = d^2 (d_seed / d_ref)^(2a).
 #include "common/jfa_common.glsl"
 
 layout(local_size_x = 64, local_size_y = 1) in;
@@ -22,8 +22,7 @@ layout(push_constant) uniform Push {
     ivec2 size;          // region size
     ivec2 frame_max;     // frame size - 1 (clamps seed-depth fetches)
     int step;            // k
-    float inv_depth_ref; // 1 / reference depth: keeps (d/d_ref)^(2a) in float range
-    float two_a;         // 2a: exponent applied with squared distances
+    float background_a;  // 1: background ranks by d^2 * w_seed; 0 (a = 0): by d^2 alone
 } pc;
 
 int block_base(int i, int k, int b) {
@@ -43,8 +42,8 @@ void main() {
 
     uint tap_seed[BY + 2][BX + 2];
     vec2 tap_pos[BY + 2][BX + 2];
-    float tap_depth[BY + 2][BX + 2]; // -inf for no seed
-    float tap_bg_w[BY + 2][BX + 2];  // background weight, +inf for no seed
+    float tap_w[BY + 2][BX + 2];    // seed weight w(depth), -inf for no seed
+    float tap_bg_w[BY + 2][BX + 2]; // background factor, +inf for no seed
     for (int ty = 0; ty < BY + 2; ++ty) {
         const int cy = clamp(base.y + (ty - 1) * k, lo.y, hi.y);
         for (int tx = 0; tx < BX + 2; ++tx) {
@@ -53,11 +52,11 @@ void main() {
             const ivec2 q = jfa_unpack(s);
             const float key = imageLoad(key_img, min(q, pc.frame_max)).x;
             const bool valid = s != JFA_NO_SEED;
-            const float z = valid ? -key : -JFA_INF;
+            const float w = valid ? -key : -JFA_INF;
             tap_seed[ty][tx] = s;
             tap_pos[ty][tx] = vec2(q);
-            tap_depth[ty][tx] = z;
-            tap_bg_w[ty][tx] = z > 0.0 ? pow(z * pc.inv_depth_ref, pc.two_a) : JFA_INF;
+            tap_w[ty][tx] = w;
+            tap_bg_w[ty][tx] = valid ? (pc.background_a > 0.0 ? w : 1.0) : JFA_INF;
         }
     }
     for (int b = 0; b < BY; ++b) {
@@ -76,7 +75,7 @@ void main() {
             for (int dy = 0; dy < 3; ++dy) {
                 for (int dx = 0; dx < 3; ++dx) {
                     const vec2 d = tap_pos[b + dy][a + dx] - pf;
-                    const float surf_w = tap_depth[b + dy][a + dx] > threshold ? 1.0 : JFA_INF;
+                    const float surf_w = tap_w[b + dy][a + dx] > threshold ? 1.0 : JFA_INF;
                     const float m = dot(d, d) * (bg ? tap_bg_w[b + dy][a + dx] : surf_w);
                     const bool better = m < best;
                     best = better ? m : best;

@@ -251,3 +251,18 @@ TEST(JfaVk, PlanFollowsLog2AndCap) {
     EXPECT_EQ(steps[7].step, 2u);
     EXPECT_EQ(steps[8].step, 1u);
 }
+
+// Register blocking changes only which invocation computes a pixel, not the taps it sees.
+TEST(JfaVk, BlockedStepsEqualOnePixelPerInvocation) {
+    ramus::test::VRunner runner;
+    const int w = 203, h = 157;
+    const img::TubeScene s = img::rasterize_tubes(w, h, img::demo_tubes(w, h), 0.02f);
+    JfaParams p;
+    p.depth_ref = 10.0f;
+    p.max_block = 1;
+    const auto one = runner.run(s, p);
+    p.max_block = 2;
+    const auto blocked = runner.run(s, p);
+    EXPECT_EQ(one.seeds, blocked.seeds);
+    runner.expect_validation_clean();
+}

@@ -5,6 +5,7 @@
 #include "engine/image/tube_scene.h"
 #include "engine/vulkan/buffer.h"
 #include "engine/vulkan/context.h"
+#include "engine/vulkan/graph_backend.h"
 #include "engine/vulkan/image.h"
 #include "engine/vulkan/transfer.h"
 #include "passes/jfa_pass.h"
@@ -13,52 +14,12 @@
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
-#include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <vector>
 
 namespace ramus::test {
-
-/// Minimal GraphBackend on engine::Image/Buffer (used until the engine's Vulkan backend is
-/// linked in; same contract).
-class TestGraphBackend final : public engine::GraphBackend {
-public:
-    explicit TestGraphBackend(engine::Context& ctx) : ctx_(&ctx) {}
-    engine::PhysicalImage create_image(const engine::PhysicalImageDesc& d) override {
-        engine::ImageCreateInfo info;
-        info.format = d.format;
-        info.extent = d.extent;
-        info.usage = d.usage;
-        info.aspect = d.aspect;
-        auto img = std::make_unique<engine::Image>(*ctx_, info);
-        engine::PhysicalImage p{img->handle(), img->view(), img->allocation().size, next_};
-        images_[next_++] = std::move(img);
-        return p;
-    }
-    void destroy_image(const engine::PhysicalImage& p) override {
-        ctx_->wait_idle();
-        images_.erase(p.backend_id);
-    }
-    engine::PhysicalBuffer create_buffer(const engine::PhysicalBufferDesc& d) override {
-        auto buf = std::make_unique<engine::Buffer>(*ctx_, d.size, d.usage,
-                                                    engine::MemoryUsage::DeviceLocal);
-        engine::PhysicalBuffer p{buf->handle(), d.size, next_};
-        buffers_[next_++] = std::move(buf);
-        return p;
-    }
-    void destroy_buffer(const engine::PhysicalBuffer& p) override {
-        ctx_->wait_idle();
-        buffers_.erase(p.backend_id);
-    }
-
-private:
-    engine::Context* ctx_;
-    std::uint64_t next_ = 1;
-    std::map<std::uint64_t, std::unique_ptr<engine::Image>> images_;
-    std::map<std::uint64_t, std::unique_ptr<engine::Buffer>> buffers_;
-};
 
 struct VFrame {
     int width = 0, height = 0;
@@ -145,8 +106,8 @@ public:
         const auto mask_h = import("mask", mask_img);
         const auto depth_h = import("depth", depth_img);
         const passes::JfaOutputs out = passes::add_jfa_pass(g, jfa_, jfa, {mask_h, depth_h});
-        const passes::VResolveOutputs vo =
-            passes::add_v_resolve_pass(g, vres_, {extent, scale}, {out.seeds, out.keys});
+        const passes::VResolveOutputs vo = passes::add_v_resolve_pass(
+            g, vres_, {extent, scale, out.key_depth_ref, out.key_exponent}, {out.seeds, out.keys});
         struct Rb {
             engine::ImageHandle seeds, keys, v;
             engine::BufferHandle b0, b1, b2;
@@ -207,7 +168,7 @@ public:
 
 private:
     engine::Context ctx_;
-    TestGraphBackend backend_;
+    engine::VulkanGraphBackend backend_;
     passes::JfaKernels jfa_;
     passes::VResolveKernels vres_;
     VkDeviceSize last_transient_bytes_ = 0;

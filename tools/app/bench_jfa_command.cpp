@@ -1,14 +1,357 @@
-// `ramus bench jfa` — placeholder until its issue lands; replaced by the real command.
+// `ramus bench jfa` — GPU timing of the screen-space V (depth-aware JFA + V resolve) over a list
+// of resolutions, in two modes:
+//   full:    the paper's setting: every pixel, all ceil(log2(max(w, h))) steps, exact depth filter
+//   default: the engine's mode: steps capped by the largest distance the frame needs (widest
+//            tube half-width on screen, glow radius) and work limited to the bounding rectangle
+//            of the surface plus the glow radius
+// GPU timestamps around the JFA step dispatches (gpu_ms) and around the whole V computation
+// (seed init + steps + V resolve: v_ms); median/min over --runs runs after warm-up. The project's
+// CPU exact EDT (Felzenszwalb-Huttenlocher) runs on the same seed image for the JFA/EDT ratio.
+// Scene: procedurally rasterised branching tubes (engine/image/tube_scene.h) with a crossing.
+#include "engine/graph/render_graph.h"
+#include "engine/image/exact_edt.h"
+#include "engine/image/tube_scene.h"
+#include "engine/vulkan/context.h"
+#include "engine/vulkan/graph_backend.h"
+#include "engine/vulkan/image.h"
+#include "engine/vulkan/timestamps.h"
+#include "engine/vulkan/transfer.h"
+#include "passes/jfa_pass.h"
+#include "passes/v_resolve_pass.h"
 #include "tools/app/commands.h"
+#include "tools/app/svg_plot.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace ramus::app {
+namespace {
+
+struct Options {
+    std::string sizes = "640x480,1024x768,1920x1080,2560x1440,3840x2160";
+    std::string modes = "full,default";
+    std::string csv;
+    std::string plot;
+    int runs = 7;
+    int warmup = 2;
+    float glow_px = 24.0f;
+    unsigned extra = 0;
+};
+
+struct Size {
+    std::uint32_t w = 0, h = 0;
+};
+
+std::vector<Size> parse_sizes(const std::string& text) {
+    std::vector<Size> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        unsigned w = 0, h = 0;
+        char x = 0;
+        std::istringstream is(item);
+        if (!(is >> w >> x >> h) || (x != 'x' && x != 'X') || !is.eof() || w < 16 || h < 16 ||
+            w > 8192 || h > 8192) {
+            throw std::invalid_argument("--sizes: '" + item +
+                                        "' is not WxH with 16 <= W, H <= 8192");
+        }
+        out.push_back({w, h});
+    }
+    if (out.empty()) {
+        throw std::invalid_argument("--sizes: no size given");
+    }
+    return out;
+}
+
+std::vector<std::string> parse_modes(const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream ss(text);
+    std::string m;
+    while (std::getline(ss, m, ',')) {
+        if (m != "full" && m != "default" && m != "full-b1") {
+            throw std::invalid_argument("--modes: unknown mode '" + m +
+                                        "' (full, default, full-b1)");
+        }
+        out.push_back(m);
+    }
+    if (out.empty()) {
+        throw std::invalid_argument("--modes: no mode given");
+    }
+    return out;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Timestamps around the JFA steps and around init..resolve, hooked into graph execution.
+class VTimer final : public engine::PassTimer {
+public:
+    VTimer(engine::TimestampQueries& q, std::string last_step)
+        : q_(q), last_(std::move(last_step)) {}
+    void begin_pass(VkCommandBuffer cmd, std::uint32_t, std::string_view name) override {
+        if (name == "jfa.init") {
+            v_ = q_.begin(cmd, "v");
+        } else if (name.starts_with("jfa.step") && jfa_ == kNone) {
+            jfa_ = q_.begin(cmd, "jfa");
+        }
+    }
+    void end_pass(VkCommandBuffer cmd, std::uint32_t, std::string_view name) override {
+        if (name.starts_with(last_)) {
+            q_.end(cmd, jfa_);
+        } else if (name == "v.resolve") {
+            q_.end(cmd, v_);
+        }
+    }
+    void reset() { v_ = jfa_ = kNone; }
+
+private:
+    static constexpr std::uint32_t kNone = ~0u;
+    engine::TimestampQueries& q_;
+    std::string last_;
+    std::uint32_t v_ = kNone, jfa_ = kNone;
+};
+
+struct Row {
+    Size size;
+    std::string mode;
+    std::uint32_t passes = 0;
+    double gpu_median = 0, gpu_min = 0, wall_median = 0, v_median = 0, edt_ms = 0;
+    double transient_mb = 0;
+};
+
+int run_bench(const Options& opt) {
+    const std::vector<Size> sizes = parse_sizes(opt.sizes);
+    const std::vector<std::string> modes = parse_modes(opt.modes);
+    if (opt.runs < 7) {
+        throw std::invalid_argument("--runs must be at least 7");
+    }
+    if (opt.extra > 2) {
+        throw std::invalid_argument("--extra must be 0, 1 or 2");
+    }
+    if (!(opt.glow_px >= 0.0f) || opt.glow_px > 4096.0f) {
+        throw std::invalid_argument("--glow must be in [0, 4096] pixels");
+    }
+    engine::Context ctx;
+    engine::VulkanGraphBackend backend(ctx);
+    passes::JfaKernels jfa(ctx);
+    passes::VResolveKernels vres(ctx);
+    engine::TimestampQueries queries(ctx, 4);
+    const std::string device = ctx.device_name();
+    std::fprintf(stderr, "device: %s\n", device.c_str());
+    std::printf("%-10s %-8s %6s %10s %10s %10s %10s %9s %8s %10s\n", "size", "mode", "passes",
+                "jfa_med", "jfa_min", "v_med", "wall_med", "edt_ms", "jfa/edt", "transient");
+
+    std::vector<Row> rows;
+    const float fovy = 40.0f * 3.14159265f / 180.0f;
+    const float scene_depth = 10.0f;
+    for (const Size sz : sizes) {
+        const int w = int(sz.w), h = int(sz.h);
+        const auto tubes = engine::image::demo_tubes(w, h);
+        const passes::PixelScale scale = passes::perspective_pixel_scale(fovy, sz.h);
+        const engine::image::TubeScene scene =
+            engine::image::rasterize_tubes(w, h, tubes, scale.scale * scene_depth);
+        // CPU exact EDT on the same seeds (contour pixels).
+        std::vector<std::uint8_t> seeds(scene.mask.size());
+        int x0 = w, y0 = h, x1 = -1, y1 = -1;
+        for (std::size_t i = 0; i < seeds.size(); ++i) {
+            seeds[i] = scene.mask[i] == 255;
+            if (scene.mask[i] != 0) {
+                const int x = int(i % w), y = int(i / w);
+                x0 = std::min(x0, x);
+                y0 = std::min(y0, y);
+                x1 = std::max(x1, x);
+                y1 = std::max(y1, y);
+            }
+        }
+        std::vector<double> edt_runs;
+        for (int r = 0; r < 3; ++r) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const auto edt = engine::image::exact_edt(w, h, seeds);
+            edt_runs.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count());
+        }
+        const double edt_ms = median(edt_runs);
+
+        const VkExtent2D extent{sz.w, sz.h};
+        engine::Image mask_img(ctx, {VK_FORMAT_R8_UNORM, extent,
+                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+        engine::Image depth_img(ctx,
+                                {VK_FORMAT_R32_SFLOAT, extent,
+                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
+        engine::upload_image(ctx, mask_img, std::as_bytes(std::span(scene.mask)),
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        engine::upload_image(ctx, depth_img, std::as_bytes(std::span(scene.depth)),
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+
+        for (const std::string& mode : modes) {
+            passes::JfaParams p;
+            p.extent = extent;
+            p.depth_ref = scene_depth;
+            p.extra_passes = opt.extra;
+            if (mode == "full-b1") {
+                p.max_block = 1; // register blocking off, for comparison
+            }
+            if (mode == "default" && x1 >= 0) {
+                float widest = 0.0f;
+                for (const auto& t : tubes) {
+                    widest = std::max(widest, t.radius_px);
+                }
+                const int g = int(std::ceil(opt.glow_px));
+                p.max_distance_px = std::uint32_t(std::max(std::ceil(widest), float(g)));
+                const int rx0 = std::max(0, x0 - g), ry0 = std::max(0, y0 - g);
+                const int rx1 = std::min(w - 1, x1 + g), ry1 = std::min(h - 1, y1 + g);
+                p.region = {rx0, ry0, std::uint32_t(rx1 - rx0 + 1), std::uint32_t(ry1 - ry0 + 1)};
+            }
+            engine::RenderGraph graph(backend);
+            const engine::ResourceState sampled{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                                                VK_ACCESS_2_NONE};
+            auto import = [&](const char* name, engine::Image& img) {
+                engine::ImportedImage ii;
+                ii.image = img.handle();
+                ii.view = img.view();
+                ii.format = img.format();
+                ii.extent = extent;
+                ii.initial = sampled;
+                ii.final = sampled;
+                return graph.import_image(name, ii);
+            };
+            const auto mask_h = import("mask", mask_img);
+            const auto depth_h = import("depth", depth_img);
+            const passes::JfaOutputs jo = passes::add_jfa_pass(graph, jfa, p, {mask_h, depth_h});
+            const passes::VResolveOutputs vo = passes::add_v_resolve_pass(
+                graph, vres, {extent, scale, jo.key_depth_ref, jo.key_exponent},
+                {jo.seeds, jo.keys});
+            graph.add_pass("v.consumer", engine::PassKind::Compute,
+                           [&](engine::PassBuilder& b) {
+                               b.read(vo.v, engine::Access::StorageRead);
+                               b.side_effect();
+                           },
+                           {});
+            graph.compile(extent);
+            VTimer timer(queries, "jfa.step" + std::to_string(jo.steps - 1) + ".");
+            std::vector<double> gpu, vms, wall;
+            for (int r = 0; r < opt.warmup + opt.runs; ++r) {
+                queries.reset();
+                timer.reset();
+                const auto t0 = std::chrono::steady_clock::now();
+                ctx.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timer); });
+                const double wall_ms =
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
+                const auto res = queries.results();
+                if (r < opt.warmup || res.size() < 2) {
+                    continue;
+                }
+                vms.push_back(res[0].gpu_ms);
+                gpu.push_back(res[1].gpu_ms);
+                wall.push_back(wall_ms);
+            }
+            Row row;
+            row.size = sz;
+            row.mode = mode;
+            row.passes = jo.steps;
+            row.gpu_median = median(gpu);
+            row.gpu_min = *std::min_element(gpu.begin(), gpu.end());
+            row.wall_median = median(wall);
+            row.v_median = median(vms);
+            row.edt_ms = edt_ms;
+            row.transient_mb = double(graph.transient_memory_bytes()) / 1e6;
+            rows.push_back(row);
+            std::printf("%4ux%-5u %-8s %6u %10.2f %10.2f %10.2f %10.2f %9.2f %8.2f %7.1f MB\n",
+                        sz.w, sz.h, mode.c_str(), row.passes, row.gpu_median, row.gpu_min,
+                        row.v_median, row.wall_median, row.edt_ms, row.gpu_median / row.edt_ms,
+                        row.transient_mb);
+            std::fflush(stdout);
+        }
+    }
+
+    if (!opt.csv.empty()) {
+        std::ofstream csv(opt.csv);
+        csv << "width,height,passes,gpu_ms_median,gpu_ms_min,wall_ms_median,device,mode,v_ms,"
+               "edt_ms,jfa_over_edt,transient_mb\n";
+        for (const Row& r : rows) {
+            char buf[512];
+            std::snprintf(buf, sizeof buf,
+                          "%u,%u,%u,%.3f,%.3f,%.3f,\"%s\",%s,%.3f,%.3f,%.3f,%.2f\n", r.size.w,
+                          r.size.h, r.passes, r.gpu_median, r.gpu_min, r.wall_median,
+                          device.c_str(), r.mode.c_str(), r.v_median, r.edt_ms,
+                          r.gpu_median / r.edt_ms, r.transient_mb);
+            csv << buf;
+        }
+        if (!csv) {
+            throw std::runtime_error("cannot write " + opt.csv);
+        }
+    }
+    if (!opt.plot.empty()) {
+        SvgPlot plot;
+        plot.title = "JFA (GPU timestamps, median) on " + device;
+        plot.x_label = "megapixels";
+        plot.y_label = "ms";
+        for (const std::string& mode : modes) {
+            PlotSeries s{"JFA " + mode, {}};
+            PlotSeries v{"V total " + mode, {}};
+            for (const Row& r : rows) {
+                if (r.mode == mode) {
+                    const double mp = double(r.size.w) * r.size.h / 1e6;
+                    s.points.push_back({mp, r.gpu_median});
+                    v.points.push_back({mp, r.v_median});
+                }
+            }
+            plot.series.push_back(s);
+            plot.series.push_back(v);
+        }
+        PlotSeries edt{"CPU exact EDT", {}};
+        for (const Row& r : rows) {
+            if (r.mode == modes.front()) {
+                edt.points.push_back({double(r.size.w) * r.size.h / 1e6, r.edt_ms});
+            }
+        }
+        plot.series.push_back(edt);
+        plot.references.push_back({"paper GTX 1070, 1024x768: 3.5 ms", {1024.0 * 768 / 1e6, 3.5}});
+        plot.references.push_back({"paper GTX 1070, 1920x1080: 9 ms", {1920.0 * 1080 / 1e6, 9.0}});
+        write_svg(opt.plot, plot);
+    }
+    return 0;
+}
+
+} // namespace
+
 void add_bench_jfa_command(CLI::App& bench, CommandRun& run) {
-    CLI::App* sub = bench.add_subcommand("jfa", "jfa benchmark (not built yet)");
-    sub->allow_extras();
-    sub->callback([&run] {
-        run = [] () -> int { throw std::runtime_error("'ramus bench jfa' is not implemented yet"); };
+    auto opt = std::make_shared<Options>();
+    CLI::App* sub = bench.add_subcommand(
+        "jfa", "time the depth-aware JFA and V resolve per resolution (GPU timestamps)");
+    sub->add_option("--sizes", opt->sizes, "comma-separated WxH list")->capture_default_str();
+    sub->add_option("--modes", opt->modes,
+                    "full (paper: all pixels, all steps), default (capped, "
+                    "region-limited); full-b1: full without register "
+                    "blocking")
+        ->capture_default_str();
+    sub->add_option("--csv", opt->csv, "write the rows as CSV");
+    sub->add_option("--plot", opt->plot, "write an SVG plot (ms against megapixels)");
+    sub->add_option("--runs", opt->runs, "timed runs per row (>= 7), after warm-up")
+        ->capture_default_str();
+    sub->add_option("--warmup", opt->warmup, "untimed runs first")->capture_default_str();
+    sub->add_option("--glow", opt->glow_px,
+                    "glow radius in pixels (default mode's background range)")
+        ->capture_default_str();
+    sub->add_option("--extra", opt->extra, "JFA+k extra passes (0, 1, 2)")->capture_default_str();
+    sub->callback([&run, opt] {
+        run = [opt] {
+            return run_bench(*opt);
+        };
     });
 }
+
 } // namespace ramus::app

@@ -1,0 +1,155 @@
+#include "tools/app/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace ramus::app {
+namespace {
+
+std::string escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+/// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `ticks` intervals.
+double nice_step(double range, int ticks) {
+    const double raw = range / ticks;
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0, 10.0}) {
+        if (m * p >= raw) {
+            return m * p;
+        }
+    }
+    return 10.0 * p;
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+} // namespace
+
+std::string render_svg(const SvgPlot& plot) {
+    const double W = 800, H = 500, left = 70, right = 170, top = 40, bottom = 60;
+    double xmax = 0.0, ymax = 0.0;
+    for (const auto& s : plot.series) {
+        for (const auto& p : s.points) {
+            xmax = std::max(xmax, p.x);
+            ymax = std::max(ymax, p.y);
+        }
+    }
+    for (const auto& r : plot.references) {
+        xmax = std::max(xmax, r.point.x);
+        ymax = std::max(ymax, r.point.y);
+    }
+    if (!(xmax > 0.0)) {
+        xmax = 1.0;
+    }
+    if (!(ymax > 0.0)) {
+        ymax = 1.0;
+    }
+    const double xs = nice_step(xmax, 6), ys = nice_step(ymax, 6);
+    xmax = std::ceil(xmax / xs * 1.02) * xs;
+    ymax = std::ceil(ymax / ys * 1.02) * ys;
+    const double pw = W - left - right, ph = H - top - bottom;
+    auto X = [&](double x) {
+        return left + x / xmax * pw;
+    };
+    auto Y = [&](double y) {
+        return top + ph - y / ymax * ph;
+    };
+    static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+
+    std::string o;
+    o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"500\" "
+         "font-family=\"sans-serif\" font-size=\"12\">\n";
+    o += "<rect width=\"800\" height=\"500\" fill=\"white\"/>\n";
+    o += "<text x=\"" + fmt("%.1f", left + pw / 2) +
+         "\" y=\"22\" text-anchor=\"middle\" "
+         "font-size=\"15\">" +
+         escape(plot.title) + "</text>\n";
+    for (double x = 0.0; x <= xmax + 1e-9; x += xs) {
+        o += "<line x1=\"" + fmt("%.1f", X(x)) + "\" y1=\"" + fmt("%.1f", top) + "\" x2=\"" +
+             fmt("%.1f", X(x)) + "\" y2=\"" + fmt("%.1f", top + ph) + "\" stroke=\"#e0e0e0\"/>\n";
+        o += "<text x=\"" + fmt("%.1f", X(x)) + "\" y=\"" + fmt("%.1f", top + ph + 16) +
+             "\" text-anchor=\"middle\">" + fmt("%g", x) + "</text>\n";
+    }
+    for (double y = 0.0; y <= ymax + 1e-9; y += ys) {
+        o += "<line x1=\"" + fmt("%.1f", left) + "\" y1=\"" + fmt("%.1f", Y(y)) + "\" x2=\"" +
+             fmt("%.1f", left + pw) + "\" y2=\"" + fmt("%.1f", Y(y)) + "\" stroke=\"#e0e0e0\"/>\n";
+        o += "<text x=\"" + fmt("%.1f", left - 6) + "\" y=\"" + fmt("%.1f", Y(y) + 4) +
+             "\" text-anchor=\"end\">" + fmt("%g", y) + "</text>\n";
+    }
+    o += "<rect x=\"" + fmt("%.1f", left) + "\" y=\"" + fmt("%.1f", top) + "\" width=\"" +
+         fmt("%.1f", pw) + "\" height=\"" + fmt("%.1f", ph) +
+         "\" fill=\"none\" stroke=\"black\"/>\n";
+    o += "<text x=\"" + fmt("%.1f", left + pw / 2) + "\" y=\"" + fmt("%.1f", H - 18) +
+         "\" text-anchor=\"middle\">" + escape(plot.x_label) + "</text>\n";
+    o += "<text transform=\"translate(18," + fmt("%.1f", top + ph / 2) +
+         ") rotate(-90)\" text-anchor=\"middle\">" + escape(plot.y_label) + "</text>\n";
+    double legend_y = top + 10;
+    for (std::size_t i = 0; i < plot.series.size(); ++i) {
+        const auto& s = plot.series[i];
+        const char* c = colors[i % 5];
+        std::string pts;
+        for (const auto& p : s.points) {
+            pts += fmt("%.1f", X(p.x)) + "," + fmt("%.1f", Y(p.y)) + " ";
+        }
+        o += "<polyline fill=\"none\" stroke=\"" + std::string(c) +
+             "\" stroke-width=\"2\" points=\"" + pts + "\"/>\n";
+        for (const auto& p : s.points) {
+            o += "<circle cx=\"" + fmt("%.1f", X(p.x)) + "\" cy=\"" + fmt("%.1f", Y(p.y)) +
+                 "\" r=\"3.5\" fill=\"" + c + "\"/>\n";
+        }
+        o += "<line x1=\"" + fmt("%.1f", W - right + 12) + "\" y1=\"" + fmt("%.1f", legend_y) +
+             "\" x2=\"" + fmt("%.1f", W - right + 36) + "\" y2=\"" + fmt("%.1f", legend_y) +
+             "\" stroke=\"" + c + "\" stroke-width=\"2\"/>\n";
+        o += "<text x=\"" + fmt("%.1f", W - right + 42) + "\" y=\"" + fmt("%.1f", legend_y + 4) +
+             "\">" + escape(s.name) + "</text>\n";
+        legend_y += 20;
+    }
+    for (const auto& r : plot.references) {
+        const double x = X(r.point.x), y = Y(r.point.y);
+        o += "<path d=\"M" + fmt("%.1f", x - 5) + "," + fmt("%.1f", y - 5) + " L" +
+             fmt("%.1f", x + 5) + "," + fmt("%.1f", y + 5) + " M" + fmt("%.1f", x - 5) + "," +
+             fmt("%.1f", y + 5) + " L" + fmt("%.1f", x + 5) + "," + fmt("%.1f", y - 5) +
+             "\" stroke=\"black\" stroke-width=\"2\"/>\n";
+        o += "<text x=\"" + fmt("%.1f", x + 8) + "\" y=\"" + fmt("%.1f", y - 6) +
+             "\" font-size=\"11\">" + escape(r.label) + "</text>\n";
+    }
+    o += "</svg>\n";
+    return o;
+}
+
+void write_svg(const std::filesystem::path& path, const SvgPlot& plot) {
+    std::ofstream out(path);
+    out << render_svg(plot);
+    if (!out) {
+        throw std::runtime_error("cannot write " + path.string());
+    }
+}
+
+} // namespace ramus::app
