@@ -54,8 +54,9 @@ public:
         const auto count = static_cast<std::size_t>(accessor.count);
         std::vector<double> values;
         if (accessor.bufferView < 0) {
-            values.assign(count * static_cast<std::size_t>(components), 0.0); // all zeros
-            return values;
+            // Only meaningful with sparse data (unsupported); its count is not bounded by any
+            // buffer, so it is refused rather than allocated.
+            throw IoError(name_ + ": glTF " + what + " accessor has no buffer view");
         }
         if (accessor.bufferView >= static_cast<int>(model_.bufferViews.size())) {
             throw IoError(name_ + ": glTF accessor references a missing buffer view");
@@ -274,8 +275,13 @@ Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     tinygltf::Model model;
     std::string err;
     std::string warn;
-    const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                           : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    bool ok = false;
+    try {
+        ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
+                    : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
+    } catch (const std::exception& e) { // tinygltf lets some JSON exceptions escape
+        throw IoError(name + ": cannot parse glTF: " + first_line(e.what()));
+    }
     if (!ok) {
         throw IoError(name + ": cannot parse glTF" +
                       (err.empty() ? std::string() : ": " + first_line(err)));
