@@ -268,7 +268,7 @@ struct Collector {
 Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     const std::string name = io_detail::display_name(path);
     // Early, clear messages for the common failures (tinygltf's own are less direct).
-    (void)io_detail::read_file_bytes(path);
+    io_detail::check_readable(path);
 
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&ignore_image, nullptr);

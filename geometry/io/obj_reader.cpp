@@ -179,8 +179,8 @@ Mesh parse_obj(std::string_view text, std::string_view name_view) {
 }
 
 Mesh read_obj(const std::filesystem::path& path) {
-    const std::string bytes = read_file_bytes(path);
-    return parse_obj(bytes, display_name(path));
+    const FileBytes bytes = read_file_bytes(path);
+    return parse_obj(bytes.view(), display_name(path));
 }
 
 } // namespace ramus::geometry

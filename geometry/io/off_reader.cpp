@@ -122,8 +122,8 @@ Mesh parse_off(std::string_view text, std::string_view name_view) {
 }
 
 Mesh read_off(const std::filesystem::path& path) {
-    const std::string bytes = read_file_bytes(path);
-    return parse_off(bytes, display_name(path));
+    const FileBytes bytes = read_file_bytes(path);
+    return parse_off(bytes.view(), display_name(path));
 }
 
 } // namespace ramus::geometry

@@ -423,8 +423,8 @@ Mesh parse_ply(std::string_view bytes, std::string_view name_view) {
 }
 
 Mesh read_ply(const std::filesystem::path& path) {
-    const std::string bytes = read_file_bytes(path);
-    return parse_ply(bytes, display_name(path));
+    const FileBytes bytes = read_file_bytes(path);
+    return parse_ply(bytes.view(), display_name(path));
 }
 
 } // namespace ramus::geometry

@@ -150,8 +150,8 @@ Mesh parse_stl(std::string_view bytes, std::string_view name_view) {
 }
 
 Mesh read_stl(const std::filesystem::path& path) {
-    const std::string bytes = read_file_bytes(path);
-    return parse_stl(bytes, display_name(path));
+    const FileBytes bytes = read_file_bytes(path);
+    return parse_stl(bytes.view(), display_name(path));
 }
 
 } // namespace ramus::geometry

@@ -295,8 +295,8 @@ Mesh parse_vtk(std::string_view bytes, std::string_view name_view) {
 }
 
 Mesh read_vtk(const std::filesystem::path& path) {
-    const std::string bytes = read_file_bytes(path);
-    return parse_vtk(bytes, display_name(path));
+    const FileBytes bytes = read_file_bytes(path);
+    return parse_vtk(bytes.view(), display_name(path));
 }
 
 } // namespace ramus::geometry

@@ -21,7 +21,7 @@ struct FileCloser {
 using FilePtr = std::unique_ptr<std::FILE, FileCloser>;
 } // namespace
 
-std::string read_file_bytes(const std::filesystem::path& path) {
+void check_readable(const std::filesystem::path& path) {
     const std::string name = display_name(path);
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
@@ -31,30 +31,47 @@ std::string read_file_bytes(const std::filesystem::path& path) {
     if (std::filesystem::is_directory(status)) {
         throw IoError(name + ": is a directory, not a mesh file");
     }
+    if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) == 0 &&
+        !ec) {
+        throw IoError(name + ": file is empty");
+    }
+}
+
+FileBytes read_file_bytes(const std::filesystem::path& path) {
+    const std::string name = display_name(path);
+    check_readable(path);
     FilePtr file(std::fopen(path.c_str(), "rb"));
     if (!file) {
         throw IoError(name + ": cannot open (" + std::strerror(errno) + ")");
     }
-    std::string bytes;
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > 0) {
-        bytes.resize(static_cast<std::size_t>(size));
-        const std::size_t got = std::fread(bytes.data(), 1, bytes.size(), file.get());
-        bytes.resize(got);
-    }
-    // Pipes and special files report no size: read until the end.
-    char buffer[65536];
-    std::size_t got = 0;
-    while ((got = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
-        bytes.append(buffer, got);
+    std::error_code ec;
+    const std::uintmax_t size =
+        std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+    std::size_t used = 0;
+    std::size_t capacity = ec ? 0 : static_cast<std::size_t>(size);
+    auto data = std::make_unique_for_overwrite<char[]>(capacity + 1);
+    // Read to the end even past the stated size (pipes and special files report none).
+    while (true) {
+        if (used == capacity) {
+            const std::size_t grown = capacity < 65536 ? 65536 : capacity * 2;
+            auto bigger = std::make_unique_for_overwrite<char[]>(grown + 1);
+            std::memcpy(bigger.get(), data.get(), used);
+            data = std::move(bigger);
+            capacity = grown;
+        }
+        const std::size_t got = std::fread(data.get() + used, 1, capacity - used, file.get());
+        used += got;
+        if (got == 0) {
+            break;
+        }
     }
     if (std::ferror(file.get())) {
         throw IoError(name + ": read error (" + std::strerror(errno) + ")");
     }
-    if (bytes.empty()) {
+    if (used == 0) {
         throw IoError(name + ": file is empty");
     }
-    return bytes;
+    return FileBytes(std::move(data), used);
 }
 
 void write_file_bytes(const std::filesystem::path& path, const std::string& bytes) {
