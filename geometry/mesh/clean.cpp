@@ -107,14 +107,16 @@ std::vector<int> weld_map(const Eigen::MatrixX3d& V, double distance) {
     std::vector<int> next(nv, -1); // chain of representatives in the same cell
     const double cell = 16.0 * distance;
     const double d2 = distance * distance;
+    // Cells counted from the bounding-box corner, so indices stay small wherever the mesh sits.
+    const Eigen::RowVector3d low = V.colwise().minCoeff();
     for (std::size_t i = 0; i < nv; ++i) {
         const Eigen::RowVector3d p = V.row(static_cast<Eigen::Index>(i));
         Key3 base{};
         std::array<int, 3> side{};
         for (int k = 0; k < 3; ++k) {
-            const double f = std::floor(p[k] / cell);
+            const double f = std::min(std::floor((p[k] - low[k]) / cell), 1e18);
             base.v[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(f);
-            const double offset = p[k] - f * cell;
+            const double offset = (p[k] - low[k]) - f * cell;
             side[static_cast<std::size_t>(k)] =
                 offset <= distance ? -1 : (offset >= cell - distance ? 1 : 0);
         }

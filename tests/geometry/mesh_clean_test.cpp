@@ -107,6 +107,18 @@ TEST(MeshClean, SoupIsWeldedWithinTheRelativeTolerance) {
     }
 }
 
+TEST(MeshClean, WeldingWorksFarFromTheOrigin) {
+    Mesh big = test::octahedron();
+    big.V *= 1e3; // weld distance 3.5e-4; jitter 1e-5 stays representable at 1e9
+    Mesh s = soup(big, 1e-5);
+    s.V.rowwise() += Eigen::RowVector3d(1e9, -3e8, 5e7);
+    ASSERT_GT((s.V.row(0) - s.V.row(13)).norm(), 0.0); // vertex 0 in faces 0 and 4
+    const CleanReport r = clean_mesh(s);
+    EXPECT_EQ(r.vertices_welded, 18);
+    EXPECT_EQ(s.V.rows(), 6);
+    EXPECT_EQ(r.boundary_loops, 0);
+}
+
 TEST(MeshClean, ExactWeldingLeavesJitteredCornersApart) {
     Mesh s = soup(test::octahedron(), 1e-9);
     const CleanReport r =
