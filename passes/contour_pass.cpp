@@ -1,0 +1,234 @@
+#include "passes/contour_pass.h"
+
+#include "engine/core/error.h"
+#include "engine/vulkan/context.h"
+#include "engine/vulkan/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ramus::passes {
+namespace {
+
+using engine::Access;
+using engine::BufferHandle;
+using engine::ImageHandle;
+
+struct ExtractPush {
+    float eye[4];
+    float view_dir[4];
+    std::uint32_t triangle_count;
+    std::uint32_t capacity;
+    float extrusion;
+};
+
+struct DrawPush {
+    glm::mat4 view;
+    glm::mat4 projection;
+};
+
+constexpr VkDeviceSize kQuadVertexBytes = 5 * sizeof(float);
+constexpr VkDeviceSize kArgsBytes = 5 * sizeof(std::uint32_t);
+
+VkRenderingAttachmentInfo colour(VkImageView view, VkImageLayout layout) {
+    VkRenderingAttachmentInfo a{};
+    a.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the fullscreen triangle writes every pixel
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    return a;
+}
+
+} // namespace
+
+ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_format)
+    : context_(&context) {
+    sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
+    engine::DescriptorLayoutBuilder eb;
+    for (std::uint32_t i = 0; i < 4; ++i) {
+        eb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    }
+    extract_layout_ = eb.build(context);
+    fullscreen_layout_ =
+        engine::DescriptorLayoutBuilder()
+            .binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
+            .build(context);
+    extract_ = engine::ComputePipelineBuilder()
+                   .shader("contour_extract.comp")
+                   .set_layout(extract_layout_.get())
+                   .push_constants(sizeof(ExtractPush))
+                   .build(context);
+    fullscreen_ = engine::GraphicsPipelineBuilder()
+                      .shaders("contour_fullscreen.vert", "contour_fullscreen.frag")
+                      .color_formats({kMaskFormat, kVDepthFormat})
+                      .depth(depth_buffer_format, false, false)
+                      .set_layout(fullscreen_layout_.get())
+                      .build(context);
+    quads_ = engine::GraphicsPipelineBuilder()
+                 .shaders("contour.vert", "contour.frag")
+                 .vertex_binding(0, std::uint32_t(kQuadVertexBytes))
+                 .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+                 .vertex_attribute(1, 0, VK_FORMAT_R32G32_SFLOAT, 3 * sizeof(float))
+                 .color_formats({kMaskFormat, kVDepthFormat})
+                 .depth(depth_buffer_format, true, false, VK_COMPARE_OP_LESS_OR_EQUAL)
+                 .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
+                 .build(context);
+    for (auto& pool : pools_) {
+        pool = engine::DescriptorPool(context, 4,
+                                      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8},
+                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
+    }
+}
+
+void ContourKernels::begin_frame() {
+    frame_ = (frame_ + 1) % kFramesInFlight;
+    pools_[frame_].reset();
+}
+
+VkDescriptorSet ContourKernels::extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads,
+                                            VkBuffer args) {
+    VkDescriptorSet set = pools_[frame_].allocate(extract_layout_.get());
+    engine::DescriptorWriter()
+        .storage_buffer(0, vertices)
+        .storage_buffer(1, indices)
+        .storage_buffer(2, quads)
+        .storage_buffer(3, args)
+        .update(*context_, set);
+    return set;
+}
+
+VkDescriptorSet ContourKernels::fullscreen_set(VkImageView depth) {
+    VkDescriptorSet set = pools_[frame_].allocate(fullscreen_layout_.get());
+    engine::DescriptorWriter().sampled_image(0, depth, sampler_.get()).update(*context_, set);
+    return set;
+}
+
+ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kernels,
+                                const ContourParams& params, const ContourInputs& inputs) {
+    if (params.extent.width == 0 || params.extent.height == 0) {
+        throw engine::Error("contour: frame extent must be non-zero");
+    }
+    if (params.triangle_count == 0) {
+        throw engine::Error("contour: the mesh has no triangles");
+    }
+    if (!(params.extrusion > 0.0f) || !std::isfinite(params.extrusion)) {
+        throw engine::Error("contour: extrusion must be positive and finite");
+    }
+    const std::uint32_t max_quads =
+        params.max_quads ? params.max_quads : std::min<std::uint32_t>(params.triangle_count, 65536);
+    const std::uint32_t capacity = 6 * max_quads;
+    ContourOutputs out;
+    out.quads = graph.create_buffer("contour.quads", {capacity * kQuadVertexBytes, 0, 0});
+    out.args = graph.create_buffer("contour.args", {kArgsBytes, 0, 0});
+    out.mask = graph.create_image("mask", engine::ImageDesc::frame_relative(kMaskFormat));
+    out.v_depth = graph.create_image("v_depth", engine::ImageDesc::frame_relative(kVDepthFormat));
+
+    graph.add_pass(
+        "contour.reset", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) { out.args = b.write(out.args, Access::TransferDst); },
+        [args = out.args, &kernels](engine::PassContext& ctx) {
+            kernels.begin_frame();
+            const std::uint32_t init[5] = {0, 1, 0, 0, 0};
+            vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(args), 0, sizeof(init), init);
+        });
+
+    ExtractPush ep{};
+    ep.eye[0] = params.eye.x;
+    ep.eye[1] = params.eye.y;
+    ep.eye[2] = params.eye.z;
+    ep.eye[3] = params.orthographic ? 0.0f : 1.0f;
+    const glm::vec3 dir = glm::normalize(params.view_dir);
+    ep.view_dir[0] = dir.x;
+    ep.view_dir[1] = dir.y;
+    ep.view_dir[2] = dir.z;
+    ep.triangle_count = params.triangle_count;
+    ep.capacity = capacity;
+    ep.extrusion = params.extrusion;
+    struct ExtractData {
+        BufferHandle vertices, indices, quads, args;
+    };
+    const ExtractData& ed = graph.add_pass<ExtractData>(
+        "contour.extract", engine::PassKind::Compute,
+        [&](engine::PassBuilder& b, ExtractData& d) {
+            d.vertices = b.read(inputs.vertices, Access::StorageRead);
+            d.indices = b.read(inputs.indices, Access::StorageRead);
+            d.quads = b.write(out.quads, Access::StorageWrite);
+            d.args = b.write(out.args, Access::StorageReadWrite);
+        },
+        [ep, &kernels](engine::PassContext& ctx, const ExtractData& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkDescriptorSet set =
+                kernels.extract_set(ctx.buffer(d.vertices), ctx.buffer(d.indices),
+                                    ctx.buffer(d.quads), ctx.buffer(d.args));
+            const auto& p = kernels.extract();
+            p.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
+                                    nullptr);
+            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ep), &ep);
+            vkCmdDispatch(cmd, (ep.triangle_count + 63) / 64, 1, 1);
+        });
+    out.quads = ed.quads;
+    out.args = ed.args;
+
+    const DrawPush dp{params.view, params.projection};
+    struct DrawData {
+        BufferHandle quads, args;
+        ImageHandle depth, depth_buffer, mask, v_depth;
+    };
+    const DrawData& dd = graph.add_pass<DrawData>(
+        "contour.draw", engine::PassKind::Graphics,
+        [&](engine::PassBuilder& b, DrawData& d) {
+            d.quads = b.read(out.quads, Access::Vertex);
+            d.args = b.read(out.args, Access::Indirect);
+            d.depth = b.read(inputs.depth, Access::Sampled);
+            d.depth_buffer = b.read(inputs.depth_buffer, Access::DepthAttachmentReadOnly);
+            d.mask = b.write(out.mask, Access::ColorAttachment);
+            d.v_depth = b.write(out.v_depth, Access::ColorAttachment);
+        },
+        [dp, &kernels](engine::PassContext& ctx, const DrawData& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkExtent2D extent = ctx.image_extent(d.mask);
+            const VkRenderingAttachmentInfo colours[2] = {
+                colour(ctx.image_view(d.mask), ctx.image_layout(d.mask)),
+                colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth))};
+            VkRenderingAttachmentInfo depth{};
+            depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+            depth.imageView = ctx.image_view(d.depth_buffer);
+            depth.imageLayout = ctx.image_layout(d.depth_buffer);
+            depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+            VkRenderingInfo rendering{};
+            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+            rendering.renderArea = {{0, 0}, extent};
+            rendering.layerCount = 1;
+            rendering.colorAttachmentCount = 2;
+            rendering.pColorAttachments = colours;
+            rendering.pDepthAttachment = &depth;
+            const VkDescriptorSet set = kernels.fullscreen_set(ctx.image_view(d.depth));
+            vkCmdBeginRendering(cmd, &rendering);
+            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
+                                      0.0f, 1.0f};
+            const VkRect2D scissor{{0, 0}, extent};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            const auto& fs = kernels.fullscreen();
+            fs.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fs.layout(), 0, 1, &set,
+                                    0, nullptr);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+            const auto& q = kernels.quads();
+            q.bind(cmd);
+            vkCmdPushConstants(cmd, q.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(dp), &dp);
+            const VkBuffer vb = ctx.buffer(d.quads);
+            const VkDeviceSize offset = 0;
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+            vkCmdDrawIndirect(cmd, ctx.buffer(d.args), 0, 1, sizeof(VkDrawIndirectCommand));
+            vkCmdEndRendering(cmd);
+        });
+    out.mask = dd.mask;
+    out.v_depth = dd.v_depth;
+    return out;
+}
+
+} // namespace ramus::passes

@@ -1,0 +1,95 @@
+#pragma once
+// Contour geometry and the class mask (paper Section 5 "Contour generation", Fig. 13, Fig. 18;
+// DESIGN.md frame step 2): a compute pass finds the zero crossings of s = <n, v_cam> on triangle
+// edges and writes extruded quads to a vertex buffer plus the indirect draw arguments; a graphics
+// pass then writes the mask (background 0, surface 0.5 from the raster's depth, contour 1 where
+// the quads are visible: depth-tested against the raster's depth buffer) and the depth the JFA
+// reads (the raster's linear depth, and the quads' own depth on contour pixels).
+//
+// Reads:  mesh vertices (storage: engine::MeshVertex, 7 floats), indices (storage, uint32),
+//         depth (sampled, R32_SFLOAT linear view depth, 0 background), depth_buffer (depth
+//         attachment, read-only)
+// Writes: "contour.quads" (storage then vertex: 6 vertices of vec3 position + vec2 (U, V) per
+//         quad), "contour.args" (VkDrawIndirectCommand + a counter), "mask" (R8_UNORM colour),
+//         "v_depth" (R32_SFLOAT colour)
+// Queues: transfer (argument reset), compute (contour_extract.comp), graphics
+//         (contour_fullscreen.{vert,frag}, contour.{vert,frag}).
+#include "engine/graph/render_graph.h"
+#include "engine/vulkan/descriptors.h"
+#include "engine/vulkan/handle.h"
+#include "engine/vulkan/pipeline.h"
+
+#include <array>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace ramus::engine {
+class Context;
+}
+
+namespace ramus::passes {
+
+inline constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
+inline constexpr VkFormat kVDepthFormat = VK_FORMAT_R32_SFLOAT;
+
+struct ContourParams {
+    VkExtent2D extent{0, 0};
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 eye{0.0f};
+    bool orthographic = false;
+    /// Orthographic: unit direction from the scene towards the camera (world).
+    glm::vec3 view_dir{0.0f, 0.0f, 1.0f};
+    /// Extrusion distance d along the normal (world units): the contour margin's width.
+    float extrusion = 0.01f;
+    std::uint32_t triangle_count = 0;
+    /// Quads the vertex buffer holds; crossings beyond are dropped. 0: one per triangle up to
+    /// 65536.
+    std::uint32_t max_quads = 0;
+};
+
+struct ContourInputs {
+    engine::BufferHandle vertices;
+    engine::BufferHandle indices;
+    engine::ImageHandle depth;
+    engine::ImageHandle depth_buffer;
+};
+
+struct ContourOutputs {
+    engine::ImageHandle mask;    ///< 0 background, 0.5 surface, 1 contour (mask.png / 255)
+    engine::ImageHandle v_depth; ///< linear depth with contour pixels at the contour's depth
+    engine::BufferHandle quads;
+    engine::BufferHandle args;
+};
+
+/// Pipelines, created once per Context (see JfaKernels for the descriptor frame ring).
+class ContourKernels {
+public:
+    static constexpr std::uint32_t kFramesInFlight = 3;
+    /// depth_buffer_format must be the raster pass's depth format.
+    ContourKernels(engine::Context& context, VkFormat depth_buffer_format = VK_FORMAT_D32_SFLOAT);
+    ContourKernels(const ContourKernels&) = delete;
+    ContourKernels& operator=(const ContourKernels&) = delete;
+
+    void begin_frame();
+    VkDescriptorSet extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads, VkBuffer args);
+    VkDescriptorSet fullscreen_set(VkImageView depth);
+    const engine::Pipeline& extract() const { return extract_; }
+    const engine::Pipeline& fullscreen() const { return fullscreen_; }
+    const engine::Pipeline& quads() const { return quads_; }
+
+private:
+    engine::Context* context_;
+    engine::UniqueSampler sampler_;
+    engine::UniqueDescriptorSetLayout extract_layout_, fullscreen_layout_;
+    engine::Pipeline extract_, fullscreen_, quads_;
+    std::array<engine::DescriptorPool, kFramesInFlight> pools_;
+    std::uint32_t frame_ = 0;
+};
+
+/// Throws engine::Error for a zero extent, triangle_count 0 or a non-positive extrusion.
+ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kernels,
+                                const ContourParams& params, const ContourInputs& inputs);
+
+} // namespace ramus::passes
