@@ -1,6 +1,10 @@
 #include "geometry/features/mesh_graph.h"
 
 #include "geometry/error.h"
+#include "geometry/operators/triangle_geometry.h"
+
+#include <Eigen/Geometry>
+#include <unordered_map>
 
 #include <algorithm>
 #include <map>
@@ -195,6 +199,104 @@ double mean_edge_length(const Eigen::MatrixX3d& V, const VertexGraph& graph) {
         }
     }
     return count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
+// |area-weighted mean of H|, H = (L·x)·n / (2A) the signed cotan mean curvature, over the vertices
+// within `radius` of `seed` that are reachable from it on the mesh (at least its one-ring).
+double averaged_mean_curvature(const Mesh& mesh, const VertexGraph& graph,
+                               const std::vector<std::vector<int>>& vertex_faces,
+                               const std::vector<char>& skip, int seed, double radius) {
+    const Eigen::Vector3d x0 = mesh.V.row(seed).transpose();
+    std::vector<int> region{seed};
+    std::unordered_map<int, int> index{{seed, 0}};
+    for (std::size_t q = 0; q < region.size(); ++q) {
+        const int v = region[q];
+        for (int k = graph.start[static_cast<std::size_t>(v)];
+             k < graph.start[static_cast<std::size_t>(v) + 1]; ++k) {
+            const int u = graph.adj[static_cast<std::size_t>(k)];
+            if (index.count(u) != 0) {
+                continue;
+            }
+            if (q > 0 && (mesh.V.row(u).transpose() - x0).norm() > radius) {
+                continue; // the seed's one-ring is always taken
+            }
+            index.emplace(u, static_cast<int>(region.size()));
+            region.push_back(u);
+        }
+    }
+    std::vector<Eigen::Vector3d> lx(region.size(), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> normal(region.size(), Eigen::Vector3d::Zero());
+    std::vector<double> area(region.size(), 0.0);
+    std::vector<int> faces;
+    for (const int v : region) {
+        for (const int f : vertex_faces[static_cast<std::size_t>(v)]) {
+            faces.push_back(f);
+        }
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (const int f : faces) {
+        const int id[3] = {mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
+        const Eigen::Vector3d p[3] = {mesh.V.row(id[0]).transpose(), mesh.V.row(id[1]).transpose(),
+                                      mesh.V.row(id[2]).transpose()};
+        const double a2 = detail::guarded_double_area(p[0], p[1], p[2]);
+        if (!(a2 > 0.0)) {
+            continue;
+        }
+        const Eigen::Vector3d fn = (p[1] - p[0]).cross(p[2] - p[0]); // area-weighted
+        for (int c = 0; c < 3; ++c) {
+            if (auto it = index.find(id[c]); it != index.end()) {
+                normal[static_cast<std::size_t>(it->second)] += fn;
+            }
+        }
+        for (int c = 0; c < 3; ++c) {
+            // The angle at corner c weighs the opposite edge (i, j): ½·cot·(x_j − x_i).
+            const int i = (c + 1) % 3;
+            const int j = (c + 2) % 3;
+            const double cot = (p[i] - p[c]).dot(p[j] - p[c]) / a2;
+            const Eigen::Vector3d e = p[j] - p[i];
+            if (auto it = index.find(id[i]); it != index.end()) {
+                lx[static_cast<std::size_t>(it->second)] += 0.5 * cot * e;
+            }
+            if (auto it = index.find(id[j]); it != index.end()) {
+                lx[static_cast<std::size_t>(it->second)] -= 0.5 * cot * e;
+            }
+            if (auto it = index.find(id[c]); it != index.end()) {
+                area[static_cast<std::size_t>(it->second)] += a2 / 6.0;
+            }
+        }
+    }
+    double sum = 0.0;
+    double weight = 0.0;
+    for (std::size_t r = 0; r < region.size(); ++r) {
+        // Only vertices whose whole star is inside the face set have a complete L·x.
+        bool complete = true;
+        for (const int f : vertex_faces[static_cast<std::size_t>(region[r])]) {
+            complete = complete && std::binary_search(faces.begin(), faces.end(), f);
+        }
+        if (!complete || !(area[r] > 0.0) || skip[static_cast<std::size_t>(region[r])] != 0) {
+            continue;
+        }
+        const double nn = normal[r].norm();
+        if (!(nn > 0.0)) {
+            continue;
+        }
+        sum += lx[r].dot(normal[r]) / (2.0 * nn); // signed H·A (sign set by the orientation)
+        weight += area[r];
+    }
+    // Signed values average noise out where |H| would accumulate it.
+    return weight > 0.0 ? std::abs(sum / weight) : 0.0;
+}
+
+std::vector<std::vector<int>> vertex_faces(const Eigen::MatrixX3i& F, Eigen::Index vertex_count) {
+    check_indices(F, vertex_count);
+    std::vector<std::vector<int>> out(static_cast<std::size_t>(vertex_count));
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            out[static_cast<std::size_t>(F(f, k))].push_back(static_cast<int>(f));
+        }
+    }
+    return out;
 }
 
 } // namespace ramus::geometry::features_detail

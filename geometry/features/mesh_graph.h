@@ -38,4 +38,17 @@ struct OrderedRings {
 /// Mean length over the unique edges of F with positions V.
 [[nodiscard]] double mean_edge_length(const Eigen::MatrixX3d& V, const VertexGraph& graph);
 
+/// |area-weighted mean of H| over the vertices within `radius` of `seed` reachable from it on the
+/// mesh (at least its one-ring), H = (L·x)·n / (2A) the signed cotangent mean curvature (Meyer et
+/// al. 2003); vertices flagged in `skip` (e.g. boundary vertices, whose L·x is one-sided) and
+/// vertices whose star leaves the region are not counted. Signed values average noise out.
+[[nodiscard]] double averaged_mean_curvature(const Mesh& mesh, const VertexGraph& graph,
+                                             const std::vector<std::vector<int>>& vertex_faces,
+                                             const std::vector<char>& skip, int seed,
+                                             double radius);
+
+/// Faces incident to each vertex.
+[[nodiscard]] std::vector<std::vector<int>> vertex_faces(const Eigen::MatrixX3i& F,
+                                                         Eigen::Index vertex_count);
+
 } // namespace ramus::geometry::features_detail

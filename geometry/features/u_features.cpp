@@ -1,0 +1,269 @@
+#include "geometry/features/u_features.h"
+
+#include "geometry/curvature/curvature.h"
+#include "geometry/error.h"
+#include "geometry/features/mesh_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace ramus::geometry {
+
+namespace {
+
+int find(std::vector<int>& parent, int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+        parent[static_cast<std::size_t>(x)] =
+            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+        x = parent[static_cast<std::size_t>(x)];
+    }
+    return x;
+}
+
+// Clusters of features closer than max(R_a, R_b); a sweep over x keeps it near-linear.
+// `same_group` (optional, per vertex, −1 = none): features with the same id always merge.
+std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& features,
+                                      const std::vector<double>& reach,
+                                      const std::vector<int>* same_group = nullptr) {
+    const std::size_t k = features.size();
+    std::vector<std::size_t> order(k);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return mesh.V(features[a], 0) < mesh.V(features[b], 0);
+    });
+    const double max_reach = k > 0 ? *std::max_element(reach.begin(), reach.end()) : 0.0;
+    std::vector<int> parent(k);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto unite = [&](std::size_t a, std::size_t b) {
+        const int ra = find(parent, static_cast<int>(a));
+        const int rb = find(parent, static_cast<int>(b));
+        parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    };
+    if (same_group != nullptr) {
+        std::vector<int> first(features.empty() ? 0 : mesh.V.rows(), -1);
+        for (std::size_t i = 0; i < k; ++i) {
+            const int g = (*same_group)[static_cast<std::size_t>(features[i])];
+            if (g >= 0) {
+                int& f = first[static_cast<std::size_t>(g)];
+                if (f < 0) {
+                    f = static_cast<int>(i);
+                } else {
+                    unite(static_cast<std::size_t>(f), i);
+                }
+            }
+        }
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+        const std::size_t a = order[i];
+        for (std::size_t j = i + 1; j < k; ++j) {
+            const std::size_t b = order[j];
+            if (mesh.V(features[b], 0) - mesh.V(features[a], 0) > max_reach) {
+                break;
+            }
+            const double d = (mesh.V.row(features[a]) - mesh.V.row(features[b])).norm();
+            if (d <= std::max(reach[a], reach[b])) {
+                unite(a, b);
+            }
+        }
+    }
+    std::vector<std::vector<int>> groups;
+    std::vector<int> group_of(k, -1);
+    for (std::size_t i = 0; i < k; ++i) {
+        const int root = find(parent, static_cast<int>(i));
+        if (group_of[static_cast<std::size_t>(root)] < 0) {
+            group_of[static_cast<std::size_t>(root)] = static_cast<int>(groups.size());
+            groups.emplace_back();
+        }
+        groups[static_cast<std::size_t>(group_of[static_cast<std::size_t>(root)])].push_back(
+            features[i]);
+    }
+    return groups;
+}
+
+} // namespace
+
+UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
+                             const UFeatureOptions& options) {
+    const Eigen::Index n = mesh.V.rows();
+    if (n == 0 || mesh.F.rows() == 0) {
+        throw InvalidInput("u features: mesh has no vertices or no triangles");
+    }
+    if (U.size() != n) {
+        throw InvalidInput("u features: U has " + std::to_string(U.size()) + " values for " +
+                           std::to_string(n) + " vertices");
+    }
+    if (!(options.cluster_radius >= 0.0) || !(options.curvature_neighbourhood > 0.0)) {
+        throw InvalidInput("u features: invalid options");
+    }
+    const features_detail::OrderedRings rings = features_detail::ordered_rings(mesh.F, n);
+    auto higher = [&](int j, int i) {
+        // Symbolic perturbation: ties broken by index; +inf (unreached) counts as higher.
+        const double uj = U[j];
+        const double ui = U[i];
+        return uj > ui || (uj == ui && j > i);
+    };
+    UFeatures out;
+    for (Eigen::Index v = 0; v < n; ++v) {
+        const int vi = static_cast<int>(v);
+        if (!std::isfinite(U[v])) {
+            continue;
+        }
+        const int b = rings.start[static_cast<std::size_t>(v)];
+        const int e = rings.start[static_cast<std::size_t>(v) + 1];
+        if (e - b < 2) {
+            continue;
+        }
+        bool any_higher = false;
+        int changes = 0;
+        for (int k = b; k < e; ++k) {
+            const bool h = higher(rings.ring[static_cast<std::size_t>(k)], vi);
+            any_higher = any_higher || h;
+            const int next = (k + 1 < e) ? k + 1 : b;
+            if (k + 1 < e || rings.closed[static_cast<std::size_t>(v)] != 0) {
+                changes += h != higher(rings.ring[static_cast<std::size_t>(next)], vi) ? 1 : 0;
+            }
+        }
+        if (!any_higher) {
+            out.maxima.push_back(vi);
+        } else if (rings.closed[static_cast<std::size_t>(v)] != 0 && changes >= 4) {
+            out.saddles.push_back(vi);
+        }
+    }
+
+    // Local tube radius per feature from the averaged mean curvature.
+    const features_detail::VertexGraph graph = features_detail::vertex_graph(mesh.F, n);
+    const double edge = features_detail::mean_edge_length(mesh.V, graph);
+    const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    const Curvature curvature = compute_curvature(mesh.V, mesh.F);
+    auto reach_of = [&](const std::vector<int>& features) {
+        // Tube radius ≈ 1 / (10th percentile of the larger absolute principal curvature nearby):
+        // around a tube, also in a junction's crotch, that curvature is 1/ρ whatever the
+        // orientation.
+        std::vector<double> reach;
+        reach.reserve(features.size());
+        std::vector<int> region;
+        std::vector<double> values;
+        std::vector<char> seen(static_cast<std::size_t>(n), 0);
+        const double hood = options.curvature_neighbourhood * edge;
+        for (const int v : features) {
+            region.assign(1, v);
+            seen[static_cast<std::size_t>(v)] = 1;
+            for (std::size_t q = 0; q < region.size(); ++q) {
+                const int a = region[q];
+                for (int k = graph.start[static_cast<std::size_t>(a)];
+                     k < graph.start[static_cast<std::size_t>(a) + 1]; ++k) {
+                    const int u = graph.adj[static_cast<std::size_t>(k)];
+                    if (seen[static_cast<std::size_t>(u)] == 0 &&
+                        (mesh.V.row(u) - mesh.V.row(v)).norm() <= hood) {
+                        seen[static_cast<std::size_t>(u)] = 1;
+                        region.push_back(u);
+                    }
+                }
+            }
+            values.clear();
+            for (const int u : region) {
+                seen[static_cast<std::size_t>(u)] = 0;
+                values.push_back(
+                    std::max(std::abs(curvature.k_min[u]), std::abs(curvature.k_max[u])));
+            }
+            // A low percentile: at a junction the widest tube there (the parent) sets the size.
+            const std::size_t q = values.size() / 10;
+            std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(q),
+                             values.end());
+            const double kappa = values[q];
+            const double radius =
+                kappa > 0.0 ? std::min(1.0 / kappa, 0.25 * diagonal) : 0.25 * diagonal;
+            reach.push_back(radius);
+        }
+        return reach;
+    };
+    // Next to the source U has not yet passed any junction or tip: a maximum/saddle pair that
+    // appears there (the far side of an open root loop) is dropped.
+    const double u_min = [&] {
+        double m = std::numeric_limits<double>::infinity();
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (std::isfinite(U[v])) {
+                m = std::min(m, U[v]);
+            }
+        }
+        return m;
+    }();
+    auto keep_far = [&](std::vector<int>& features) {
+        std::vector<double> radius = reach_of(features);
+        std::vector<int> kept;
+        std::vector<double> reach;
+        for (std::size_t i = 0; i < features.size(); ++i) {
+            if (U[features[i]] - u_min >= options.source_exclusion * radius[i]) {
+                kept.push_back(features[i]);
+                reach.push_back(options.cluster_radius * radius[i]);
+            }
+        }
+        features = std::move(kept);
+        return reach;
+    };
+    std::vector<int> saddles = out.saddles;
+    std::vector<int> maxima = out.maxima;
+    const std::vector<double> saddle_reach = keep_far(saddles);
+    const std::vector<double> maximum_reach = keep_far(maxima);
+    std::vector<double> maximum_reach_kept;
+    for (const auto& group : cluster(mesh, saddles, saddle_reach)) {
+        Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
+        for (const int v : group) {
+            centroid += mesh.V.row(v);
+        }
+        centroid /= static_cast<double>(group.size());
+        int best = group.front();
+        for (const int v : group) {
+            if ((mesh.V.row(v) - centroid).squaredNorm() <
+                (mesh.V.row(best) - centroid).squaredNorm()) {
+                best = v;
+            }
+        }
+        out.branch_points.push_back(best);
+    }
+    // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
+    // a branch length from any junction): dropped.
+    {
+        std::vector<int> kept;
+        std::vector<double> reach;
+        for (std::size_t i = 0; i < maxima.size(); ++i) {
+            bool paired = false;
+            for (std::size_t j = 0; !paired && j < saddles.size(); ++j) {
+                paired = (mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
+                         std::max(maximum_reach[i], saddle_reach[j]);
+            }
+            if (!paired) {
+                kept.push_back(maxima[i]);
+                reach.push_back(maximum_reach[i]);
+            }
+        }
+        maxima = std::move(kept);
+        maximum_reach_kept = std::move(reach);
+    }
+    // Maxima on one boundary loop are the same (open) end.
+    std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
+    {
+        const auto loops = features_detail::boundary_loops(mesh.F, n);
+        for (std::size_t l = 0; l < loops.size(); ++l) {
+            for (const int v : loops[l]) {
+                loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
+            }
+        }
+    }
+    for (const auto& group : cluster(mesh, maxima, maximum_reach_kept, &loop_of)) {
+        int best = group.front();
+        for (const int v : group) {
+            if (U[v] > U[best]) {
+                best = v;
+            }
+        }
+        out.endpoints.push_back(best);
+    }
+    std::sort(out.branch_points.begin(), out.branch_points.end());
+    std::sort(out.endpoints.begin(), out.endpoints.end());
+    return out;
+}
+
+} // namespace ramus::geometry

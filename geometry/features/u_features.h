@@ -1,0 +1,54 @@
+#pragma once
+// End-points and branch points from the U coordinate (paper Section 4.1).
+//
+// For every vertex v_i the ordered one-ring v_0..v_n is walked and the signs of
+// d_ji = U(v_j) − U(v_i) are read cyclically: all negative → U has a local maximum → vessel
+// end-point; four or more sign regions → a saddle of U → branch location. Equal values are
+// ordered by vertex index (symbolic perturbation), so every d_ji has a sign. Boundary vertices
+// (open fans, e.g. on a clipped vessel end) can be maxima, never saddles.
+//
+// Real meshes give several saddles (and, with noise, several maxima) per junction or tip, so
+// both kinds are clustered (maxima on one boundary loop always merge; a maximum within reach of
+// a saddle is dropped as one of a cancelling pair that U's noise creates): features closer than a
+// radius scaled by the local tube size are merged, and one vertex represents each cluster (for
+// branch points the saddle nearest the cluster centroid, for end-points the highest U). The local
+// tube size at a feature is 1/κ, κ the 10th percentile over its neighbourhood of the larger
+// absolute principal curvature (Rusinkiewicz 2004, geometry/curvature): around a tube of radius ρ,
+// and in a junction's crotch, that is 1/ρ; the low percentile lets the widest tube at a junction
+// (the parent) set the size.
+//
+// Input: a manifold triangle mesh (#V×3, #F×3) and U (#V, finite where defined; +inf marks
+// vertices of other components and is ignored).
+#include "geometry/mesh/mesh.h"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace ramus::geometry {
+
+struct UFeatureOptions {
+    /// Features of one kind closer than cluster_radius × local tube radius are merged.
+    double cluster_radius = 1.5;
+    /// The tube size is taken over vertices within this many mean edge lengths.
+    double curvature_neighbourhood = 4.0;
+    /// Features with U − min U below this × local tube radius are dropped: that close to the
+    /// source U cannot have passed a junction or tip (an open root loop makes a spurious
+    /// maximum/saddle pair on its far side).
+    double source_exclusion = 2.0;
+};
+
+struct UFeatures {
+    /// Cluster representatives: vertex indices, sorted ascending.
+    std::vector<int> endpoints;
+    std::vector<int> branch_points;
+    /// Every raw local maximum / saddle before filtering and clustering (sorted).
+    std::vector<int> maxima;
+    std::vector<int> saddles;
+};
+
+/// Features of U on `mesh`. Throws InvalidInput if U's length differs from #V or the mesh is
+/// empty or has bad indices.
+[[nodiscard]] UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
+                                           const UFeatureOptions& options = {});
+
+} // namespace ramus::geometry
