@@ -889,6 +889,25 @@ TEST(RenderGraphErrors, DeclarationMistakes) {
               "render graph is not compiled (call compile() after declaring passes)");
 }
 
+TEST(RenderGraphErrors, ChangingTheGraphAfterCompileNeedsACompile) {
+    FakeBackend backend;
+    RenderGraph graph(backend);
+    ImageHandle out = graph.import_image("out", imported_output());
+    graph.add_pass("a", PassKind::Compute,
+                   [&](PassBuilder& b) { out = b.write(out, Access::StorageWrite); }, {});
+    graph.compile(kFullHd);
+    graph.execute(fake_cmd());
+    ImageHandle img = graph.create_image("late", ImageDesc::frame_relative(VK_FORMAT_R8_UNORM));
+    EXPECT_EQ(graph_error([&] { graph.execute(fake_cmd()); }),
+              "render graph is not compiled (call compile() after declaring passes)");
+    EXPECT_EQ(graph_error([&] { graph.set_imported_image(img, VK_NULL_HANDLE, VK_NULL_HANDLE); }),
+              "image 'late' is not imported");
+    graph.compile(kFullHd);
+    graph.set_imported_image(out, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    EXPECT_EQ(graph_error([&] { graph.execute(fake_cmd()); }),
+              "imported image 'out' has no VkImage");
+}
+
 // --- execution ----------------------------------------------------------------------------------
 
 class LogTimer : public PassTimer {
