@@ -5,6 +5,7 @@
 #include "engine/vulkan/sampler.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -26,6 +27,7 @@ struct StepPush {
     std::int32_t size[2];
     std::int32_t frame_max[2];
     std::int32_t step;
+    std::int32_t log2_step;
     float background_a;
 };
 
@@ -280,6 +282,7 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                     {std::int32_t(region.width), std::int32_t(region.height)},
                     {std::int32_t(extent.width) - 1, std::int32_t(extent.height) - 1},
                     std::int32_t(st.step),
+                    std::countr_zero(st.step),
                     background_a};
                 vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                                    &push);

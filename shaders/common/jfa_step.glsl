@@ -21,12 +21,13 @@ layout(push_constant) uniform Push {
     ivec2 origin;        // region origin in the frame (pixels)
     ivec2 size;          // region size
     ivec2 frame_max;     // frame size - 1 (clamps seed-depth fetches)
-    int step;            // k
+    int step;            // k, a power of two
+    int log2_step;       // log2(k): shifts instead of integer division (no SIMD divide on CPUs)
     float background_a;  // 1: background ranks by d^2 * w_seed; 0 (a = 0): by d^2 alone
 } pc;
 
 int block_base(int i, int k, int b) {
-    return b == 1 ? i : (i / k) * (b * k) + (i % k);
+    return b == 1 ? i : ((i >> pc.log2_step) << (pc.log2_step + 1)) + (i & (k - 1));
 }
 
 void main() {

@@ -21,6 +21,8 @@
 #include "tools/app/commands.h"
 #include "tools/app/svg_plot.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -87,6 +89,15 @@ std::vector<std::string> parse_modes(const std::string& text) {
     return out;
 }
 
+/// CPU time (all threads: lavapipe's workers included) of this process, ms. On a loaded shared
+/// machine it stays close to the work done, where wall and GPU times stretch with the load.
+double process_cpu_ms() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+           (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -127,6 +138,7 @@ struct Row {
     std::uint32_t passes = 0;
     double gpu_median = 0, gpu_min = 0, wall_median = 0, v_median = 0, edt_ms = 0;
     double transient_mb = 0;
+    double cpu_median = 0;
 };
 
 int run_bench(const Options& opt) {
@@ -148,8 +160,9 @@ int run_bench(const Options& opt) {
     engine::TimestampQueries queries(ctx, 4);
     const std::string device = ctx.device_name();
     std::fprintf(stderr, "device: %s\n", device.c_str());
-    std::printf("%-10s %-8s %6s %10s %10s %10s %10s %9s %8s %10s\n", "size", "mode", "passes",
-                "jfa_med", "jfa_min", "v_med", "wall_med", "edt_ms", "jfa/edt", "transient");
+    std::printf("%-10s %-8s %6s %10s %10s %10s %10s %10s %9s %8s %10s\n", "size", "mode", "passes",
+                "jfa_med", "jfa_min", "v_med", "wall_med", "cpu_med", "edt_ms", "jfa/edt",
+                "transient");
 
     std::vector<Row> rows;
     const float fovy = 40.0f * 3.14159265f / 180.0f;
@@ -241,12 +254,14 @@ int run_bench(const Options& opt) {
                            {});
             graph.compile(extent);
             VTimer timer(queries, "jfa.step" + std::to_string(jo.steps - 1) + ".");
-            std::vector<double> gpu, vms, wall;
+            std::vector<double> gpu, vms, wall, cpu;
             for (int r = 0; r < opt.warmup + opt.runs; ++r) {
                 queries.reset();
                 timer.reset();
                 const auto t0 = std::chrono::steady_clock::now();
+                const double c0 = process_cpu_ms();
                 ctx.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timer); });
+                const double cpu_ms = process_cpu_ms() - c0;
                 const double wall_ms =
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                         .count();
@@ -257,6 +272,7 @@ int run_bench(const Options& opt) {
                 vms.push_back(res[0].gpu_ms);
                 gpu.push_back(res[1].gpu_ms);
                 wall.push_back(wall_ms);
+                cpu.push_back(cpu_ms);
             }
             Row row;
             row.size = sz;
@@ -268,11 +284,13 @@ int run_bench(const Options& opt) {
             row.v_median = median(vms);
             row.edt_ms = edt_ms;
             row.transient_mb = double(graph.transient_memory_bytes()) / 1e6;
+            row.cpu_median = median(cpu);
             rows.push_back(row);
-            std::printf("%4ux%-5u %-8s %6u %10.2f %10.2f %10.2f %10.2f %9.2f %8.2f %7.1f MB\n",
-                        sz.w, sz.h, mode.c_str(), row.passes, row.gpu_median, row.gpu_min,
-                        row.v_median, row.wall_median, row.edt_ms, row.gpu_median / row.edt_ms,
-                        row.transient_mb);
+            std::printf(
+                "%4ux%-5u %-8s %6u %10.2f %10.2f %10.2f %10.2f %10.2f %9.2f %8.2f %7.1f MB\n", sz.w,
+                sz.h, mode.c_str(), row.passes, row.gpu_median, row.gpu_min, row.v_median,
+                row.wall_median, row.cpu_median, row.edt_ms, row.gpu_median / row.edt_ms,
+                row.transient_mb);
             std::fflush(stdout);
         }
     }
@@ -280,7 +298,7 @@ int run_bench(const Options& opt) {
     if (!opt.csv.empty()) {
         std::ofstream csv(opt.csv);
         csv << "width,height,passes,gpu_ms_median,gpu_ms_min,wall_ms_median,device,mode,v_ms,"
-               "edt_ms,jfa_over_edt,transient_mb\n";
+               "edt_ms,jfa_over_edt,transient_mb,cpu_ms_median\n";
         for (const Row& r : rows) {
             char buf[512];
             std::snprintf(buf, sizeof buf,
