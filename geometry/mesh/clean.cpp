@@ -17,6 +17,9 @@ namespace ramus::geometry {
 
 namespace {
 
+// Row-major copies: each triangle's or point's three values in one cache line.
+using RowPoints = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
 struct Key3 {
     std::array<std::int64_t, 3> v;
     bool operator==(const Key3&) const = default;
@@ -82,7 +85,7 @@ private:
 // order), or to itself. Grid cells are 16·distance wide, so a neighbour cell is probed only
 // along axes where the point lies within `distance` of the cell's face (about 1.4 probes per
 // vertex on average).
-std::vector<int> weld_map(const Eigen::MatrixX3d& V, double distance) {
+std::vector<int> weld_map(const RowPoints& V, double distance) {
     const auto nv = static_cast<std::size_t>(V.rows());
     std::vector<int> target(nv);
     for (std::size_t i = 0; i < nv; ++i) {
@@ -157,7 +160,7 @@ std::vector<int> weld_map(const Eigen::MatrixX3d& V, double distance) {
 
 // Marks faces whose vertex set repeats an earlier face's (any order), bucketing the sorted
 // triples by their smallest vertex: O(#F) for bounded valence.
-long mark_duplicates(const Eigen::MatrixX3i& F, Eigen::Index nv, std::vector<char>& keep) {
+long mark_duplicates(const FaceMatrix& F, Eigen::Index nv, std::vector<char>& keep) {
     std::vector<int> offsets(static_cast<std::size_t>(nv) + 1, 0);
     std::vector<std::array<int, 3>> sorted(static_cast<std::size_t>(F.rows()));
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -212,12 +215,12 @@ long mark_duplicates(const Eigen::MatrixX3i& F, Eigen::Index nv, std::vector<cha
     return removed;
 }
 
-Eigen::MatrixX3i select_rows(const Eigen::MatrixX3i& F, const std::vector<char>& keep) {
+FaceMatrix select_rows(const FaceMatrix& F, const std::vector<char>& keep) {
     Eigen::Index count = 0;
     for (const char k : keep) {
         count += k ? 1 : 0;
     }
-    Eigen::MatrixX3i out(count, 3);
+    FaceMatrix out(count, 3);
     Eigen::Index r = 0;
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         if (keep[static_cast<std::size_t>(f)]) {
@@ -229,7 +232,7 @@ Eigen::MatrixX3i select_rows(const Eigen::MatrixX3i& F, const std::vector<char>&
 
 // Half-edge direction of edge e in face f: true when f runs edges(e,0) -> edges(e,1). Reads F
 // itself, so it stays right after faces were flipped.
-bool runs_forward(const Topology& t, const Eigen::MatrixX3i& F, int f, int e) {
+bool runs_forward(const Topology& t, const FaceMatrix& F, int f, int e) {
     const int a = t.edges()(e, 0);
     for (int k = 0; k < 3; ++k) {
         if (F(f, k) == a) {
@@ -240,8 +243,8 @@ bool runs_forward(const Topology& t, const Eigen::MatrixX3i& F, int f, int e) {
 }
 
 // Signed volume per orientation patch, boundary loops closed by fans to their centroids.
-std::vector<double> patch_volumes(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                                  const Topology& t, const std::vector<int>& patch, int patches,
+std::vector<double> patch_volumes(const RowPoints& V, const FaceMatrix& F, const Topology& t,
+                                  const std::vector<int>& patch, int patches,
                                   const Eigen::RowVector3d& origin) {
     std::vector<double> volume(static_cast<std::size_t>(patches), 0.0);
     auto det = [&](const Eigen::RowVector3d& a, const Eigen::RowVector3d& b,
@@ -287,14 +290,15 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
     report.faces_in = mesh.F.rows();
 
     // 1. Weld.
+    const RowPoints P = mesh.V;
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     report.weld_distance =
         options.weld_tolerance > 0.0 ? options.weld_tolerance * diagonal : options.weld_tolerance;
-    const std::vector<int> target = weld_map(mesh.V, report.weld_distance);
+    const std::vector<int> target = weld_map(P, report.weld_distance);
     for (Eigen::Index i = 0; i < nv; ++i) {
         report.vertices_welded += target[static_cast<std::size_t>(i)] != i ? 1 : 0;
     }
-    Eigen::MatrixX3i F = mesh.F;
+    FaceMatrix F = mesh.F;
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         for (int k = 0; k < 3; ++k) {
             F(f, k) = target[static_cast<std::size_t>(F(f, k))];
@@ -309,9 +313,9 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
         const int c = F(f, 2);
         bool degenerate = a == b || b == c || a == c;
         if (!degenerate) {
-            const Eigen::RowVector3d pa = mesh.V.row(a);
-            const Eigen::RowVector3d pb = mesh.V.row(b);
-            const Eigen::RowVector3d pc = mesh.V.row(c);
+            const Eigen::RowVector3d pa = P.row(a);
+            const Eigen::RowVector3d pb = P.row(b);
+            const Eigen::RowVector3d pc = P.row(c);
             const double longest = std::max(
                 {(pb - pa).squaredNorm(), (pc - pb).squaredNorm(), (pa - pc).squaredNorm()});
             const double twice_area = (pb - pa).cross(pc - pa).norm();
@@ -323,7 +327,9 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
         }
     }
     report.faces_removed_duplicate = mark_duplicates(F, nv, keep);
-    F = select_rows(F, keep);
+    if (report.faces_removed_degenerate + report.faces_removed_duplicate > 0) {
+        F = select_rows(F, keep);
+    }
     if (F.rows() == 0) {
         throw TopologyError("mesh has no usable triangles after cleaning (all " +
                             std::to_string(report.faces_in) + " were degenerate or duplicates)");
@@ -418,7 +424,7 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
     // 5. Outward: positive enclosed volume per patch.
     const Eigen::RowVector3d origin =
         0.5 * (mesh.V.colwise().maxCoeff() + mesh.V.colwise().minCoeff());
-    const std::vector<double> volume = patch_volumes(mesh.V, F, t, patch, patches, origin);
+    const std::vector<double> volume = patch_volumes(P, F, t, patch, patches, origin);
     for (int p = 0; p < patches; ++p) {
         const double v = volume[static_cast<std::size_t>(p)];
         if (options.orient && v < 0.0) {
@@ -477,7 +483,7 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
             new_index[static_cast<std::size_t>(target[static_cast<std::size_t>(i)])];
     }
     mesh.V = std::move(V);
-    mesh.F = std::move(F);
+    mesh.F = F;
     report.vertices_out = mesh.V.rows();
     report.faces_out = mesh.F.rows();
     return report;

@@ -10,7 +10,7 @@ namespace ramus::geometry {
 
 namespace {
 
-bool degenerate(const Eigen::MatrixX3i& F, Eigen::Index f) {
+bool degenerate(const FaceMatrix& F, Eigen::Index f) {
     return F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2);
 }
 
@@ -26,15 +26,26 @@ int find_root(std::vector<int>& parent, int x) {
 
 } // namespace
 
-Topology::Topology(const Eigen::MatrixX3i& F, Eigen::Index vertex_count) : F_(F) {
+Topology::Topology(const Eigen::MatrixX3i& F, Eigen::Index vertex_count)
+    : F_(F), vertex_count_(static_cast<int>(vertex_count)) {
+    build();
+}
+
+Topology::Topology(const FaceMatrix& F, Eigen::Index vertex_count)
+    : F_(F), vertex_count_(static_cast<int>(vertex_count)) {
+    build();
+}
+
+void Topology::build() {
+    const Eigen::Index vertex_count = vertex_count_;
     int max_index = -1;
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
         for (int k = 0; k < 3; ++k) {
-            if (F(f, k) < 0 || (vertex_count >= 0 && F(f, k) >= vertex_count)) {
+            if (F_(f, k) < 0 || (vertex_count >= 0 && F_(f, k) >= vertex_count)) {
                 throw InvalidInput("triangle " + std::to_string(f) + " has vertex index " +
-                                   std::to_string(F(f, k)) + " out of range");
+                                   std::to_string(F_(f, k)) + " out of range");
             }
-            max_index = std::max(max_index, F(f, k));
+            max_index = std::max(max_index, F_(f, k));
         }
     }
     vertex_count_ = static_cast<int>(vertex_count >= 0 ? vertex_count : max_index + 1);
