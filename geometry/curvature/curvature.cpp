@@ -76,8 +76,10 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
         throw InvalidInput("triangle vertex index out of range");
     }
     Curvature out;
+    // Row-major per-vertex arrays: the face loops touch their corners at random.
+    using RowField = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
     // Vertex normals, Max's weights: cross / (|e1|²|e2|²) at each corner.
-    Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(n, 3);
+    RowField N = RowField::Zero(n, 3);
     for (Eigen::Index f = 0; f < m; ++f) {
         const Vec3 p[3] = {V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))};
         for (int k = 0; k < 3; ++k) {
@@ -89,7 +91,7 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
         }
     }
     // Vertex frames: u along the first incident edge, projected.
-    Eigen::MatrixX3d U = Eigen::MatrixX3d::Zero(n, 3);
+    RowField U = RowField::Zero(n, 3);
     for (Eigen::Index f = 0; f < m; ++f) {
         for (int k = 0; k < 3; ++k) {
             const int v = F(f, k);
@@ -112,7 +114,7 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
         N.row(v) = nv;
         U.row(v) = u.normalized();
     }
-    Eigen::MatrixX3d T = Eigen::MatrixX3d::Zero(n, 3);
+    RowField T = RowField::Zero(n, 3);
     Eigen::VectorXd wsum = Eigen::VectorXd::Zero(n);
     for (Eigen::Index f = 0; f < m; ++f) {
         const int idx[3] = {F(f, 0), F(f, 1), F(f, 2)};
@@ -189,9 +191,9 @@ Curvature compute_curvature(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F
         out.dir_min.row(v) = d1;
         out.dir_max.row(v) = Vec3(N.row(v)).cross(d1);
     }
-    out.normals = std::move(N);
-    out.tensor = std::move(T);
-    out.frame_u = std::move(U);
+    out.normals = N;
+    out.tensor = T;
+    out.frame_u = U;
     return out;
 }
 

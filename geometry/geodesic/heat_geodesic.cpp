@@ -117,6 +117,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         }
         boundary_count_ = std::count(boundary_.begin(), boundary_.end(), 1);
     }
+    components_ = vertex_components(F, n);
     timings_.operators = ms_since(t0);
 
     t0 = Clock::now();
@@ -209,19 +210,25 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
         }
     }
     const Eigen::VectorXd u = heat(sources);
-    Eigen::MatrixX3d X(F_.rows(), 3);
+    // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces.
+    Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-        const Eigen::RowVector3d g = u[F_(f, 0)] * basis_.row(3 * f) +
-                                     u[F_(f, 1)] * basis_.row(3 * f + 1) +
-                                     u[F_(f, 2)] * basis_.row(3 * f + 2);
+        const int a = F_(f, 0), b = F_(f, 1), c = F_(f, 2);
+        const Eigen::RowVector3d g0 = basis_.row(3 * f), g1 = basis_.row(3 * f + 1),
+                                 g2 = basis_.row(3 * f + 2);
+        const Eigen::RowVector3d g = u[a] * g0 + u[b] * g1 + u[c] * g2;
         const double len = g.norm();
-        X.row(f) = len > 0.0 && std::isfinite(len) ? Eigen::RowVector3d(-g / len)
-                                                   : Eigen::RowVector3d::Zero();
+        if (!(len > 0.0) || !std::isfinite(len)) {
+            continue;
+        }
+        const Eigen::RowVector3d x = (-areas_[f] / len) * g;
+        div[a] -= g0.dot(x);
+        div[b] -= g1.dot(x);
+        div[c] -= g2.dot(x);
     }
-    const Eigen::VectorXd div = divergence_from_basis(basis_, areas_, F_, X, n);
     Eigen::VectorXd phi = solve_poisson(div);
     // Other components get +inf; the shift uses the sources' own components.
-    const std::vector<int> comp = vertex_components(F_, n);
+    const std::vector<int>& comp = components_;
     std::vector<char> reached_comp(static_cast<size_t>(n), 0);
     for (int s : sources) {
         reached_comp[comp[s]] = 1;

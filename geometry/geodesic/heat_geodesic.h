@@ -92,6 +92,7 @@ private:
     Eigen::MatrixX3d basis_;
     Eigen::VectorXd areas_, mass_;
     std::vector<char> boundary_;
+    std::vector<int> components_; // per vertex: a representative vertex of its component
     Eigen::Index boundary_count_ = 0;
     double h_ = 0.0, t_ = 0.0;
     HeatGeodesicOptions options_;

@@ -57,7 +57,9 @@ Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
     if (iterations < 0) {
         throw InvalidInput("field smoothing iterations must be non-negative");
     }
-    Eigen::MatrixX3d zv = Eigen::MatrixX3d::Zero(n, 3);
+    // Row-major: the one-ring loop reads neighbours at random, one cache line per vector.
+    using RowField = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+    RowField zv = RowField::Zero(n, 3);
     for (Eigen::Index f = 0; f < m; ++f) {
         const Vec3 z = face_areas[f] * Vec3(Z.row(f));
         for (int k = 0; k < 3; ++k) {
@@ -65,7 +67,7 @@ Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
             zv.row(v) += aligned(z, zv.row(v)).transpose();
         }
     }
-    auto project = [&](Eigen::MatrixX3d& X) {
+    auto project = [&](RowField& X) {
         for (Eigen::Index v = 0; v < n; ++v) {
             const Vec3 nv = vertex_normals.row(v);
             Vec3 x = X.row(v);
@@ -75,7 +77,7 @@ Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
         }
     };
     project(zv);
-    Eigen::MatrixX3d next(n, 3);
+    RowField next(n, 3);
     const int* outer = adjacency.outerIndexPtr();
     const int* inner = adjacency.innerIndexPtr();
     for (int it = 0; it < iterations; ++it) {

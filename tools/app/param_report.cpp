@@ -1,6 +1,8 @@
 #include "tools/app/param_report.h"
 
 #include "geometry/error.h"
+#include "geometry/features/root_detection.h"
+#include "geometry/features/u_features.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
 #include "geometry/mesh/topology.h"
@@ -23,16 +25,18 @@ double ms_since(Clock::time_point t0) {
 } // namespace
 
 void prepare_heap(std::size_t expected_bytes) {
-    // Large blocks from the heap and no trimming: freed solver temporaries are reused in place
-    // instead of being unmapped and faulted in again.
-    mallopt(M_MMAP_THRESHOLD, 32 << 20); // the largest value glibc accepts
+    // Every block from the brk heap (glibc caps M_MMAP_THRESHOLD at 32 MiB, so mmap is turned off
+    // instead) and no trimming: freed solver temporaries are reused in place instead of being
+    // unmapped and faulted in again.
+    mallopt(M_MMAP_MAX, 0);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_TOP_PAD, 64 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
     if (expected_bytes == 0) {
         return;
     }
-    // One large block, advised as huge pages and freed at once: the heap keeps the range (no
-    // trim), so later allocations land on 2 MiB pages — one fault per 2 MiB instead of per 4 KiB.
+    // Grow the heap once and advise the range as huge pages, then free it: the heap keeps it
+    // (no trim), so later allocations land on 2 MiB pages — one fault per 2 MiB instead of per
+    // 4 KiB. Untouched, it costs no resident memory.
     void* block = std::malloc(expected_bytes);
     if (block != nullptr) {
         const auto page = static_cast<std::uintptr_t>(2 << 20);
@@ -56,25 +60,23 @@ ParamResult run_param(const ParamRequest& request) {
     r.boundary_loops = r.clean.boundary_loops;
     r.timings.load = ms_since(t_start);
 
-    if (!request.root) {
-        throw std::invalid_argument(
-            "--root auto needs root detection (geometry/features/root_detection.h), which is not "
-            "built yet: give a vertex index with --root VERTEX");
+    int user_root = -1; // cleaned-mesh index
+    if (request.root) {
+        const long given = *request.root;
+        if (given < 0 || given >= input_vertices) {
+            throw std::invalid_argument("--root " + std::to_string(given) +
+                                        " is out of range (the mesh has " +
+                                        std::to_string(input_vertices) + " vertices)");
+        }
+        user_root = r.clean.vertex_map.size() == input_vertices ? r.clean.vertex_map[given]
+                                                                : static_cast<int>(given);
+        if (user_root < 0) {
+            throw std::invalid_argument("--root " + std::to_string(given) +
+                                        " was removed by cleaning (unreferenced vertex or a "
+                                        "dropped component; try --component all)");
+        }
     }
-    const long user_root = *request.root;
-    if (user_root < 0 || user_root >= input_vertices) {
-        throw std::invalid_argument("--root " + std::to_string(user_root) +
-                                    " is out of range (the mesh has " +
-                                    std::to_string(input_vertices) + " vertices)");
-    }
-    const int root = r.clean.vertex_map.size() == input_vertices ? r.clean.vertex_map[user_root]
-                                                                 : static_cast<int>(user_root);
-    if (root < 0) {
-        throw std::invalid_argument("--root " + std::to_string(user_root) +
-                                    " was removed by cleaning (unreferenced vertex or a dropped "
-                                    "component; try --component all)");
-    }
-    r.root_source = "user";
+    r.root_source = request.root ? "user" : "auto";
 
     // Each connected component is parameterized from its own root.
     const geometry::Topology topology(mesh.F, mesh.V.rows());
@@ -84,12 +86,6 @@ ParamResult run_param(const ParamRequest& request) {
     r.G = Eigen::VectorXd::Constant(mesh.V.rows(), std::numeric_limits<double>::infinity());
     r.U = r.G;
     for (int c = 0; c < components; ++c) {
-        if (vcomp[root] != c) {
-            throw std::invalid_argument(
-                std::to_string(components) +
-                " components kept: each needs its own root, which needs --root auto (root "
-                "detection is not built yet); use --component largest");
-        }
         geometry::Mesh part;
         std::vector<int> to_part(static_cast<size_t>(mesh.V.rows()), -1), to_mesh;
         if (components == 1) {
@@ -115,21 +111,57 @@ ParamResult run_param(const ParamRequest& request) {
                 }
             }
         }
-        const int part_root = components == 1 ? root : to_part[root];
+        // The user's root for its component; root detection (paper Sec. 3) for the others.
+        int part_root = -1;
+        geometry::RootDetection detection;
+        if (user_root >= 0 && vcomp[user_root] == c) {
+            part_root = components == 1 ? user_root : to_part[user_root];
+        } else {
+            detection = geometry::detect_root(part);
+            r.timings.contraction += detection.timings.contraction_ms;
+            r.timings.sphere_test += detection.timings.sphere_test_ms;
+            r.timings.root_curvature += detection.timings.curvature_ms;
+            if (detection.root_vertex < 0) {
+                throw geometry::Error("root detection found no end-point in component " +
+                                      std::to_string(c) + ": give --root VERTEX");
+            }
+            part_root = detection.root_vertex;
+        }
+        auto to_global = [&](int v) {
+            return components == 1 ? v : to_mesh[static_cast<size_t>(v)];
+        };
+        for (const geometry::Endpoint& e : detection.endpoints) {
+            r.endpoints.push_back(to_global(e.vertex));
+        }
         const geometry::UResult u = geometry::compute_u(part, part_root, request.options);
         for (Eigen::Index v = 0; v < part.V.rows(); ++v) {
-            const Eigen::Index dst = components == 1 ? v : to_mesh[static_cast<size_t>(v)];
+            const Eigen::Index dst = to_global(static_cast<int>(v));
             r.G[dst] = u.G[v];
             r.U[dst] = u.U[v];
         }
-        r.roots.push_back(root);
+        r.roots.push_back(to_global(part_root));
         r.timings.geodesic += u.timings.geodesic;
         r.timings.curvature += u.timings.curvature;
         r.timings.field += u.timings.field;
         r.timings.poisson += u.timings.poisson;
+        const auto tf = Clock::now();
+        const geometry::UFeatures features = geometry::extract_u_features(part, u.U);
+        for (int v : features.endpoints) {
+            r.feature_endpoints.push_back(to_global(v));
+        }
+        for (int v : features.branch_points) {
+            r.branch_points.push_back(to_global(v));
+        }
+        r.timings.features += ms_since(tf);
     }
     r.feature.assign(static_cast<size_t>(mesh.V.rows()),
                      static_cast<std::uint8_t>(geometry::Feature::none));
+    for (int v : r.feature_endpoints) {
+        r.feature[v] = static_cast<std::uint8_t>(geometry::Feature::end_point);
+    }
+    for (int v : r.branch_points) {
+        r.feature[v] = static_cast<std::uint8_t>(geometry::Feature::branch_point);
+    }
     for (int v : r.roots) {
         r.feature[v] = static_cast<std::uint8_t>(geometry::Feature::root);
     }
@@ -152,8 +184,19 @@ nlohmann::json param_report_json(const ParamResult& r) {
     report["root"] = {{"vertex", root},
                       {"position", root >= 0 ? position(root) : json::array()},
                       {"source", r.root_source}};
-    report["endpoints"] = json::array();
-    report["features"] = {{"endpoints", json::array()}, {"branch_points", json::array()}};
+    json endpoints = json::array();
+    for (int v : r.endpoints) {
+        endpoints.push_back({{"vertex", v}, {"position", position(v)}});
+    }
+    report["endpoints"] = endpoints;
+    report["features"] = {{"endpoints", r.feature_endpoints}, {"branch_points", r.branch_points}};
+    if (r.roots.size() > 1) {
+        json roots = json::array();
+        for (int v : r.roots) {
+            roots.push_back({{"vertex", v}, {"position", position(v)}});
+        }
+        report["component_roots"] = roots; // one per component (extension)
+    }
     report["timings_ms"] = {{"load", r.timings.load},
                             {"geodesic", r.timings.geodesic},
                             {"curvature", r.timings.curvature},
@@ -161,6 +204,8 @@ nlohmann::json param_report_json(const ParamResult& r) {
                             {"poisson", r.timings.poisson},
                             {"contraction", r.timings.contraction},
                             {"sphere_test", r.timings.sphere_test},
+                            {"root_curvature", r.timings.root_curvature},
+                            {"features", r.timings.features},
                             {"total", r.timings.total}};
     const geometry::CleanReport& c = r.clean;
     report["cleaning"] = {{"vertices_in", c.vertices_in},

@@ -25,7 +25,8 @@ void prepare_heap(std::size_t expected_bytes);
 
 struct ParamRequest {
     std::filesystem::path mesh;
-    /// Vertex index in the *input file*, or nullopt for automatic root detection.
+    /// Vertex index in the *input file*, or nullopt for automatic root detection. With several
+    /// components, those without the given vertex get a detected root.
     std::optional<long> root;
     geometry::ComponentSelection components = geometry::ComponentSelection::largest;
     geometry::UOptions options;
@@ -33,22 +34,26 @@ struct ParamRequest {
 
 struct ParamTimings {
     double load = 0.0, geodesic = 0.0, curvature = 0.0, field = 0.0, poisson = 0.0;
-    double contraction = 0.0, sphere_test = 0.0, total = 0.0;
+    double contraction = 0.0, sphere_test = 0.0, root_curvature = 0.0, features = 0.0;
+    double total = 0.0;
 };
 
 struct ParamResult {
     geometry::Mesh mesh; ///< cleaned; the written mesh
     geometry::CleanReport clean;
-    Eigen::VectorXd G, U;              ///< #V (per component from its own root)
-    std::vector<std::uint8_t> feature; ///< #V Feature codes (root = 3)
-    std::vector<int> roots;            ///< one per component, cleaned-mesh indices
-    std::string root_source;           ///< "user" | "auto"
+    Eigen::VectorXd G, U;               ///< #V (per component from its own root)
+    std::vector<std::uint8_t> feature;  ///< #V Feature codes (root = 3)
+    std::vector<int> roots;             ///< one per component, cleaned-mesh indices
+    std::vector<int> endpoints;         ///< from root detection (components with auto roots)
+    std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1)
+    std::vector<int> branch_points;     ///< branch points from U
+    std::string root_source;            ///< "user" | "auto"
     long boundary_loops = 0;
     ParamTimings timings;
 };
 
 /// Runs the pipeline. Throws geometry errors (IoError, InvalidInput, ...) with one-line messages;
-/// std::invalid_argument for a root out of range, removed by cleaning or in a dropped component.
+/// std::invalid_argument for a root out of range or removed by cleaning.
 ParamResult run_param(const ParamRequest& request);
 
 /// The report object of DESIGN.md plus a "cleaning" section (counts of what clean_mesh did).
