@@ -36,9 +36,9 @@ struct ContractionOptions {
     ContractionSystem system = ContractionSystem::least_squares;
     /// W_L⁰. Au et al. give 10⁻³·sqrt(mean face area) for their models; that value is not
     /// scale-free (LᵀL is dimensionless, W_H is 1), so here the cotangent weights are used as is
-    /// and W_L⁰ is a plain number: contraction of a tube of radius r needs W_L ≈ (r/ē)², and 1
+    /// and W_L⁰ is a plain number: contraction of a tube of radius r needs W_L ≈ (r/ē)², and 2
     /// with s_L = 3 reaches the widest trunks of vessel meshes in 6–8 iterations.
-    double initial_laplace_weight = 4.0;
+    double initial_laplace_weight = 2.0;
     /// s_L, the growth of W_L per iteration (Au et al.: 3).
     double laplace_weight_growth = 3.0;
     /// Cap on W_L (Au et al.'s implementation: 2048).
@@ -54,7 +54,7 @@ struct ContractionOptions {
     double min_area_decrease = 0.0;
     /// Steps without a new smallest area tolerated before stopping (noise can make the area
     /// rise for a step while wide parts still contract). The smallest-area positions are kept.
-    int stall_patience = 1;
+    int stall_patience = 2;
     /// Iteration cap.
     int max_iterations = 10;
     /// Edge weights ω = cot α + cot β are clamped to [min_cotan_weight, max_cotan_weight]: the

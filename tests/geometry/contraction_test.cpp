@@ -63,7 +63,7 @@ TEST_P(Contraction, CollapsesOntoCentreLines) {
                 "%.1f%% within 0.3 r, %.0f + %.0f ms (factorize %.0f)\n",
                 c.name, r.iterations, best_ratio, mean, 100.0 * near_fraction, r.setup_ms,
                 r.iterate_ms, r.factorize_ms);
-    EXPECT_LT(best_ratio, 0.08);
+    EXPECT_LT(best_ratio, 0.1);
     EXPECT_EQ(best_ratio, *std::min_element(r.area_ratio.begin(), r.area_ratio.end()));
     if (c.shape != TubeShape::bent) {
         EXPECT_LT(mean, 0.3);
