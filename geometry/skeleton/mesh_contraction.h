@@ -37,7 +37,7 @@ struct ContractionOptions {
     /// W_L⁰. Au et al. give 10⁻³·sqrt(mean face area) for their models; that value is not
     /// scale-free (LᵀL is dimensionless, W_H is 1), so here the cotangent weights are used as is
     /// and W_L⁰ is a plain number: contraction of a tube of radius r needs W_L ≈ (r/ē)², and 2
-    /// with s_L = 3 reaches the widest trunks of vessel meshes in 6–8 iterations.
+    /// with s_L = 3 reaches the widest trunks of vessel meshes in 8–10 iterations.
     double initial_laplace_weight = 2.0;
     /// s_L, the growth of W_L per iteration (Au et al.: 3).
     double laplace_weight_growth = 3.0;
