@@ -4,6 +4,8 @@
 #include "engine/image/exact_edt.h"
 #include "engine/image/filtered_nearest_seed.h"
 #include "engine/image/pfm.h"
+#include "engine/image/seed_image.h"
+#include "engine/image/tube_scene.h"
 
 #include <cmath>
 #include <cstring>
@@ -163,4 +165,34 @@ TEST(Pfm, RejectsMalformed) {
     EXPECT_THROW(img::read_pfm(path), ramus::engine::Error);
     std::filesystem::remove(path);
     EXPECT_THROW(img::write_pfm(path, 2, 2, std::vector<float>(3)), ramus::engine::Error);
+}
+
+TEST(SeedImage, DecodesPackedSeeds) {
+    const std::vector<std::uint32_t> seeds = {0u | (0u << 16), img::kJfaNoSeed, 2u | (1u << 16),
+                                              0u | (1u << 16), 1u | (1u << 16), 2u | (1u << 16)};
+    const auto d = img::seed_distances(3, 2, seeds);
+    EXPECT_EQ(d[0], 0.0f);
+    EXPECT_TRUE(std::isinf(d[1]));
+    EXPECT_FLOAT_EQ(d[2], 1.0f);
+    EXPECT_EQ(d[4], 0.0f);
+    EXPECT_THROW(img::seed_distances(2, 2, seeds), ramus::engine::Error);
+    const std::vector<std::uint32_t> outside = {5u, 0u};
+    EXPECT_THROW(img::seed_distances(2, 1, outside), ramus::engine::Error);
+}
+
+TEST(TubeScene, RingIsContourAndNearerTubeWins) {
+    const std::vector<img::Tube> tubes = {{0, 10, 40, 10, 5, 10.0f, 10.0f},
+                                          {20, 0, 20, 20, 3, 4.0f, 4.0f}};
+    const img::TubeScene s = img::rasterize_tubes(40, 20, tubes, 0.1f);
+    const auto at = [&](int x, int y) {
+        return std::size_t(y) * 40 + x;
+    };
+    EXPECT_EQ(s.classes[at(5, 10)], img::PixelClass::Surface); // on the far tube's axis
+    EXPECT_NEAR(s.depth[at(5, 10)], 10.0f - 5.0f * 0.1f, 0.01f);
+    EXPECT_EQ(s.classes[at(5, 14)], img::PixelClass::Contour); // 4.5 px off the axis
+    EXPECT_EQ(s.mask[at(5, 14)], 255);
+    EXPECT_EQ(s.classes[at(5, 0)], img::PixelClass::Background);
+    EXPECT_EQ(s.owner[at(20, 10)], 1); // the crossing shows the nearer tube
+    EXPECT_LT(s.depth[at(20, 10)], 4.0f);
+    EXPECT_THROW(img::rasterize_tubes(0, 5, tubes, 0.1f), ramus::engine::Error);
 }
