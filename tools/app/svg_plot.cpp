@@ -81,7 +81,8 @@ std::string render_svg(const SvgPlot& plot) {
     auto Y = [&](double y) {
         return top + ph - y / ymax * ph;
     };
-    static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+    static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                   "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
     std::string o;
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"500\" "
@@ -113,7 +114,7 @@ std::string render_svg(const SvgPlot& plot) {
     double legend_y = top + 10;
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
         const auto& s = plot.series[i];
-        const char* c = colors[i % 5];
+        const char* c = colors[i % 8];
         std::string pts;
         for (const auto& p : s.points) {
             pts += fmt("%.1f", X(p.x)) + "," + fmt("%.1f", Y(p.y)) + " ";
