@@ -1,0 +1,359 @@
+#include "passes/composite_pass.h"
+
+#include "engine/core/error.h"
+#include "engine/vulkan/context.h"
+#include "engine/vulkan/sampler.h"
+#include "engine/vulkan/transfer.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace ramus::passes {
+namespace {
+
+using engine::Access;
+using engine::BufferHandle;
+using engine::ImageHandle;
+
+// Mirrors the Params block of shaders/composite.comp (std140: vec4 slots only).
+struct CompositeUniforms {
+    std::uint32_t flags[4];
+    glm::vec4 base_colour, background, camera, jfa, glow_colour, uv_map, isolines;
+    glm::vec4 hatch0, hatch1, hatch2, contour0, contour1, contour_colour, decal, decal_colour;
+    glm::vec4 tex, stipple, scalar, ink;
+};
+static_assert(sizeof(CompositeUniforms) == 20 * 16);
+
+struct DrawPush {
+    glm::mat4 view;
+    glm::mat4 projection;
+};
+
+constexpr std::uint32_t kContourChroma = 1, kContourDashes = 2, kContourArrows = 4,
+                        kContourWorld = 8, kContourDashScalar = 16;
+constexpr std::uint32_t kAllStyles = (1u << 11) - 1;
+
+void require(bool ok, const char* what) {
+    if (!ok) {
+        throw engine::Error(std::string("composite: ") + what);
+    }
+}
+
+bool finite(float x) {
+    return std::isfinite(x);
+}
+
+bool positive(float x) {
+    return std::isfinite(x) && x > 0.0f;
+}
+
+CompositeUniforms pack(const CompositeParams& p) {
+    const HatchingStyle& h = p.hatching;
+    const ContourStyle& c = p.contour;
+    CompositeUniforms u{};
+    std::uint32_t cf = 0;
+    cf |= c.chroma_depth ? kContourChroma : 0;
+    cf |= c.dashed ? kContourDashes : 0;
+    cf |= c.arrows ? kContourArrows : 0;
+    cf |= c.world_width ? kContourWorld : 0;
+    cf |= c.dash_follows_scalar ? kContourDashScalar : 0;
+    u.flags[0] = p.styles;
+    u.flags[1] = p.shading ? 1u : 0u;
+    u.flags[2] = static_cast<std::uint32_t>(p.colour_map);
+    u.flags[3] = cf;
+    u.base_colour = glm::vec4(p.base_colour, p.ambient);
+    u.background = p.background;
+    u.camera = {p.tan_half_fov_x, p.tan_half_fov_y, p.pixel_scale, p.pixel_offset};
+    u.jfa = {p.key_depth_ref, 2.0f * p.key_exponent, p.glow_radius, p.glow_strength};
+    u.glow_colour = glm::vec4(p.glow_colour, p.specular);
+    u.uv_map = {p.u_period, p.v_period, p.u_max, p.v_max};
+    u.isolines = {p.u_spacing, p.v_spacing, p.line_width, p.glow_line_spacing};
+    u.hatch0 = {h.frequency, h.width, h.length, h.falloff};
+    u.hatch1 = {float(h.layers), h.layer_offset, h.tilt, float(h.seed)};
+    u.hatch2 = {h.length_variation, h.width_variation, h.scalar_drives_variation ? 1.0f : 0.0f,
+                h.ink};
+    u.contour0 = {c.width, c.near_depth, c.far_depth, c.dash_spacing};
+    u.contour1 = {c.dash_duty, c.dash_scalar_factor, c.arrow_spacing, 0.0f};
+    u.contour_colour = glm::vec4(c.colour, 1.0f);
+    u.decal = {p.decal_u, p.decal_v, 0.0f, 0.0f};
+    u.decal_colour = glm::vec4(p.decal_colour, 1.0f);
+    u.tex = {p.texture_u, p.texture_v, p.texture_opacity, 0.0f};
+    u.stipple = {p.stipple_spacing, p.stipple_size, 0.0f, 0.0f};
+    u.scalar = {p.scalar_min, p.scalar_max, p.legend ? 1.0f : 0.0f, 0.0f};
+    u.ink = glm::vec4(p.ink, 1.0f);
+    return u;
+}
+
+VkRenderingAttachmentInfo cleared(VkImageView view, VkImageLayout layout, VkClearValue value) {
+    VkRenderingAttachmentInfo a{};
+    a.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+    a.imageView = view;
+    a.imageLayout = layout;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.clearValue = value;
+    return a;
+}
+
+} // namespace
+
+void validate_composite_params(const CompositeParams& p) {
+    const HatchingStyle& h = p.hatching;
+    const ContourStyle& c = p.contour;
+    require((p.styles & ~kAllStyles) == 0, "unknown style bits");
+    require(positive(p.u_period) && positive(p.v_period), "uv periods must be positive");
+    require(positive(p.u_max) && positive(p.v_max), "u/v colour map maxima must be positive");
+    require(positive(p.u_spacing) && positive(p.v_spacing), "isoline spacings must be positive");
+    require(positive(p.line_width), "line width must be positive");
+    require(finite(p.glow_line_spacing) && p.glow_line_spacing >= 0.0f,
+            "glow line spacing must be >= 0");
+    require(positive(h.frequency), "hatching frequency must be positive");
+    require(finite(h.width) && h.width >= 0.0f, "hatching width must be >= 0");
+    require(positive(h.length) && positive(h.falloff), "hatching length and falloff must be > 0");
+    require(h.layers >= 1 && h.layers <= 8, "hatching layers must be 1..8");
+    require(finite(h.layer_offset) && finite(h.tilt), "hatching offsets must be finite");
+    require(h.length_variation >= 0.0f && h.length_variation <= 1.0f && h.width_variation >= 0.0f &&
+                h.width_variation <= 1.0f,
+            "hatching variations must be in [0, 1]");
+    require(h.ink >= 0.0f && h.ink <= 1.0f, "hatching ink must be in [0, 1]");
+    require(positive(p.glow_radius), "glow radius must be positive");
+    require(p.glow_strength >= 0.0f && p.glow_strength <= 1.0f, "glow strength must be in [0, 1]");
+    require(positive(c.width), "contour width must be positive");
+    require(finite(c.near_depth) && finite(c.far_depth) && c.far_depth > c.near_depth,
+            "contour depth range must have far > near");
+    require(positive(c.dash_spacing) && c.dash_duty > 0.0f && c.dash_duty <= 1.0f,
+            "dash spacing must be positive and duty in (0, 1]");
+    require(positive(c.dash_scalar_factor), "dash scalar factor must be positive");
+    require(positive(c.arrow_spacing), "arrow spacing must be positive");
+    require(positive(p.decal_u) && positive(p.decal_v), "decal cells must be positive");
+    require(positive(p.texture_u) && positive(p.texture_v), "texture scale must be positive");
+    require(p.texture_opacity >= 0.0f && p.texture_opacity <= 1.0f,
+            "texture opacity must be in [0, 1]");
+    require(positive(p.stipple_spacing) && positive(p.stipple_size),
+            "stipple spacing and size must be positive");
+    require(finite(p.scalar_min) && finite(p.scalar_max), "scalar range must be finite");
+    require(p.ambient >= 0.0f && p.ambient <= 1.0f && p.specular >= 0.0f,
+            "ambient must be in [0, 1], specular >= 0");
+    require(finite(p.key_depth_ref) && p.key_depth_ref > 0.0f && p.key_exponent >= 0.0f,
+            "JFA key encoding must have depth_ref > 0 and exponent >= 0");
+}
+
+CompositeKernels::CompositeKernels(engine::Context& context) : context_(&context) {
+    sampler_ = engine::create_sampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+    engine::DescriptorLayoutBuilder lb;
+    for (std::uint32_t i = 0; i < 9; ++i) {
+        lb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
+    }
+    lb.binding(9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
+    lb.binding(10, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
+    lb.binding(11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    layout_ = lb.build(context);
+    composite_ = engine::ComputePipelineBuilder()
+                     .shader("composite.comp")
+                     .set_layout(layout_.get())
+                     .build(context);
+    attributes_ = engine::GraphicsPipelineBuilder()
+                      .shaders("composite_attributes.vert", "composite_attributes.frag")
+                      .vertex_binding(0, sizeof(float) * 7)
+                      .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+                      .vertex_attribute(2, 0, VK_FORMAT_R32_SFLOAT, 6 * sizeof(float))
+                      .vertex_binding(1, sizeof(float))
+                      .vertex_attribute(3, 1, VK_FORMAT_R32_SFLOAT, 0)
+                      .color_formats({kCompositeScalarFormat, kCompositeContourUvFormat})
+                      .depth(VK_FORMAT_D32_SFLOAT, true, true, VK_COMPARE_OP_LESS)
+                      .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
+                      .build(context);
+    contour_ = engine::GraphicsPipelineBuilder()
+                   .shaders("composite_contour.vert", "composite_contour.frag")
+                   .vertex_binding(0, 5 * sizeof(float))
+                   .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+                   .vertex_attribute(1, 0, VK_FORMAT_R32G32_SFLOAT, 3 * sizeof(float))
+                   .color_formats({kCompositeScalarFormat, kCompositeContourUvFormat})
+                   .depth(VK_FORMAT_D32_SFLOAT, true, false, VK_COMPARE_OP_LESS_OR_EQUAL)
+                   .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
+                   .build(context);
+    for (std::uint32_t i = 0; i < kFramesInFlight; ++i) {
+        pools_[i] = engine::DescriptorPool(context, 2,
+                                           {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 20},
+                                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}});
+        uniforms_[i] =
+            engine::Buffer(context, sizeof(CompositeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                           engine::MemoryUsage::Upload);
+    }
+    const std::uint8_t white[16] = {255, 255, 255, 255, 255, 255, 255, 255,
+                                    255, 255, 255, 255, 255, 255, 255, 255};
+    set_texture(2, 2, white);
+}
+
+void CompositeKernels::set_texture(std::uint32_t width, std::uint32_t height,
+                                   std::span<const std::uint8_t> rgba) {
+    require(width > 0 && height > 0, "texture size must be non-zero");
+    require(rgba.size() == std::size_t(width) * height * 4,
+            "texture bytes do not match width * height * 4");
+    context_->wait_idle(); // the old texture may be in use by a pending frame
+    engine::ImageCreateInfo info;
+    info.format = VK_FORMAT_R8G8B8A8_UNORM;
+    info.extent = {width, height};
+    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    engine::Image image(*context_, info);
+    engine::upload_image(*context_, image, std::as_bytes(rgba),
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    texture_ = std::move(image);
+}
+
+void CompositeKernels::begin_frame() {
+    frame_ = (frame_ + 1) % kFramesInFlight;
+    pools_[frame_].reset();
+}
+
+VkDescriptorSet CompositeKernels::composite_set(const std::array<VkImageView, 10>& views,
+                                                const void* uniforms, std::size_t bytes) {
+    engine::Buffer& ub = uniforms_[frame_];
+    std::memcpy(ub.mapped(), uniforms, bytes);
+    const VkDescriptorSet set = pools_[frame_].allocate(layout_.get());
+    engine::DescriptorWriter w;
+    for (std::uint32_t i = 0; i < 9; ++i) {
+        w.storage_image(i, views[i]);
+    }
+    w.sampled_image(9, texture_.view(), sampler_.get());
+    w.storage_image(10, views[9]);
+    w.uniform_buffer(11, ub.handle());
+    w.update(*context_, set);
+    return set;
+}
+
+engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values) {
+    require(!values.empty(), "the scalar needs one value per vertex");
+    return engine::create_device_buffer(context, std::as_bytes(values),
+                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+}
+
+CompositeAttributesOutputs add_composite_attributes_pass(engine::RenderGraph& graph,
+                                                         CompositeKernels& kernels,
+                                                         const CompositeAttributesParams& params,
+                                                         const CompositeAttributesInputs& inputs) {
+    require(params.index_count > 0 && params.index_count % 3 == 0,
+            "index count must be a positive multiple of 3");
+    CompositeAttributesOutputs out;
+    out.scalar = graph.create_image("composite.scalar",
+                                    engine::ImageDesc::frame_relative(kCompositeScalarFormat));
+    out.contour_uv = graph.create_image(
+        "composite.contour_uv", engine::ImageDesc::frame_relative(kCompositeContourUvFormat));
+    ImageHandle depth = graph.create_image("composite.depth_buffer",
+                                           engine::ImageDesc::frame_relative(VK_FORMAT_D32_SFLOAT));
+    const DrawPush push{params.view, params.projection};
+    const std::uint32_t index_count = params.index_count;
+    struct Data {
+        BufferHandle vertices, indices, scalar, quads, args;
+        ImageHandle scalar_image, contour_uv, depth;
+    };
+    const Data& data = graph.add_pass<Data>(
+        "composite.attributes", engine::PassKind::Graphics,
+        [&](engine::PassBuilder& b, Data& d) {
+            d.vertices = b.read(inputs.vertices, Access::Vertex);
+            d.indices = b.read(inputs.indices, Access::Index);
+            d.scalar = b.read(inputs.scalar, Access::Vertex);
+            d.quads = b.read(inputs.quads, Access::Vertex);
+            d.args = b.read(inputs.args, Access::Indirect);
+            d.scalar_image = b.write(out.scalar, Access::ColorAttachment);
+            d.contour_uv = b.write(out.contour_uv, Access::ColorAttachment);
+            d.depth = b.write(depth, Access::DepthAttachment);
+        },
+        [push, index_count, &kernels](engine::PassContext& ctx, const Data& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkExtent2D extent = ctx.image_extent(d.scalar_image);
+            VkClearValue zero{};
+            VkClearValue none{};
+            none.color.float32[1] = -1.0f;
+            VkClearValue far{};
+            far.depthStencil.depth = 1.0f;
+            const VkRenderingAttachmentInfo colours[2] = {
+                cleared(ctx.image_view(d.scalar_image), ctx.image_layout(d.scalar_image), zero),
+                cleared(ctx.image_view(d.contour_uv), ctx.image_layout(d.contour_uv), none)};
+            VkRenderingAttachmentInfo depth_info =
+                cleared(ctx.image_view(d.depth), ctx.image_layout(d.depth), far);
+            depth_info.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+            VkRenderingInfo rendering{};
+            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+            rendering.renderArea = {{0, 0}, extent};
+            rendering.layerCount = 1;
+            rendering.colorAttachmentCount = 2;
+            rendering.pColorAttachments = colours;
+            rendering.pDepthAttachment = &depth_info;
+            vkCmdBeginRendering(cmd, &rendering);
+            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
+                                      0.0f, 1.0f};
+            const VkRect2D scissor{{0, 0}, extent};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            const auto& a = kernels.attributes();
+            a.bind(cmd);
+            vkCmdPushConstants(cmd, a.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+            const VkBuffer vbs[2] = {ctx.buffer(d.vertices), ctx.buffer(d.scalar)};
+            const VkDeviceSize offsets[2] = {0, 0};
+            vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
+            vkCmdBindIndexBuffer(cmd, ctx.buffer(d.indices), 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
+            const auto& c = kernels.contour();
+            c.bind(cmd);
+            vkCmdPushConstants(cmd, c.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+            const VkBuffer qb = ctx.buffer(d.quads);
+            vkCmdBindVertexBuffers(cmd, 0, 1, &qb, offsets);
+            vkCmdDrawIndirect(cmd, ctx.buffer(d.args), 0, 1, sizeof(VkDrawIndirectCommand));
+            vkCmdEndRendering(cmd);
+        });
+    out.scalar = data.scalar_image;
+    out.contour_uv = data.contour_uv;
+    return out;
+}
+
+engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKernels& kernels,
+                                       const CompositeParams& params,
+                                       const CompositeInputs& inputs) {
+    validate_composite_params(params);
+    require(positive(params.tan_half_fov_x) && positive(params.tan_half_fov_y),
+            "field-of-view tangents must be positive");
+    require(finite(params.pixel_scale) && finite(params.pixel_offset) &&
+                params.pixel_scale >= 0.0f && params.pixel_offset >= 0.0f &&
+                params.pixel_scale + params.pixel_offset > 0.0f,
+            "pixel scale must be non-negative and non-zero");
+    ImageHandle out =
+        graph.create_image("composite", engine::ImageDesc::frame_relative(kCompositeFormat));
+    const CompositeUniforms uniforms = pack(params);
+    struct Data {
+        std::array<ImageHandle, 9> in;
+        ImageHandle out;
+    };
+    const Data& data = graph.add_pass<Data>(
+        "composite", engine::PassKind::Compute,
+        [&](engine::PassBuilder& b, Data& d) {
+            const std::array<ImageHandle, 9> in = {
+                inputs.normal, inputs.depth, inputs.u,      inputs.v_depth,   inputs.v,
+                inputs.seeds,  inputs.keys,  inputs.scalar, inputs.contour_uv};
+            for (std::size_t i = 0; i < in.size(); ++i) {
+                d.in[i] = b.read(in[i], Access::StorageRead);
+            }
+            d.out = b.write(out, Access::StorageWrite);
+        },
+        [uniforms, &kernels](engine::PassContext& ctx, const Data& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            kernels.begin_frame();
+            std::array<VkImageView, 10> views{};
+            for (std::size_t i = 0; i < d.in.size(); ++i) {
+                views[i] = ctx.image_view(d.in[i]);
+            }
+            views[9] = ctx.image_view(d.out);
+            const VkDescriptorSet set = kernels.composite_set(views, &uniforms, sizeof(uniforms));
+            const auto& p = kernels.composite();
+            p.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
+                                    nullptr);
+            const VkExtent2D extent = ctx.image_extent(d.out);
+            vkCmdDispatch(cmd, (extent.width + 63) / 64, extent.height, 1);
+        });
+    return data.out;
+}
+
+} // namespace ramus::passes

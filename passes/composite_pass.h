@@ -1,0 +1,210 @@
+#pragma once
+// Illustrative compositing (DESIGN.md frame step 6; paper Sections 4.2-4.4): hatching (Eq. 5-9),
+// isolines of U and V, depth-aware glow, contour margins (pseudo chroma-depth, dashes by U, arrow
+// decals), surface decals, textures and stipple by (U, V), scalar colour maps, headlight shading;
+// any combination per render.
+//
+// add_composite_attributes_pass ("composite.attributes", graphics, composite_attributes.{vert,frag}
+// and composite_contour.{vert,frag}):
+//   Reads:  mesh vertices (vertex, engine::MeshVertex; attribute = U), scalar (vertex, one float
+//           per vertex), contour quads + args (vertex, indirect; passes/contour_pass.h)
+//   Writes: "composite.scalar" (R32_SFLOAT, the interpolated scalar, 0 background),
+//           "composite.contour_uv" (R32G32_SFLOAT: (U, V) of the contour margin geometry where it
+//           is visible, V = -1 elsewhere), "composite.depth_buffer" (D32, transient)
+// add_composite_pass ("composite", compute, composite.comp, 64x1 workgroups):
+//   Reads:  normal, depth, U attribute (mask_depth_pass), v_depth (contour_pass), v
+//           (v_resolve_pass), seeds + keys (jfa_pass), scalar + contour_uv (above); all storage
+//   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
+//           on the structure, the background alpha elsewhere, raised by the glow)
+// The texture (RGBA8, sampled with repeat) is owned by CompositeKernels, not by the graph.
+#include "engine/graph/render_graph.h"
+#include "engine/vulkan/buffer.h"
+#include "engine/vulkan/descriptors.h"
+#include "engine/vulkan/handle.h"
+#include "engine/vulkan/image.h"
+#include "engine/vulkan/pipeline.h"
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+namespace ramus::engine {
+class Context;
+}
+
+namespace ramus::passes {
+
+inline constexpr VkFormat kCompositeFormat = VK_FORMAT_R8G8B8A8_UNORM;
+inline constexpr VkFormat kCompositeScalarFormat = VK_FORMAT_R32_SFLOAT;
+inline constexpr VkFormat kCompositeContourUvFormat = VK_FORMAT_R32G32_SFLOAT;
+
+/// Style bits (combine with |).
+enum StyleBits : std::uint32_t {
+    kStyleUv = 1u << 0,       ///< fract(U / period), fract(V / period) as red/green (Fig. 7)
+    kStyleU = 1u << 1,        ///< U through the colour map (Fig. 1)
+    kStyleV = 1u << 2,        ///< V through the colour map (Fig. 5)
+    kStyleIsolines = 1u << 3, ///< isolines of U and V (world spacing), of the glow metric
+    kStyleHatching = 1u << 4, ///< Eq. 5-9 (Figs. 10, 11, 12)
+    kStyleGlow = 1u << 5,     ///< depth-aware background glow (Figs. 9, 10)
+    kStyleContour = 1u << 6,  ///< contour margin (Figs. 14 top, 15, 16, 17)
+    kStyleDecals = 1u << 7,   ///< arrows on the surface by (U, V) (Fig. 14 bottom)
+    kStyleTexture = 1u << 8,  ///< RGBA texture by (U, V) (Fig. 23)
+    kStyleStipple = 1u << 9,  ///< stipple dots by (U, V) (Fig. 21)
+    kStyleScalar = 1u << 10,  ///< per-vertex scalar colour map, unshaded, legend (Fig. 17)
+};
+
+enum class ColourMap : std::uint32_t { Viridis = 0, Inferno = 1, Coolwarm = 2 };
+
+/// Paper 4.3; defaults give visible strokes on a tube of radius ~1 world unit.
+struct HatchingStyle {
+    float frequency = 4.0f;        ///< f: strokes per unit of U (world units)
+    float width = 0.15f;           ///< w of Eq. 7 (>= 0; larger: thinner strokes)
+    float length = 0.6f;           ///< l of Eq. 8, world units of V from the contour (> 0)
+    float falloff = 2.0f;          ///< s of Eq. 8 (> 0)
+    std::uint32_t layers = 2;      ///< overlaid stroke sets (1..8)
+    float layer_offset = 0.5f;     ///< offset between layers, in bins
+    float tilt = 0.3f;             ///< o = o_k + tilt * V (Fig. 11 right); 0: strokes along U
+    std::uint32_t seed = 1;        ///< pseudo-random seed of r_i1, r_i2
+    float length_variation = 0.6f; ///< a_l in [0, 1]: l (1 + a_l (2 r1 - 1))
+    float width_variation = 0.7f;  ///< a_w in [0, 1]: w mixed towards r2
+    bool scalar_drives_variation = false; ///< variation scaled by the scalar (Fig. 12)
+    float ink = 0.85f;                    ///< opacity of the strokes
+};
+
+struct ContourStyle {
+    /// Margin width on the mesh from the silhouette inwards: pixels (screen) or world units.
+    float width = 6.0f;
+    bool world_width = false;
+    bool chroma_depth = true;              ///< red near -> blue far over [near, far] (Figs. 16, 17)
+    float near_depth = 0.0f;               ///< linear view depth of red (set by the frame)
+    float far_depth = 1.0f;                ///< linear view depth of blue
+    glm::vec3 colour{0.05f, 0.05f, 0.05f}; ///< linear margin colour without chroma-depth
+    bool dashed = false;                   ///< dashes along U (Fig. 15)
+    float dash_spacing = 0.5f;             ///< world units of U per dash period
+    float dash_duty = 0.5f;                ///< drawn fraction of each period, (0, 1]
+    bool dash_follows_scalar = false;      ///< spacing * mix(1, dash_scalar_factor, scalar)
+    float dash_scalar_factor = 0.25f;
+    bool arrows = false;        ///< arrow decals along grad U in the margin (Fig. 14 top)
+    float arrow_spacing = 1.0f; ///< world units of U per arrow
+};
+
+struct CompositeParams {
+    std::uint32_t styles = kStyleHatching;
+    bool shading = true;                          ///< headlight Blinn-Phong; false: flat albedo
+    glm::vec3 base_colour{0.70f, 0.12f, 0.10f};   ///< linear surface albedo
+    glm::vec4 background{1.0f, 1.0f, 1.0f, 1.0f}; ///< linear RGB + alpha
+    glm::vec3 ink{0.02f, 0.02f, 0.03f};           ///< linear colour of lines, strokes, dots
+    float ambient = 0.18f;
+    float specular = 0.25f;
+    ColourMap colour_map = ColourMap::Viridis;
+    // Camera (filled by the frame): tan of half the field of view, and d_p = scale * z + offset
+    // (passes/v_resolve_pass.h PixelScale), the key encoding of the JFA (JfaOutputs).
+    float tan_half_fov_x = 0.0f, tan_half_fov_y = 0.0f;
+    float pixel_scale = 0.0f, pixel_offset = 0.0f;
+    float key_depth_ref = 1.0f, key_exponent = 3.0f;
+    // uv / u / v
+    float u_period = 1.0f, v_period = 0.25f; ///< world units per colour repeat (uv)
+    float u_max = 1.0f, v_max = 1.0f;        ///< colour map range [0, max] of u and v
+    // isolines
+    float u_spacing = 0.5f, v_spacing = 0.1f; ///< world units between lines
+    float line_width = 1.5f;                  ///< pixels
+    float glow_line_spacing = 0.0f;           ///< pixels of the glow metric; 0: none
+    HatchingStyle hatching;
+    // glow: radius (pixels) at depth key_depth_ref; the metric uses a = key_exponent.
+    float glow_radius = 24.0f;
+    float glow_strength = 1.0f;
+    glm::vec3 glow_colour{0.15f, 0.35f, 0.85f};
+    ContourStyle contour;
+    // decals on the surface: one arrow per cell of (decal_u, decal_v) world units.
+    float decal_u = 1.0f, decal_v = 0.5f;
+    glm::vec3 decal_colour{0.95f, 0.85f, 0.10f};
+    // texture: world units per repeat along U and V; opacity.
+    float texture_u = 1.0f, texture_v = 0.5f, texture_opacity = 1.0f;
+    // stipple: cell spacing (world) and dot size (1: dots touch at full darkness).
+    float stipple_spacing = 0.06f, stipple_size = 1.0f;
+    // scalar: colour map range and legend bar.
+    float scalar_min = 0.0f, scalar_max = 1.0f;
+    bool legend = true;
+};
+
+/// Throws engine::Error naming the first invalid parameter (non-finite, non-positive spacing,
+/// layers outside 1..8, ...).
+void validate_composite_params(const CompositeParams& params);
+
+/// Pipelines, the uniform ring, the texture and descriptor pools; created once per Context and
+/// outliving the graphs that use it. At most kFramesInFlight recorded frames may be pending.
+class CompositeKernels {
+public:
+    static constexpr std::uint32_t kFramesInFlight = 3;
+    explicit CompositeKernels(engine::Context& context);
+    CompositeKernels(const CompositeKernels&) = delete;
+    CompositeKernels& operator=(const CompositeKernels&) = delete;
+
+    /// Replaces the texture (RGBA8, rows top first, width*height*4 bytes; display-encoded).
+    /// Waits for the device. Throws engine::Error for a size mismatch or a zero size.
+    void set_texture(std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> rgba);
+
+    // Used by the pass callbacks.
+    void begin_frame();
+    VkDescriptorSet composite_set(const std::array<VkImageView, 10>& views, const void* uniforms,
+                                  std::size_t bytes);
+    const engine::Pipeline& composite() const { return composite_; }
+    const engine::Pipeline& attributes() const { return attributes_; }
+    const engine::Pipeline& contour() const { return contour_; }
+
+private:
+    engine::Context* context_;
+    engine::UniqueSampler sampler_;
+    engine::UniqueDescriptorSetLayout layout_;
+    engine::Pipeline composite_, attributes_, contour_;
+    engine::Image texture_;
+    std::array<engine::DescriptorPool, kFramesInFlight> pools_;
+    std::array<engine::Buffer, kFramesInFlight> uniforms_;
+    std::uint32_t frame_ = 0;
+};
+
+/// A vertex buffer of one float per vertex (the scalar input of the attributes pass).
+engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values);
+
+struct CompositeAttributesParams {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    std::uint32_t index_count = 0;
+};
+
+struct CompositeAttributesInputs {
+    engine::BufferHandle vertices; ///< MeshVertex (attribute = U)
+    engine::BufferHandle indices;
+    engine::BufferHandle scalar; ///< one float per vertex
+    engine::BufferHandle quads;  ///< ContourOutputs::quads
+    engine::BufferHandle args;   ///< ContourOutputs::args
+};
+
+struct CompositeAttributesOutputs {
+    engine::ImageHandle scalar;
+    engine::ImageHandle contour_uv;
+};
+
+/// Throws engine::Error when index_count is 0 or not a multiple of 3.
+CompositeAttributesOutputs add_composite_attributes_pass(engine::RenderGraph& graph,
+                                                         CompositeKernels& kernels,
+                                                         const CompositeAttributesParams& params,
+                                                         const CompositeAttributesInputs& inputs);
+
+struct CompositeInputs {
+    engine::ImageHandle normal, depth, u;   ///< MaskDepthOutputs normal, depth, attribute
+    engine::ImageHandle v_depth;            ///< ContourOutputs::v_depth
+    engine::ImageHandle v;                  ///< VResolveOutputs::v
+    engine::ImageHandle seeds, keys;        ///< JfaOutputs
+    engine::ImageHandle scalar, contour_uv; ///< CompositeAttributesOutputs
+};
+
+/// Declares "composite" writing the new image "composite". Validates params (see above) and
+/// throws engine::Error for non-positive field-of-view tangents or pixel scale.
+engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKernels& kernels,
+                                       const CompositeParams& params,
+                                       const CompositeInputs& inputs);
+
+} // namespace ramus::passes
