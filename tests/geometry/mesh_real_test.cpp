@@ -71,10 +71,30 @@ TEST_P(RealMeshTest, CleaningFindsTheDocumentedTopology) {
     EXPECT_EQ(static_cast<long>(t.boundary_loops().size()), expected.boundary_loops);
     EXPECT_EQ(t.component_count(), expected.components);
     int manifold = 0;
+    long ring_errors = 0;
     for (int v = 0; v < t.vertex_count(); ++v) {
         manifold += t.is_manifold_vertex(v) ? 1 : 0;
+        // Ordered fans: face k is (v, ring[k], ring[k+1]) in its own winding.
+        const auto ring = t.one_ring(v);
+        const auto faces = t.vertex_faces(v);
+        const bool open = t.is_boundary_vertex(v);
+        if (ring.size() != faces.size() + (open ? 1 : 0)) {
+            ++ring_errors;
+            continue;
+        }
+        for (std::size_t k = 0; k < faces.size(); ++k) {
+            const int a = ring[k];
+            const int b = ring[(k + 1) % ring.size()];
+            bool found = false;
+            for (int c = 0; c < 3; ++c) {
+                found = found || (all.F(faces[k], c) == v && all.F(faces[k], (c + 1) % 3) == a &&
+                                  all.F(faces[k], (c + 2) % 3) == b);
+            }
+            ring_errors += found ? 0 : 1;
+        }
     }
     EXPECT_EQ(manifold, t.vertex_count());
+    EXPECT_EQ(ring_errors, 0);
 
     // Default: only the largest component is kept (octopus: the body, 33,104 triangles).
     Mesh largest = mesh;
