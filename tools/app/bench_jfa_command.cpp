@@ -302,10 +302,10 @@ int run_bench(const Options& opt) {
         for (const Row& r : rows) {
             char buf[512];
             std::snprintf(buf, sizeof buf,
-                          "%u,%u,%u,%.3f,%.3f,%.3f,\"%s\",%s,%.3f,%.3f,%.3f,%.2f\n", r.size.w,
+                          "%u,%u,%u,%.3f,%.3f,%.3f,\"%s\",%s,%.3f,%.3f,%.3f,%.2f,%.3f\n", r.size.w,
                           r.size.h, r.passes, r.gpu_median, r.gpu_min, r.wall_median,
                           device.c_str(), r.mode.c_str(), r.v_median, r.edt_ms,
-                          r.gpu_median / r.edt_ms, r.transient_mb);
+                          r.gpu_median / r.edt_ms, r.transient_mb, r.cpu_median);
             csv << buf;
         }
         if (!csv) {
