@@ -266,3 +266,21 @@ TEST(JfaVk, BlockedStepsEqualOnePixelPerInvocation) {
     EXPECT_EQ(one.seeds, blocked.seeds);
     runner.expect_validation_clean();
 }
+
+// Degenerate sizes: one pixel, one row, one column (no steps, or one-dimensional blocking).
+TEST(JfaVk, TinyFramesMatchExactEdt) {
+    ramus::test::VRunner runner;
+    for (const auto& [w, h] : {std::pair{1, 1}, {2, 1}, {1, 37}, {33, 2}, {64, 3}}) {
+        std::vector<std::uint8_t> mask(std::size_t(w) * h, 0);
+        mask[0] = 255;
+        mask[mask.size() / 2] = 255;
+        std::vector<float> depth(mask.size(), 2.0f);
+        JfaParams p;
+        p.exponent = 0.0f;
+        p.extra_passes = 2;
+        const auto f = runner.run(w, h, mask, depth, p);
+        const Accuracy a = compare_with_edt(f, mask);
+        EXPECT_EQ(a.wrong_fraction, 0.0) << w << "x" << h;
+    }
+    runner.expect_validation_clean();
+}
