@@ -11,7 +11,7 @@ struct ShadePush {
     glm::vec2 tan_half_fov;
     glm::vec2 attribute_range;
     std::uint32_t colour_by_attribute;
-    float shininess;
+    float unused;
     float ambient;
     float specular;
 };
@@ -67,7 +67,6 @@ engine::ImageHandle add_shade_pass(engine::RenderGraph& graph, ShadeKernels& ker
     push.tan_half_fov = {params.tan_half_fov_x, params.tan_half_fov_y};
     push.attribute_range = {params.attribute_min, params.attribute_max};
     push.colour_by_attribute = params.colour_by_attribute ? 1u : 0u;
-    push.shininess = params.shininess;
     push.ambient = params.ambient;
     push.specular = params.specular;
     ShadeKernels* k = &kernels;
@@ -90,7 +89,7 @@ engine::ImageHandle add_shade_pass(engine::RenderGraph& graph, ShadeKernels& ker
             vkCmdPushConstants(cmd, k->pipeline().layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                                sizeof(push), &push);
             const VkExtent2D extent = ctx.image_extent(shaded);
-            vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
+            vkCmdDispatch(cmd, (extent.width + 63) / 64, extent.height, 1);
         });
     return shaded;
 }

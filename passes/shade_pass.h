@@ -1,12 +1,12 @@
 #pragma once
-// Shade pass: a simple headlight Blinn-Phong image of the mask/depth G-buffer (the first shaded
-// output, before the illustrative compositing).
+// Shade pass: a simple headlight Blinn-Phong image (specular exponent 32) of the mask/depth
+// G-buffer (the first shaded output, before the illustrative compositing).
 //
 // Reads:  normal (storage read, RGBA16F), depth (storage read, R32F linear view depth),
 //         attribute (storage read, R32F)
-// Writes: shaded (storage write, frame-relative RGBA8_UNORM holding sRGB-encoded colour;
+// Writes: shaded (storage write, frame-relative RGBA8_UNORM, colour encoded with gamma 2 (≈ sRGB);
 //         background pixels = background colour)
-// Queue: compute. Shader: shade.comp (8x8 workgroups).
+// Queue: compute. Shader: shade.comp (64x1 workgroups, the fastest shape on lavapipe).
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
@@ -36,7 +36,6 @@ struct ShadeParams {
     bool colour_by_attribute = false;
     float attribute_min = 0.0f;
     float attribute_max = 1.0f;
-    float shininess = 48.0f;
     float ambient = 0.18f;
     float specular = 0.25f;
 };

@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ramus::app {
 namespace {
@@ -19,16 +21,14 @@ namespace {
 struct DemoArgs {
     std::string out = "out";
     std::string size = "1280x720";
+    int repeat = 1;
     bool verbose = false;
     bool validate = false;
 };
 
 int run_demo(const DemoArgs& args) {
-    FrameOptions options;
     const ImageSize size = parse_image_size(args.size);
-    options.width = size.width;
-    options.height = size.height;
-    options.camera.up = engine::UpAxis::Z; // the generated trees grow along +Z
+    const FrameOptions options = demo_frame_options(size.width, size.height);
     const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
     engine::Context context(
         engine::ContextConfig{}.validation(args.validate).print_devices(args.verbose));
@@ -36,7 +36,21 @@ int run_demo(const DemoArgs& args) {
     {
         const engine::GpuMesh mesh = upload_mesh(context, tree.mesh);
         FrameRenderer renderer(context);
-        const RenderedFrame frame = renderer.render(mesh, options);
+        if (args.repeat < 1 || args.repeat > 1000) {
+            throw std::invalid_argument("--repeat must be within 1..1000");
+        }
+        RenderedFrame frame;
+        std::vector<RenderedFrame> repeats;
+        // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out.
+        const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
+        for (int i = 0; i < renders; ++i) {
+            repeats.push_back(renderer.render(mesh, options));
+        }
+        if (args.repeat > 1) {
+            repeats.erase(repeats.begin());
+            print_repeat_timings(repeats);
+        }
+        frame = std::move(repeats.back());
         write_frame_png(path, frame);
         if (args.verbose) {
             for (const engine::ScopeTiming& t : frame.gpu_timings) {
@@ -62,6 +76,8 @@ void add_demo_command(CLI::App& root, CommandRun& run) {
         root.add_subcommand("demo", "render the built-in demo vessel tree into DIR/demo.png");
     sub->add_option("--out", args->out, "output directory (default out/)");
     sub->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 1280x720)");
+    sub->add_option("--repeat", args->repeat,
+                    "render N times and print median GPU/wall times (timing; default 1)");
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");

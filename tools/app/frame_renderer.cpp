@@ -5,7 +5,9 @@
 #include "engine/vulkan/context.h"
 #include "engine/vulkan/transfer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -90,6 +92,14 @@ engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh
     return engine::GpuMesh(context, vertices, indices);
 }
 
+FrameOptions demo_frame_options(std::uint32_t width, std::uint32_t height) {
+    FrameOptions options;
+    options.width = width;
+    options.height = height;
+    options.camera.up = engine::UpAxis::Z; // the generated trees grow along +Z
+    return options;
+}
+
 FrameRenderer::FrameRenderer(engine::Context& context)
     : context_(context), backend_(context), mask_depth_(context), shade_(context),
       timestamps_(context, 8), graph_(std::make_unique<engine::RenderGraph>(backend_)) {}
@@ -162,6 +172,40 @@ RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOpti
 
 std::string FrameRenderer::graphviz() const {
     return graph_->to_graphviz();
+}
+
+void print_repeat_timings(const std::vector<RenderedFrame>& frames) {
+    if (frames.empty()) {
+        return;
+    }
+    const auto report = [&](const char* what, std::vector<double> values) {
+        std::sort(values.begin(), values.end());
+        std::fprintf(stderr, "ramus: %-18s median %9.2f ms  min %9.2f ms  (n=%zu)\n", what,
+                     values[values.size() / 2], values.front(), values.size());
+    };
+    std::vector<double> wall;
+    for (const RenderedFrame& f : frames) {
+        wall.push_back(f.wall_ms);
+    }
+    report("frame wall", wall);
+    for (std::size_t p = 0; p < frames.front().gpu_timings.size(); ++p) {
+        std::vector<double> gpu;
+        for (const RenderedFrame& f : frames) {
+            if (p < f.gpu_timings.size()) {
+                gpu.push_back(f.gpu_timings[p].gpu_ms);
+            }
+        }
+        report(("gpu " + frames.front().gpu_timings[p].name).c_str(), gpu);
+    }
+    std::vector<double> total;
+    for (const RenderedFrame& f : frames) {
+        double t = 0.0;
+        for (const engine::ScopeTiming& s : f.gpu_timings) {
+            t += s.gpu_ms;
+        }
+        total.push_back(t);
+    }
+    report("gpu total", total);
 }
 
 void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame) {

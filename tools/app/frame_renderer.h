@@ -46,6 +46,10 @@ struct FrameOptions {
     passes::ShadeParams shade;
 };
 
+/// The options `ramus demo` renders the built-in tree with (Z up, default orbit angles, framed);
+/// the golden-image test uses the same.
+FrameOptions demo_frame_options(std::uint32_t width, std::uint32_t height);
+
 struct RenderedFrame {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
@@ -76,6 +80,10 @@ private:
     engine::Buffer readback_;
     std::unique_ptr<engine::RenderGraph> graph_; // after backend_: destroyed first
 };
+
+/// Prints to stderr the median and minimum wall time and per-pass GPU time over the frames
+/// (`--repeat N`; the first frame includes pipeline compilation on lavapipe).
+void print_repeat_timings(const std::vector<RenderedFrame>& frames);
 
 /// Writes a rendered frame as PNG (creating the parent directory), throws engine::Error.
 void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame);

@@ -12,7 +12,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ramus::app {
 namespace {
@@ -25,6 +27,7 @@ struct RenderArgs {
     std::string attribute;
     std::string graph;
     std::string up = "y";
+    int repeat = 1;
     bool verbose = false;
     bool validate = false;
 };
@@ -55,7 +58,21 @@ int run_render(const RenderArgs& args) {
     {
         const engine::GpuMesh gpu_mesh = upload_mesh(context, mesh, args.attribute);
         FrameRenderer renderer(context);
-        const RenderedFrame frame = renderer.render(gpu_mesh, options);
+        if (args.repeat < 1 || args.repeat > 1000) {
+            throw std::invalid_argument("--repeat must be within 1..1000");
+        }
+        RenderedFrame frame;
+        std::vector<RenderedFrame> repeats;
+        // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out.
+        const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
+        for (int i = 0; i < renders; ++i) {
+            repeats.push_back(renderer.render(gpu_mesh, options));
+        }
+        if (args.repeat > 1) {
+            repeats.erase(repeats.begin());
+            print_repeat_timings(repeats);
+        }
+        frame = std::move(repeats.back());
         write_frame_png(args.out, frame);
         if (!args.graph.empty()) {
             std::ofstream dot(args.graph);
@@ -95,6 +112,8 @@ void add_render_command(CLI::App& root, CommandRun& run) {
                     "colour by this vertex field (e.g. u) with a diverging ramp");
     sub->add_option("--up", args->up, "world axis pointing up on screen: y (default) or z");
     sub->add_option("--graph", args->graph, "write the frame's render graph as Graphviz dot");
+    sub->add_option("--repeat", args->repeat,
+                    "render N times and print median GPU/wall times (timing; default 1)");
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");

@@ -1,0 +1,86 @@
+// `ramus render` / `ramus demo` bad input: one `ramus: error:` line on stderr and exit code 1,
+// never a crash, hang or huge allocation. None of these cases needs a Vulkan device.
+#include "tests/support/shared_data.h"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace {
+struct Outcome {
+    int exit_code;
+    std::string stderr_text;
+};
+
+Outcome run_ramus(const std::string& args, const std::string& env = {}) {
+    const std::string cmd = env + " " + (ramus::test::binary_dir() / "ramus").string() + " " +
+                            args + " 2>&1 1>/dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (pipe && fgets(buf.data(), buf.size(), pipe)) {
+        out += buf.data();
+    }
+    const int status = pipe ? pclose(pipe) : -1;
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+void expect_one_error_line(const Outcome& o, const std::string& fragment) {
+    EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+    EXPECT_EQ(o.stderr_text.rfind("ramus: error: ", 0), 0u) << o.stderr_text;
+    EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
+    EXPECT_NE(o.stderr_text.find(fragment), std::string::npos) << o.stderr_text;
+}
+
+std::string out_png() {
+    return (ramus::test::binary_dir() / "render_errors_test.png").string();
+}
+} // namespace
+
+TEST(RenderErrors, MissingFile) {
+    expect_one_error_line(run_ramus("render /nonexistent/mesh.obj --out " + out_png()),
+                          "/nonexistent/mesh.obj");
+}
+
+TEST(RenderErrors, ZeroSize) {
+    expect_one_error_line(run_ramus("render /nonexistent/mesh.obj --size 0x0 --out " + out_png()),
+                          "0x0");
+}
+
+TEST(RenderErrors, AbsurdSize) {
+    expect_one_error_line(
+        run_ramus("render /nonexistent/mesh.obj --size 100000x100000 --out " + out_png()),
+        "too large");
+    // Within the per-side limit but above 2^28 pixels.
+    expect_one_error_line(
+        run_ramus("render /nonexistent/mesh.obj --size 16384x16385 --out " + out_png()),
+        "too large");
+}
+
+TEST(RenderErrors, MalformedSizeAndCamera) {
+    expect_one_error_line(run_ramus("render x.obj --size 12x --out " + out_png()), "12x");
+    expect_one_error_line(run_ramus("render x.obj --camera 1,nan --out " + out_png()), "camera");
+    expect_one_error_line(run_ramus("render x.obj --camera 1,2,-3 --out " + out_png()), "distance");
+    expect_one_error_line(run_ramus("demo --size -5x10 --out " + out_png()), "-5x10");
+}
+
+TEST(RenderErrors, UnreadableMesh) {
+    const auto path = ramus::test::binary_dir() / "render_errors_test_garbage.obj";
+    {
+        std::ofstream f(path);
+        f << "this is not a mesh\n";
+    }
+    expect_one_error_line(run_ramus("render " + path.string() + " --out " + out_png()),
+                          path.string());
+}
+
+TEST(RenderErrors, NoVulkanDevice) {
+    // A loader pointed at a missing driver manifest sees no device at all.
+    const std::string env =
+        "VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json";
+    expect_one_error_line(
+        run_ramus("demo --out " + (ramus::test::binary_dir() / "x").string(), env),
+        "no Vulkan device found");
+}
