@@ -78,8 +78,10 @@ TEST(RenderErrors, UnreadableMesh) {
 
 TEST(RenderErrors, NoVulkanDevice) {
     // A loader pointed at a missing driver manifest sees no device at all.
-    const std::string env =
-        "VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json";
+    // (Leak detection off: under the sanitizer build the loader's own allocations would add
+    // report lines.)
+    const std::string env = "VK_DRIVER_FILES=/nonexistent/icd.json "
+                            "VK_ICD_FILENAMES=/nonexistent/icd.json ASAN_OPTIONS=detect_leaks=0";
     expect_one_error_line(
         run_ramus("demo --out " + (ramus::test::binary_dir() / "x").string(), env),
         "no Vulkan device found");
