@@ -1,0 +1,69 @@
+// The project's brick texture: deterministic, tileable running bond with mortar joints of the
+// requested width.
+#include "tools/app/assets/brick_texture.h"
+
+#include <gtest/gtest.h>
+#include <stdexcept>
+
+namespace {
+
+bool is_mortar(const ramus::engine::Rgba8Image& img, std::uint32_t x, std::uint32_t y) {
+    const std::uint8_t* p = &img.pixels[(std::size_t(y) * img.width + x) * 4];
+    return p[1] > 150; // mortar is light grey, brick green channel stays below ~0.35
+}
+
+} // namespace
+
+TEST(StyleTexture, BrickLayoutAndMortarWidth) {
+    ramus::app::BrickTextureSpec spec;
+    const auto img = ramus::app::make_brick_texture(spec);
+    ASSERT_EQ(img.width, spec.width);
+    ASSERT_EQ(img.height, spec.height);
+    ASSERT_EQ(img.pixels.size(), std::size_t(spec.width) * spec.height * 4);
+    // A vertical cut through the middle of a brick of course 0: mortar rows = one joint per
+    // course boundary, spec.mortar pixels in total per course (half at each edge).
+    const std::uint32_t x = spec.width / 4;
+    std::uint32_t mortar_rows = 0;
+    for (std::uint32_t y = 0; y < spec.height / 2; ++y) {
+        mortar_rows += is_mortar(img, x, y);
+    }
+    EXPECT_EQ(mortar_rows, spec.mortar);
+    // Course 0 has a vertical joint at x = 0 and width / 2, course 1 offset by a quarter width.
+    const std::uint32_t y0 = spec.height / 4, y1 = 3 * spec.height / 4;
+    EXPECT_TRUE(is_mortar(img, spec.width / 2, y0));
+    EXPECT_FALSE(is_mortar(img, spec.width / 4, y0));
+    EXPECT_TRUE(is_mortar(img, spec.width / 4, y1));
+    EXPECT_FALSE(is_mortar(img, spec.width / 2, y1));
+    // Opaque everywhere.
+    for (std::size_t i = 3; i < img.pixels.size(); i += 4) {
+        ASSERT_EQ(img.pixels[i], 255);
+    }
+}
+
+TEST(StyleTexture, DeterministicAndTileable) {
+    const auto a = ramus::app::make_brick_texture();
+    const auto b = ramus::app::make_brick_texture();
+    EXPECT_EQ(a.pixels, b.pixels);
+    // Tileable: the joint pattern wraps (column 0 and the last column both lie in the joint).
+    for (std::uint32_t y = 0; y < a.height; ++y) {
+        EXPECT_EQ(is_mortar(a, 0, y), is_mortar(a, a.width - 1, y)) << y;
+    }
+    for (std::uint32_t x = 0; x < a.width; ++x) {
+        EXPECT_EQ(is_mortar(a, x, 0), is_mortar(a, x, a.height - 1)) << x;
+    }
+    ramus::app::BrickTextureSpec other;
+    other.seed = 8;
+    EXPECT_NE(ramus::app::make_brick_texture(other).pixels, a.pixels);
+}
+
+TEST(StyleTexture, RejectsBadSizes) {
+    ramus::app::BrickTextureSpec s;
+    s.width = 4;
+    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+    s = {};
+    s.mortar = 40;
+    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+    s = {};
+    s.height = 100000;
+    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+}
