@@ -6,6 +6,9 @@ target_link_libraries(ramus_app PUBLIC ramus::geometry ramus::passes ramus::engi
     CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
 if(RAMUS_BUILD_VIEWER)
     target_link_libraries(ramus_app PUBLIC glfw)
+    # Dear ImGui (Debian libimgui-dev: libimgui.a with the GLFW and Vulkan backends) for the viewer UI.
+    pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+    target_link_libraries(ramus_app PUBLIC PkgConfig::IMGUI)
     target_compile_definitions(ramus_app PUBLIC RAMUS_HAVE_VIEWER=1)
 endif()
 

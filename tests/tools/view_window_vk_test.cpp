@@ -1,0 +1,246 @@
+// `ramus view` end to end: the real binary in a window under Xvfb (xvfb-run -a) on lavapipe with
+// validation. A script resizes the window and orbits the camera; the saved screenshot (read back
+// from the swapchain image) must be non-blank, have the resized size, and match a headless
+// FrameRenderer render of the same view (the same code path as `ramus render`) with the golden
+// criteria: PSNR >= 40 dB over RGB and at most 0.1% of pixels with a channel off by more than
+// 5/255. Skipped with a message when there is neither a DISPLAY nor xvfb-run.
+#include "tests/engine/vk_test_fixture.h"
+#include "tests/support/shared_data.h"
+
+#include "engine/core/png_io.h"
+#include "geometry/shapes/tube_tree.h"
+#include "tools/app/frame_renderer.h"
+#include "tools/app/viewer/camera_control.h"
+#include "tools/app/viewer/input_script.h"
+#include "tools/app/viewer/viewer_app.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ViewRun {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// The launcher prefix, or empty when no display can be had.
+std::string display_prefix() {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") == 0) {
+        return "xvfb-run -a -s '-screen 0 2048x1536x24' ";
+    }
+    const char* display = std::getenv("DISPLAY");
+    return display && *display ? " " : "";
+}
+
+ViewRun run_view(const fs::path& dir, const std::string& args) {
+    const fs::path ramus = ramus::test::binary_dir() / "ramus";
+    const std::string cmd = display_prefix() + "'" + ramus.string() + "' view " + args + " > '" +
+                            (dir / "out.txt").string() + "' 2> '" + (dir / "err.txt").string() +
+                            "'";
+    ViewRun r;
+    const int status = std::system(cmd.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(dir / "out.txt");
+    r.err = slurp(dir / "err.txt");
+    return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path dir = ramus::test::binary_dir() / "view-tests" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+#define REQUIRE_VIEWER_ENV()                                                                       \
+    do {                                                                                           \
+        if (display_prefix().empty()) {                                                            \
+            GTEST_SKIP() << "no DISPLAY and no xvfb-run: windowed tests skipped";                  \
+        }                                                                                          \
+        if (!fs::exists(ramus::test::binary_dir() / "ramus")) {                                    \
+            GTEST_SKIP() << "the ramus binary is not built";                                       \
+        }                                                                                          \
+    } while (0)
+
+class ViewWindow : public ramus::test::VulkanTest {};
+
+} // namespace
+
+TEST_F(ViewWindow, ResizeAndScriptedOrbitMatchHeadlessRender) {
+    REQUIRE_VIEWER_ENV();
+    using namespace ramus;
+    const fs::path dir = fresh_dir("resize_orbit");
+    {
+        std::ofstream script(dir / "script.txt");
+        script << "# resize, then orbit by dragging and a key\n"
+                  "2 resize 400 300\n"
+                  "4 drag 40 0\n"  // +10 degrees azimuth
+                  "5 drag 0 -20\n" // -5 degrees elevation
+                  "6 key right\n"; // +5 degrees azimuth
+    }
+    const fs::path shot = dir / "shot.png";
+    const ViewRun r =
+        run_view(dir, "--size 320x240 --frames 10 --orbit 30 --param off --validate "
+                      "--script '" +
+                          (dir / "script.txt").string() + "' --screenshot '" + shot.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("alidation"), std::string::npos) << r.err;
+    // 30 (default) + 10 + 5 + 30 (orbit) = 75; 20 - 5 = 15.
+    double az = 0, el = 0;
+    unsigned w = 0, h = 0, frames = 0;
+    ASSERT_EQ(std::sscanf(r.out.c_str(), "camera %lf,%lf size %ux%u frames %u", &az, &el, &w, &h,
+                          &frames),
+              5)
+        << r.out;
+    EXPECT_NEAR(az, 75.0, 1e-3);
+    EXPECT_NEAR(el, 15.0, 1e-3);
+    EXPECT_EQ(w, 400u);
+    EXPECT_EQ(h, 300u);
+    EXPECT_EQ(frames, 10u);
+
+    ASSERT_TRUE(fs::exists(shot));
+    const engine::Rgba8Image image = engine::read_png_rgba(shot);
+    ASSERT_EQ(image.width, 400u);
+    ASSERT_EQ(image.height, 300u);
+
+    app::FrameOptions options = app::demo_frame_options(400, 300);
+    options.camera.azimuth_deg = 75.0f;
+    options.camera.elevation_deg = 15.0f;
+    app::RenderedFrame ref;
+    {
+        const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
+        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
+        app::FrameRenderer renderer(context());
+        ref = renderer.render(mesh, options);
+    }
+    std::size_t covered = 0, failing = 0;
+    double squared = 0.0;
+    const std::size_t pixels = std::size_t{400} * 300;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        int worst = 0;
+        bool background = true;
+        for (int c = 0; c < 3; ++c) {
+            const int d = int(image.pixels[4 * p + c]) - int(ref.rgba[4 * p + c]);
+            squared += double(d) * d;
+            worst = std::max(worst, std::abs(d));
+            background = background && image.pixels[4 * p + c] == 255;
+        }
+        failing += worst > 5;
+        covered += !background;
+    }
+    const double mse = squared / (3.0 * pixels);
+    const double psnr = mse == 0.0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / mse);
+    RecordProperty("psnr_db", std::to_string(psnr));
+    EXPECT_GT(double(covered) / pixels, 0.03) << "the screenshot is (nearly) blank";
+    EXPECT_GE(psnr, 40.0);
+    EXPECT_LE(double(failing) / pixels, 0.001);
+}
+
+TEST_F(ViewWindow, BackgroundParameterizationAndPickedSource) {
+    REQUIRE_VIEWER_ENV();
+    using namespace ramus;
+    const fs::path dir = fresh_dir("pick");
+    // Click on a surface pixel of the first frame's view: the covered pixel nearest the centre.
+    app::RenderedFrame view;
+    {
+        const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
+        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
+        app::FrameRenderer renderer(context());
+        view = renderer.render(mesh, app::demo_frame_options(320, 240));
+    }
+    int click_x = -1, click_y = -1;
+    double best = 1e30;
+    for (int y = 0; y < 240; ++y) {
+        for (int x = 0; x < 320; ++x) {
+            const std::uint8_t* px = &view.rgba[4 * (std::size_t(y) * 320 + x)];
+            const double d = std::hypot(x - 160.0, y - 120.0);
+            if ((px[0] != 255 || px[1] != 255 || px[2] != 255) && d < best) {
+                best = d;
+                click_x = x;
+                click_y = y;
+            }
+        }
+    }
+    ASSERT_GE(click_x, 0) << "the demo view is blank";
+    {
+        std::ofstream script(dir / "script.txt");
+        script << "0 wait\n"                                      // parameterization done
+               << "1 click " << click_x << " " << click_y << "\n" // pick a new source
+               << "2 wait\n"                                      // its U arrives
+               << "3 key s\n";
+    }
+    const fs::path shot = dir / "shot.png";
+    const ViewRun r =
+        run_view(dir, "--size 320x240 --frames 5 --validate --verbose --script '" +
+                          (dir / "script.txt").string() + "' --screenshot '" + shot.string() +
+                          "' --style-out '" + (dir / "style.json").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("parameterized in"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("new source"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(shot));
+}
+
+TEST(ViewScript, ParsesEventsAndRejectsBadLines) {
+    using ramus::app::viewer::parse_input_script;
+    using ramus::app::viewer::ScriptEvent;
+    const auto events = parse_input_script("# c\n0 resize 640 480\n3 drag -4 2.5 # x\n3 key S\n"
+                                           "7 scroll -2\n9 click 10 20\n9 wait\n");
+    ASSERT_EQ(events.size(), 6u);
+    EXPECT_EQ(events[0].kind, ScriptEvent::Kind::resize);
+    EXPECT_EQ(events[0].a, 640);
+    EXPECT_EQ(events[1].kind, ScriptEvent::Kind::drag);
+    EXPECT_EQ(events[1].b, 2.5);
+    EXPECT_EQ(events[2].key, "s");
+    EXPECT_EQ(events[3].a, -2);
+    EXPECT_EQ(events[4].frame, 9u);
+    EXPECT_EQ(events[5].kind, ScriptEvent::Kind::wait);
+    for (const char* bad : {"x resize 1 1", "1 resize 0 5", "1 resize 2.5 3", "1 jump", "1 key f13",
+                            "2 drag 1", "3 key a\n1 key b", "1 drag 1 2 3", "-1 wait"}) {
+        EXPECT_THROW(parse_input_script(bad), std::invalid_argument) << bad;
+    }
+}
+
+TEST(ViewCamera, DragZoomAndReset) {
+    ramus::engine::OrbitCameraSpec start;
+    ramus::app::viewer::CameraControl c(start);
+    c.drag(40, -600); // +10 az, elevation 20 - 150 clamped at -89
+    EXPECT_FLOAT_EQ(c.angles().azimuth_deg, start.azimuth_deg + 10.0f);
+    EXPECT_FLOAT_EQ(c.angles().elevation_deg, -89.0f);
+    EXPECT_EQ(c.spec(10.0f).distance, 0.0f) << "unzoomed keeps framing";
+    c.zoom(2);
+    EXPECT_NEAR(c.spec(10.0f).distance, 10.0f * 0.81f, 1e-5);
+    c.reset();
+    EXPECT_EQ(c.angles().azimuth_deg, start.azimuth_deg);
+    EXPECT_EQ(c.zoom_factor(), 1.0f);
+}
+
+TEST(ViewStyle, JsonRoundTripAndErrors) {
+    using namespace ramus::app::viewer;
+    ramus::passes::ShadeParams s;
+    s.base_colour = {0.1f, 0.2f, 0.3f};
+    s.ambient = 0.5f;
+    s.colour_by_attribute = true;
+    const ramus::passes::ShadeParams back = parse_shade_style_json(shade_style_json(s));
+    EXPECT_FLOAT_EQ(back.base_colour.y, 0.2f);
+    EXPECT_FLOAT_EQ(back.ambient, 0.5f);
+    EXPECT_TRUE(back.colour_by_attribute);
+    EXPECT_THROW(parse_shade_style_json("{"), std::invalid_argument);
+    EXPECT_THROW(parse_shade_style_json("{\"ambient\": 2}"), std::invalid_argument);
+    EXPECT_THROW(parse_shade_style_json("{\"base_colour\": [1, 2]}"), std::invalid_argument);
+}

@@ -1,0 +1,638 @@
+#include "tools/app/viewer/viewer_app.h"
+
+#if defined(RAMUS_HAVE_VIEWER)
+
+#include "engine/core/error.h"
+#include "engine/core/png_io.h"
+#include "engine/vulkan/context.h"
+#include "geometry/io/read_mesh.h"
+#include "geometry/shapes/tube_tree.h"
+#include "tools/app/frame_renderer.h"
+#include "tools/app/viewer/camera_control.h"
+#include "tools/app/viewer/param_worker.h"
+#include "tools/app/viewer/picking.h"
+#include "tools/app/viewer/presenter.h"
+#include "tools/app/viewer/window.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace ramus::app::viewer {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+void check_imgui_vk(VkResult r) {
+    RAMUS_VK_CHECK(r);
+}
+
+/// Dear ImGui context + GLFW/Vulkan backends for one window and render pass.
+class Gui {
+public:
+    Gui(engine::Context& context, Window& window, const Presenter& presenter)
+        : device_(context.device()) {
+        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8};
+        VkDescriptorPoolCreateInfo pool{};
+        pool.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+        pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        pool.maxSets = 8;
+        pool.poolSizeCount = 1;
+        pool.pPoolSizes = &size;
+        VkDescriptorPool p = VK_NULL_HANDLE;
+        RAMUS_VK_CHECK(vkCreateDescriptorPool(device_, &pool, nullptr, &p));
+        pool_ = engine::UniqueDescriptorPool(device_, p);
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // no imgui.ini beside the user's files
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+        ImGui_ImplVulkan_InitInfo info{};
+        info.Instance = context.instance();
+        info.PhysicalDevice = context.physical_device();
+        info.Device = device_;
+        info.QueueFamily = context.queue_family();
+        info.Queue = context.queue();
+        info.DescriptorPool = p;
+        info.MinImageCount = std::max(2u, presenter.swapchain().min_image_count());
+        info.ImageCount = std::max(info.MinImageCount, presenter.swapchain().image_count());
+        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        info.CheckVkResultFn = check_imgui_vk;
+        ImGui_ImplVulkan_Init(&info, presenter.ui_render_pass());
+        context.submit_once([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+        ImGui_ImplVulkan_DestroyFontUploadObjects();
+    }
+    ~Gui() {
+        vkDeviceWaitIdle(device_);
+        ImGui_ImplVulkan_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    Gui(const Gui&) = delete;
+    Gui& operator=(const Gui&) = delete;
+
+    void new_frame() {
+        ImGui_ImplVulkan_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+    }
+
+private:
+    VkDevice device_;
+    engine::UniqueDescriptorPool pool_;
+};
+
+glm::vec3 row3(const geometry::Mesh& m, int v) {
+    return {static_cast<float>(m.V(v, 0)), static_cast<float>(m.V(v, 1)),
+            static_cast<float>(m.V(v, 2))};
+}
+
+struct FrameStats {
+    double cpu_ms = 0.0, gpu_ms = 0.0, jfa_ms = -1.0, render_wall_ms = 0.0;
+    void update(const RenderedFrame& f, double frame_ms) {
+        const double k = cpu_ms == 0.0 ? 1.0 : 0.1; // exponential smoothing for the readout
+        cpu_ms += k * (frame_ms - cpu_ms);
+        double gpu = 0.0, jfa = 0.0;
+        bool has_jfa = false;
+        for (const engine::ScopeTiming& t : f.gpu_timings) {
+            gpu += t.gpu_ms;
+            if (t.name.find("jfa") != std::string::npos) {
+                jfa += t.gpu_ms;
+                has_jfa = true;
+            }
+        }
+        gpu_ms += k * (gpu - gpu_ms);
+        jfa_ms = has_jfa ? (jfa_ms < 0 ? jfa : jfa_ms + k * (jfa - jfa_ms)) : -1.0;
+        render_wall_ms += k * (f.wall_ms - render_wall_ms);
+    }
+};
+
+class Viewer final : public InputSink {
+public:
+    explicit Viewer(const ViewerOptions& options)
+        : options_(options), camera_(options.camera), shade_(options.shade) {}
+
+    int run();
+
+    void on_mouse_button(int button, bool pressed, double x, double y) override {
+        if (button != GLFW_MOUSE_BUTTON_LEFT) {
+            return;
+        }
+        if (pressed) {
+            if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) {
+                return;
+            }
+            dragging_ = true;
+            moved_ = 0.0;
+            last_x_ = x;
+            last_y_ = y;
+        } else if (dragging_) {
+            dragging_ = false;
+            if (moved_ < 3.0) {
+                click(x, y);
+            }
+        }
+    }
+    void on_cursor(double x, double y) override {
+        if (!dragging_) {
+            return;
+        }
+        const double dx = x - last_x_, dy = y - last_y_;
+        moved_ += std::abs(dx) + std::abs(dy);
+        camera_.drag(dx, dy);
+        last_x_ = x;
+        last_y_ = y;
+    }
+    void on_scroll(double dy) override {
+        if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) {
+            return;
+        }
+        camera_.zoom(dy);
+    }
+    void on_key(int key, bool pressed) override {
+        if (!pressed || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard)) {
+            return;
+        }
+        switch (key) {
+        case GLFW_KEY_LEFT:
+            camera_.orbit(-kKeyStepDeg);
+            break;
+        case GLFW_KEY_RIGHT:
+            camera_.orbit(kKeyStepDeg);
+            break;
+        case GLFW_KEY_UP:
+            camera_.orbit(0.0f, kKeyStepDeg);
+            break;
+        case GLFW_KEY_DOWN:
+            camera_.orbit(0.0f, -kKeyStepDeg);
+            break;
+        case GLFW_KEY_EQUAL:
+        case GLFW_KEY_KP_ADD:
+            camera_.zoom(1.0);
+            break;
+        case GLFW_KEY_MINUS:
+        case GLFW_KEY_KP_SUBTRACT:
+            camera_.zoom(-1.0);
+            break;
+        case GLFW_KEY_R:
+            camera_.reset();
+            break;
+        case GLFW_KEY_S:
+            save_requested_ = true;
+            break;
+        case GLFW_KEY_V:
+            vsync_ = !vsync_;
+            break;
+        case GLFW_KEY_H:
+            show_ui_ = !show_ui_;
+            break;
+        case GLFW_KEY_J:
+            save_style();
+            break;
+        case GLFW_KEY_ESCAPE:
+        case GLFW_KEY_Q:
+            window_->request_close();
+            break;
+        default:
+            break;
+        }
+    }
+
+private:
+    void load_mesh();
+    void upload(std::shared_ptr<const geometry::Mesh> mesh);
+    void click(double x, double y);
+    bool apply_script(std::uint64_t frame);
+    void take_param_result();
+    void build_ui();
+    void draw_glyphs();
+    void save_style();
+    void save_png(const std::filesystem::path& path, const Screenshot& shot);
+
+    ViewerOptions options_;
+    CameraControl camera_;
+    passes::ShadeParams shade_;
+    std::unique_ptr<Window> window_;
+    std::unique_ptr<engine::Context> context_;
+    std::unique_ptr<FrameRenderer> renderer_;
+    std::unique_ptr<Presenter> presenter_;
+    std::unique_ptr<Gui> gui_;
+    std::unique_ptr<ParamWorker> worker_;
+    std::shared_ptr<const geometry::Mesh> mesh_; // the mesh on screen
+    std::unique_ptr<engine::GpuMesh> gpu_mesh_;
+    bool mesh_parameterized_ = false; // mesh_ is the worker's (cleaned) mesh
+    engine::CameraMatrices last_camera_;
+    VkExtent2D last_extent_{0, 0};
+    std::vector<int> endpoints_, branch_points_;
+    int root_ = -1, source_ = -1;
+    bool show_endpoints_ = true, show_branch_points_ = true, show_root_ = true;
+    bool show_ui_ = true, vsync_ = true, save_requested_ = false;
+    bool dragging_ = false;
+    double moved_ = 0.0, last_x_ = 0.0, last_y_ = 0.0;
+    std::size_t script_next_ = 0;
+    Clock::time_point pick_time_{};
+    bool pick_pending_ = false;
+    double last_solve_ms_ = -1.0, last_pick_latency_ms_ = -1.0, last_upload_ms_ = 0.0;
+    FrameStats stats_;
+    int screenshots_saved_ = 0;
+    std::string status_;
+};
+
+void Viewer::load_mesh() {
+    geometry::Mesh mesh;
+    if (options_.mesh.empty()) {
+        mesh = geometry::make_demo_vessel_tree().mesh;
+    } else {
+        mesh = geometry::read_mesh(options_.mesh);
+    }
+    if (mesh.F.rows() == 0) {
+        throw engine::Error("the mesh has no triangles");
+    }
+    if (mesh.vertex_fields.count("u")) {
+        shade_.colour_by_attribute = true;
+    }
+    if (auto it = mesh.vertex_fields.find("feature"); it != mesh.vertex_fields.end()) {
+        for (Eigen::Index v = 0; v < it->second.size(); ++v) {
+            const int code = static_cast<int>(it->second(v));
+            if (code == 1)
+                endpoints_.push_back(static_cast<int>(v));
+            if (code == 2)
+                branch_points_.push_back(static_cast<int>(v));
+            if (code == 3)
+                root_ = static_cast<int>(v);
+        }
+    }
+    auto shared = std::make_shared<const geometry::Mesh>(std::move(mesh));
+    if (options_.parameterize) {
+        worker_ = std::make_unique<ParamWorker>(*shared);
+    }
+    upload(std::move(shared));
+}
+
+void Viewer::upload(std::shared_ptr<const geometry::Mesh> mesh) {
+    const auto t0 = Clock::now();
+    auto gpu = std::make_unique<engine::GpuMesh>(upload_mesh(*context_, *mesh));
+    context_->wait_idle(); // the previous mesh may still be read by a frame in flight
+    gpu_mesh_ = std::move(gpu);
+    mesh_ = std::move(mesh);
+    last_upload_ms_ = ms_between(t0, Clock::now());
+}
+
+void Viewer::click(double x, double y) {
+    if (!worker_ || !worker_->ready() || !mesh_parameterized_) {
+        status_ = "picking needs the parameterization to finish";
+        if (options_.verbose) {
+            std::fprintf(stderr, "ramus: click at %.0f,%.0f: %s\n", x, y, status_.c_str());
+        }
+        return;
+    }
+    const std::optional<int> v =
+        pick_vertex(*mesh_, last_camera_, x, y, last_extent_.width, last_extent_.height);
+    if (!v) {
+        status_ = "no surface under the cursor";
+        if (options_.verbose) {
+            std::fprintf(stderr, "ramus: click at %.0f,%.0f: %s\n", x, y, status_.c_str());
+        }
+        return;
+    }
+    pick_time_ = Clock::now();
+    pick_pending_ = true;
+    status_ = "new source " + std::to_string(*v);
+    worker_->request_source(*v);
+}
+
+bool Viewer::apply_script(std::uint64_t frame) {
+    while (script_next_ < options_.script.size() && options_.script[script_next_].frame <= frame) {
+        const ScriptEvent& e = options_.script[script_next_];
+        switch (e.kind) {
+        case ScriptEvent::Kind::resize: {
+            const auto w = static_cast<std::uint32_t>(e.a), h = static_cast<std::uint32_t>(e.b);
+            window_->request_size(w, h);
+            // The window system answers asynchronously: wait (bounded) for the new size.
+            const auto t0 = Clock::now();
+            while (ms_between(t0, Clock::now()) < 3000.0) {
+                window_->poll();
+                const VkExtent2D fb = window_->framebuffer_size();
+                if (fb.width == w && fb.height == h) {
+                    break;
+                }
+            }
+            break;
+        }
+        case ScriptEvent::Kind::drag:
+            camera_.drag(e.a, e.b);
+            break;
+        case ScriptEvent::Kind::scroll:
+            camera_.zoom(e.a);
+            break;
+        case ScriptEvent::Kind::click:
+            click(e.a, e.b);
+            break;
+        case ScriptEvent::Kind::key: {
+            static const std::pair<const char*, int> named[] = {
+                {"left", GLFW_KEY_LEFT}, {"right", GLFW_KEY_RIGHT}, {"up", GLFW_KEY_UP},
+                {"down", GLFW_KEY_DOWN}, {"plus", GLFW_KEY_EQUAL},  {"minus", GLFW_KEY_MINUS}};
+            int key = GLFW_KEY_UNKNOWN;
+            for (const auto& [name, code] : named) {
+                if (e.key == name)
+                    key = code;
+            }
+            if (key == GLFW_KEY_UNKNOWN && e.key.size() == 1) {
+                key = std::toupper(static_cast<unsigned char>(e.key[0])); // GLFW keys are ASCII
+            }
+            on_key(key, true);
+            break;
+        }
+        case ScriptEvent::Kind::wait:
+            if (worker_ && !worker_->failed() && (worker_->busy() || pick_pending_)) {
+                return false; // hold this frame number until the worker is done
+            }
+            break;
+        }
+        ++script_next_;
+    }
+    return true;
+}
+
+void Viewer::take_param_result() {
+    if (!worker_) {
+        return;
+    }
+    std::optional<ParamSnapshot> snap = worker_->take_result();
+    if (!snap) {
+        return;
+    }
+    upload(snap->mesh);
+    mesh_parameterized_ = true;
+    endpoints_ = snap->endpoints;
+    branch_points_ = snap->branch_points;
+    root_ = snap->root;
+    source_ = snap->source;
+    last_solve_ms_ = snap->solve_ms;
+    if (snap->first) {
+        shade_.colour_by_attribute = true;
+        if (options_.verbose) {
+            std::fprintf(stderr, "ramus: parameterized in %.0f ms (setup) + %.1f ms (U)\n",
+                         worker_->setup_ms(), snap->solve_ms);
+        }
+    } else if (pick_pending_) {
+        pick_pending_ = false;
+        last_pick_latency_ms_ = ms_between(pick_time_, Clock::now());
+        std::fprintf(stderr,
+                     "ramus: new source %d: solve %.1f ms, features %.1f ms, upload %.1f ms, "
+                     "click to display %.1f ms (%ld triangles)\n",
+                     snap->source, snap->solve_ms, snap->features_ms, last_upload_ms_,
+                     last_pick_latency_ms_, static_cast<long>(snap->mesh->F.rows()));
+    }
+}
+
+void Viewer::draw_glyphs() {
+    if (!mesh_parameterized_ && endpoints_.empty() && root_ < 0) {
+        return;
+    }
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    const auto glyph = [&](int v, ImU32 colour, float radius) {
+        if (v < 0 || v >= mesh_->V.rows())
+            return;
+        const auto p =
+            project_point(last_camera_, row3(*mesh_, v), last_extent_.width, last_extent_.height);
+        if (p) {
+            list->AddCircleFilled({p->x, p->y}, radius, colour);
+            list->AddCircle({p->x, p->y}, radius, IM_COL32(0, 0, 0, 255), 0, 1.5f);
+        }
+    };
+    if (show_endpoints_) {
+        for (int v : endpoints_)
+            glyph(v, IM_COL32(40, 200, 255, 230), 5.0f);
+    }
+    if (show_branch_points_) {
+        for (int v : branch_points_)
+            glyph(v, IM_COL32(255, 210, 40, 230), 5.0f);
+    }
+    if (show_root_) {
+        glyph(root_, IM_COL32(60, 230, 60, 255), 7.0f);
+        if (source_ != root_)
+            glyph(source_, IM_COL32(255, 255, 255, 255), 6.0f);
+    }
+}
+
+void Viewer::build_ui() {
+    ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.8f);
+    ImGui::Begin("ramus view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("%ux%u  %.1f fps  frame %.1f ms", last_extent_.width, last_extent_.height,
+                stats_.cpu_ms > 0 ? 1000.0 / stats_.cpu_ms : 0.0, stats_.cpu_ms);
+    ImGui::Text("GPU frame %.2f ms   JFA %s", stats_.gpu_ms,
+                stats_.jfa_ms < 0 ? "n/a (no JFA pass in the frame)"
+                                  : (std::to_string(stats_.jfa_ms).substr(0, 6) + " ms").c_str());
+    ImGui::Text("present %s",
+                engine::Swapchain::present_mode_name(presenter_->swapchain().present_mode()));
+    ImGui::Checkbox("vsync (V)", &vsync_);
+    if (worker_) {
+        if (!worker_->ready() || worker_->failed()) {
+            ImGui::ProgressBar(worker_->progress(), {220, 0}, worker_->stage().c_str());
+        } else {
+            ImGui::Text("source %d   solve %.1f ms   click->shown %.1f ms", source_, last_solve_ms_,
+                        last_pick_latency_ms_);
+            ImGui::TextUnformatted("click the surface: new source");
+        }
+    }
+    if (ImGui::CollapsingHeader("style", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::ColorEdit3("surface", &shade_.base_colour.x);
+        ImGui::ColorEdit3("background", &shade_.background.x);
+        ImGui::SliderFloat("ambient", &shade_.ambient, 0.0f, 1.0f);
+        ImGui::SliderFloat("specular", &shade_.specular, 0.0f, 1.0f);
+        ImGui::Checkbox("colour by U", &shade_.colour_by_attribute);
+        if (ImGui::Button("save style (J)")) {
+            save_style();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("screenshot (S)")) {
+            save_requested_ = true;
+        }
+    }
+    if (ImGui::CollapsingHeader("glyphs", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Checkbox("end-points", &show_endpoints_);
+        ImGui::SameLine();
+        ImGui::Checkbox("branch points", &show_branch_points_);
+        ImGui::SameLine();
+        ImGui::Checkbox("root", &show_root_);
+    }
+    if (!status_.empty()) {
+        ImGui::TextUnformatted(status_.c_str());
+    }
+    ImGui::End();
+}
+
+void Viewer::save_style() {
+    std::ofstream out(options_.style_out);
+    out << shade_style_json(shade_) << "\n";
+    status_ = out ? "style saved to " + options_.style_out.string()
+                  : "cannot write " + options_.style_out.string();
+}
+
+void Viewer::save_png(const std::filesystem::path& path, const Screenshot& shot) {
+    if (path.has_parent_path()) {
+        std::filesystem::create_directories(path.parent_path());
+    }
+    engine::write_png(path, shot.width, shot.height, 4, shot.rgba);
+}
+
+int Viewer::run() {
+    vsync_ = options_.vsync;
+    show_ui_ = options_.show_ui;
+    window_ = std::make_unique<Window>(options_.width, options_.height, "ramus view");
+    window_->set_input(this);
+    engine::ContextConfig config;
+    config.validation(options_.validate).print_devices(options_.verbose);
+    for (const std::string& e : window_->required_instance_extensions()) {
+        config.instance_extension(e);
+    }
+    config.device_extension(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    Window* window = window_.get();
+    config.surface([window](VkInstance instance) { return window->create_surface(instance); });
+    context_ = std::make_unique<engine::Context>(config);
+    int status = 0;
+    {
+        load_mesh();
+        renderer_ = std::make_unique<FrameRenderer>(*context_);
+        presenter_ = std::make_unique<Presenter>(*context_, *window_, vsync_);
+        gui_ = std::make_unique<Gui>(*context_, *window_, *presenter_);
+
+        std::uint64_t frame = 0;
+        auto last = Clock::now();
+        const auto wait_start = Clock::now();
+        while (!window_->should_close()) {
+            window_->poll();
+            const bool advance = apply_script(frame);
+            if (!advance) {
+                if (ms_between(wait_start, Clock::now()) > 600000.0) {
+                    throw engine::Error("script 'wait' timed out after 10 minutes");
+                }
+            }
+            if (worker_ && worker_->failed() && status_.empty()) {
+                status_ = worker_->stage();
+                std::fprintf(stderr, "ramus: parameterization %s\n", status_.c_str());
+            }
+            take_param_result();
+            if (vsync_ != presenter_->swapchain().vsync()) {
+                presenter_->set_vsync(vsync_);
+            }
+            if (presenter_->sync_size()) {
+                ImGui_ImplVulkan_SetMinImageCount(
+                    std::max(2u, presenter_->swapchain().min_image_count()));
+            }
+            const VkExtent2D extent = presenter_->extent();
+            if (extent.width == 0 || extent.height == 0) {
+                window_->wait(); // minimized
+                continue;
+            }
+            const bool last_frame = options_.frames > 0 && advance && frame + 1 >= options_.frames;
+            if (options_.frames > 0 && advance && options_.orbit_deg != 0.0f) {
+                camera_.orbit(options_.orbit_deg / static_cast<float>(options_.frames));
+            }
+
+            FrameOptions fo;
+            fo.width = extent.width;
+            fo.height = extent.height;
+            fo.shade = shade_;
+            const float aspect = float(extent.width) / float(extent.height);
+            engine::OrbitCameraSpec framing = camera_.angles();
+            framing.distance = 0.0f;
+            const float framed =
+                engine::orbit_camera(framing, gpu_mesh_->bounds(), aspect).distance;
+            fo.camera = camera_.spec(framed);
+            last_camera_ = engine::orbit_camera(fo.camera, gpu_mesh_->bounds(), aspect);
+            last_extent_ = extent;
+            const RenderedFrame rendered = renderer_->render(*gpu_mesh_, fo);
+
+            gui_->new_frame();
+            if (show_ui_) {
+                build_ui();
+                draw_glyphs();
+            }
+            ImGui::Render();
+            ImDrawData* draw = ImGui::GetDrawData();
+            ScreenshotPoint point = ScreenshotPoint::none;
+            if (last_frame || save_requested_) {
+                point = (last_frame ? options_.screenshot_ui : false) ? ScreenshotPoint::after_ui
+                                                                      : ScreenshotPoint::before_ui;
+            }
+            Screenshot shot;
+            const bool shown = presenter_->present(
+                rendered.rgba,
+                [draw](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(draw, cmd); }, point,
+                &shot);
+            if (!shown) {
+                presenter_->sync_size(true);
+                continue; // out of date: render again at the new size
+            }
+            const auto now = Clock::now();
+            stats_.update(rendered, ms_between(last, now));
+            last = now;
+            if (save_requested_ && !last_frame) {
+                save_requested_ = false;
+                const std::filesystem::path path =
+                    options_.screenshot.empty()
+                        ? std::filesystem::path("ramus-view-" +
+                                                std::to_string(++screenshots_saved_) + ".png")
+                        : options_.screenshot;
+                save_png(path, shot);
+                status_ = "saved " + path.string();
+            }
+            if (!advance) {
+                continue;
+            }
+            ++frame;
+            if (last_frame) {
+                if (!options_.screenshot.empty()) {
+                    save_png(options_.screenshot, shot);
+                }
+                const engine::OrbitCameraSpec& a = camera_.angles();
+                std::printf("camera %.6g,%.6g size %ux%u frames %llu\n", a.azimuth_deg,
+                            a.elevation_deg, extent.width, extent.height,
+                            static_cast<unsigned long long>(frame));
+                if (options_.verbose) {
+                    std::fprintf(stderr, "ramus: %.1f ms per frame (smoothed), GPU %.2f ms\n",
+                                 stats_.cpu_ms, stats_.gpu_ms);
+                }
+                break;
+            }
+        }
+        presenter_->wait_idle();
+        gui_.reset();
+        worker_.reset();
+        presenter_.reset();
+        renderer_.reset();
+        gpu_mesh_.reset();
+    }
+    window_->set_input(nullptr);
+    if (options_.validate && context_->validation_message_count() > 0) {
+        throw engine::VulkanError(std::to_string(context_->validation_message_count()) +
+                                  " Vulkan validation messages");
+    }
+    return status;
+}
+
+} // namespace
+
+int run_viewer(const ViewerOptions& options) {
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+} // namespace ramus::app::viewer
+#endif // RAMUS_HAVE_VIEWER
