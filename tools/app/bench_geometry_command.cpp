@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -41,6 +42,14 @@ struct BenchArgs {
     int repeats = 5;
     std::string child; // internal: run one mesh and print a JSON line
 };
+
+// CPU time of the whole process (all threads), ms: on a shared, loaded machine this is the
+// figure that stays comparable; wall = CPU on an idle machine for the serial parts.
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
     if (v.empty()) {
@@ -88,10 +97,14 @@ int run_child(const BenchArgs& args) {
     const geometry::Mesh mesh = load_bench_mesh(args.child);
     const double load = ms_since(t0);
     const int source = 0;
+    double cpu0 = process_cpu_ms();
     const geometry::UResult first = geometry::compute_u(mesh, source);
-    std::vector<double> g, c, f, p, total;
+    const double first_cpu = process_cpu_ms() - cpu0;
+    std::vector<double> g, c, f, p, total, cpu;
     for (int i = 0; i < args.repeats; ++i) {
+        cpu0 = process_cpu_ms();
         const geometry::UResult r = geometry::compute_u(mesh, source);
+        cpu.push_back(process_cpu_ms() - cpu0);
         g.push_back(r.timings.geodesic);
         c.push_back(r.timings.curvature);
         f.push_back(r.timings.field);
@@ -117,6 +130,8 @@ int run_child(const BenchArgs& args) {
                             {"field", median(f)},
                             {"poisson", median(p)},
                             {"total", median(total)}}},
+                          {"first_cpu_ms", first_cpu},
+                          {"warm_cpu_ms", median(cpu)},
                           {"new_source_ms", median(again)},
                           {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
     std::printf("%s\n", out.dump().c_str());
@@ -194,9 +209,9 @@ int run_bench(const BenchArgs& args) {
     }
     std::printf("U pipeline, ms (first = fresh process, warm = median of %d); source vertex 0\n",
                 args.repeats);
-    std::printf("%-28s %9s | %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s | %7s %7s\n", "mesh",
-                "triangles", "geo1", "curv1", "field1", "pois1", "total1", "geo", "curv", "field",
-                "pois", "total", "newsrc", "MiB");
+    std::printf("%-26s %8s | %7s %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s %7s | %6s %5s\n", "mesh",
+                "tris", "geo1", "curv1", "field1", "pois1", "total1", "cpu1", "geo", "curv",
+                "field", "pois", "total", "cpu", "newsrc", "MiB");
     int failures = 0;
     for (const std::string& spec : meshes) {
         const std::string text = run_in_child(spec, args.repeats);
@@ -214,18 +229,20 @@ int run_bench(const BenchArgs& args) {
         if (name.empty() || spec.find(':') != std::string::npos) {
             name = spec;
         }
-        std::printf("%-28s %9ld | %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f | "
-                    "%7.1f %7.0f\n",
-                    name.substr(0, 28).c_str(), j["triangles"].get<long>(),
-                    a["geodesic"].get<double>(), a["curvature"].get<double>(),
-                    a["field"].get<double>(), a["poisson"].get<double>(), a["total"].get<double>(),
-                    w["geodesic"].get<double>(), w["curvature"].get<double>(),
-                    w["field"].get<double>(), w["poisson"].get<double>(), w["total"].get<double>(),
-                    j["new_source_ms"].get<double>(), j["peak_rss_mib"].get<double>());
+        std::printf(
+            "%-26s %8ld | %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f "
+            "%7.1f %7.1f | %6.1f %5.0f\n",
+            name.substr(0, 26).c_str(), j["triangles"].get<long>(), a["geodesic"].get<double>(),
+            a["curvature"].get<double>(), a["field"].get<double>(), a["poisson"].get<double>(),
+            a["total"].get<double>(), j["first_cpu_ms"].get<double>(), w["geodesic"].get<double>(),
+            w["curvature"].get<double>(), w["field"].get<double>(), w["poisson"].get<double>(),
+            w["total"].get<double>(), j["warm_cpu_ms"].get<double>(),
+            j["new_source_ms"].get<double>(), j["peak_rss_mib"].get<double>());
         std::fflush(stdout);
     }
-    std::printf(
-        "(curvature runs on a second thread during factorization: total < sum of stages)\n");
+    std::printf("(ms wall; cpu = process CPU ms over all threads, comparable on a loaded machine; "
+                "curvature runs on a second thread during factorization, so total < sum of "
+                "stages; newsrc = a new source on the factored mesh)\n");
     return failures == 0 ? 0 : 1;
 }
 
