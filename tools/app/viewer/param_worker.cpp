@@ -107,19 +107,32 @@ void ParamWorker::run(geometry::Mesh input) {
             auto shown = std::make_shared<geometry::Mesh>(*mesh);
             shown->vertex_fields["u"] = u.U;
             shown->vertex_fields["geodesic"] = u.G;
-            const auto tf = std::chrono::steady_clock::now();
-            const geometry::UFeatures features = geometry::extract_u_features(*shown, u.U);
             ParamSnapshot snap;
-            snap.mesh = std::move(shown);
+            snap.mesh = shown;
             snap.source = source;
             snap.root = root;
+            snap.solve_ms = solve_ms;
+            snap.first = first;
+            if (!first) {
+                // U first, so the new source shows at once; the features follow.
+                std::lock_guard lock(mutex_);
+                result_ = snap;
+            }
+            const auto tf = std::chrono::steady_clock::now();
+            const geometry::UFeatures features = geometry::extract_u_features(*shown, u.U);
             snap.endpoints = features.endpoints;
             snap.branch_points = features.branch_points;
-            snap.solve_ms = solve_ms;
             snap.features_ms = ms_since(tf);
-            snap.first = first;
+            snap.features = true;
             std::unique_lock lock(mutex_);
-            result_ = std::move(snap);
+            if (!first && result_) {
+                result_->endpoints = snap.endpoints; // not taken yet: deliver both at once
+                result_->branch_points = snap.branch_points;
+                result_->features_ms = snap.features_ms;
+                result_->features = true;
+            } else {
+                result_ = std::move(snap);
+            }
             if (requested_ == source) {
                 requested_ = -1;
             }

@@ -28,7 +28,8 @@ struct ParamSnapshot {
     int root = -1;                  ///< detected (or given) root of the mesh
     double solve_ms = 0.0;          ///< UCoordinateSolver::solve of this source
     double features_ms = 0.0;
-    bool first = false; ///< the first result (after setup), not a picked source
+    bool first = false;    ///< the first result (after setup), not a picked source
+    bool features = false; ///< endpoints/branch_points filled (a picked source's U comes first)
 };
 
 class ParamWorker {

@@ -20,6 +20,7 @@
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -247,6 +248,7 @@ private:
     bool pick_pending_ = false;
     double last_solve_ms_ = -1.0, last_pick_latency_ms_ = -1.0, last_upload_ms_ = 0.0;
     FrameStats stats_;
+    std::vector<double> frame_ms_, gpu_ms_; // per frame with --frames (the first 3 are warm-up)
     int screenshots_saved_ = 0;
     std::string status_;
 };
@@ -375,10 +377,20 @@ void Viewer::take_param_result() {
     if (!snap) {
         return;
     }
-    upload(snap->mesh);
+    if (!mesh_ || snap->mesh != mesh_ || !mesh_parameterized_) {
+        upload(snap->mesh);
+    }
     mesh_parameterized_ = true;
-    endpoints_ = snap->endpoints;
-    branch_points_ = snap->branch_points;
+    if (snap->features) {
+        endpoints_ = snap->endpoints;
+        branch_points_ = snap->branch_points;
+        if (!snap->first && !pick_pending_) {
+            return; // the features of a source already shown
+        }
+    } else {
+        endpoints_.clear();
+        branch_points_.clear();
+    }
     root_ = snap->root;
     source_ = snap->source;
     last_solve_ms_ = snap->solve_ms;
@@ -392,10 +404,10 @@ void Viewer::take_param_result() {
         pick_pending_ = false;
         last_pick_latency_ms_ = ms_between(pick_time_, Clock::now());
         std::fprintf(stderr,
-                     "ramus: new source %d: solve %.1f ms, features %.1f ms, upload %.1f ms, "
-                     "click to display %.1f ms (%ld triangles)\n",
-                     snap->source, snap->solve_ms, snap->features_ms, last_upload_ms_,
-                     last_pick_latency_ms_, static_cast<long>(snap->mesh->F.rows()));
+                     "ramus: new source %d: solve %.1f ms, upload %.1f ms, click to display "
+                     "%.1f ms (%ld triangles)\n",
+                     snap->source, snap->solve_ms, last_upload_ms_, last_pick_latency_ms_,
+                     static_cast<long>(snap->mesh->F.rows()));
     }
 }
 
@@ -582,6 +594,13 @@ int Viewer::run() {
             }
             const auto now = Clock::now();
             stats_.update(rendered, ms_between(last, now));
+            if (options_.frames > 0 && advance) {
+                frame_ms_.push_back(ms_between(last, now));
+                double gpu = 0.0;
+                for (const engine::ScopeTiming& t : rendered.gpu_timings)
+                    gpu += t.gpu_ms;
+                gpu_ms_.push_back(gpu);
+            }
             last = now;
             if (save_requested_ && !last_frame) {
                 save_requested_ = false;
@@ -605,9 +624,20 @@ int Viewer::run() {
                 std::printf("camera %.6g,%.6g size %ux%u frames %llu\n", a.azimuth_deg,
                             a.elevation_deg, extent.width, extent.height,
                             static_cast<unsigned long long>(frame));
-                if (options_.verbose) {
-                    std::fprintf(stderr, "ramus: %.1f ms per frame (smoothed), GPU %.2f ms\n",
-                                 stats_.cpu_ms, stats_.gpu_ms);
+                if (options_.verbose && frame_ms_.size() > 3) {
+                    const auto median = [](std::vector<double> v) {
+                        v.erase(v.begin(), v.begin() + 3); // pipeline compilation, first uploads
+                        std::sort(v.begin(), v.end());
+                        return v[v.size() / 2];
+                    };
+                    const double ms = median(frame_ms_);
+                    std::fprintf(stderr,
+                                 "ramus: %ux%u frame median %.1f ms (%.1f fps), GPU median %.2f "
+                                 "ms over %zu frames, present %s\n",
+                                 extent.width, extent.height, ms, 1000.0 / ms, median(gpu_ms_),
+                                 frame_ms_.size() - 3,
+                                 engine::Swapchain::present_mode_name(
+                                     presenter_->swapchain().present_mode()));
                 }
                 break;
             }
