@@ -17,6 +17,7 @@
 #include "passes/mask_depth_pass.h"
 #include "passes/v_resolve_pass.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -85,20 +86,33 @@ public:
     engine::Context& context() { return ctx_; }
     passes::CompositeKernels& kernels() { return composite_; }
     std::uint64_t validation_messages() const { return log_->count.load(); }
+    /// Wall time of the last frame's record + submit + wait (the whole graph, no uploads).
+    double last_submit_ms() const { return last_submit_ms_; }
 
+    /// camera: when given, replaces the look-at camera of view (view.fovy must match it).
     CompositeResult run(const CompositeScene& scene, passes::CompositeParams params,
-                        const CompositeView& view) {
+                        const CompositeView& view, const engine::CameraMatrices* camera = nullptr,
+                        const std::vector<std::uint8_t>* texture = nullptr,
+                        std::uint32_t texture_width = 0) {
         engine::GpuMesh mesh(ctx_, scene.vertices, scene.indices);
         engine::Buffer scalar = passes::upload_vertex_scalar(ctx_, scene.scalar);
+        if (texture) {
+            composite_.set_texture(texture_width,
+                                   std::uint32_t(texture->size() / 4 / texture_width), *texture);
+        }
         const VkExtent2D extent{std::uint32_t(view.width), std::uint32_t(view.height)};
         const float aspect = float(view.width) / float(view.height);
         engine::CameraMatrices cam;
-        cam.view = glm::lookAt(view.eye, view.target, view.up);
-        cam.projection = glm::perspectiveRH_ZO(view.fovy, aspect, 0.1f, 200.0f);
-        cam.projection[1][1] *= -1.0f;
-        cam.eye = view.eye;
-        cam.tan_half_fov_y = std::tan(0.5f * view.fovy);
-        cam.tan_half_fov_x = cam.tan_half_fov_y * aspect;
+        if (camera) {
+            cam = *camera;
+        } else {
+            cam.view = glm::lookAt(view.eye, view.target, view.up);
+            cam.projection = glm::perspectiveRH_ZO(view.fovy, aspect, 0.1f, 200.0f);
+            cam.projection[1][1] *= -1.0f;
+            cam.eye = view.eye;
+            cam.tan_half_fov_y = std::tan(0.5f * view.fovy);
+            cam.tan_half_fov_x = cam.tan_half_fov_y * aspect;
+        }
 
         engine::RenderGraph g(backend_);
         const auto mi = passes::import_mesh(g, mesh);
@@ -107,7 +121,7 @@ public:
         cp.extent = extent;
         cp.view = cam.view;
         cp.projection = cam.projection;
-        cp.eye = view.eye;
+        cp.eye = cam.eye;
         cp.extrusion = view.extrusion;
         cp.triangle_count = mesh.index_count() / 3;
         const auto co = passes::add_contour_pass(
@@ -116,7 +130,8 @@ public:
         jp.extent = extent;
         jp.depth_ref = view.depth_ref;
         const auto jo = passes::add_jfa_pass(g, jfa_, jp, {co.mask, co.v_depth});
-        const auto scale = passes::perspective_pixel_scale(view.fovy, extent.height);
+        const auto scale =
+            passes::perspective_pixel_scale(2.0f * std::atan(cam.tan_half_fov_y), extent.height);
         const auto vo = passes::add_v_resolve_pass(
             g, vres_, {extent, scale, jo.key_depth_ref, jo.key_exponent}, {jo.seeds, jo.keys});
         engine::ImportedBuffer sb;
@@ -182,7 +197,11 @@ public:
                 copy(u, b_u);
             });
         g.compile(extent);
+        const auto t0 = std::chrono::steady_clock::now();
         ctx_.submit_once([&](VkCommandBuffer cmd) { g.execute(cmd); });
+        last_submit_ms_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
 
         CompositeResult r;
         r.width = view.width;
@@ -205,6 +224,7 @@ public:
 
 private:
     int frames_ = 0;
+    double last_submit_ms_ = 0.0;
     std::shared_ptr<engine::ValidationLog> log_ = std::make_shared<engine::ValidationLog>();
     engine::Context ctx_;
     engine::VulkanGraphBackend backend_;
