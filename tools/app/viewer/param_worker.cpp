@@ -112,6 +112,7 @@ void ParamWorker::run(geometry::Mesh input) {
             snap.source = source;
             snap.root = root;
             snap.solve_ms = solve_ms;
+            snap.solve_timings = u.timings;
             snap.first = first;
             if (!first) {
                 // U first, so the new source shows at once; the features follow.

@@ -23,10 +23,11 @@ struct ParamSnapshot {
     /// The cleaned mesh (vertex indices below refer to it) with "u" and "geodesic" fields.
     std::shared_ptr<const geometry::Mesh> mesh;
     int source = -1;
-    std::vector<int> endpoints;     ///< U features (paper 4.1)
-    std::vector<int> branch_points; ///< U features
-    int root = -1;                  ///< detected (or given) root of the mesh
-    double solve_ms = 0.0;          ///< UCoordinateSolver::solve of this source
+    std::vector<int> endpoints;       ///< U features (paper 4.1)
+    std::vector<int> branch_points;   ///< U features
+    int root = -1;                    ///< detected (or given) root of the mesh
+    double solve_ms = 0.0;            ///< UCoordinateSolver::solve of this source
+    geometry::UTimings solve_timings; ///< its stages
     double features_ms = 0.0;
     bool first = false;    ///< the first result (after setup), not a picked source
     bool features = false; ///< endpoints/branch_points filled (a picked source's U comes first)

@@ -404,10 +404,11 @@ void Viewer::take_param_result() {
         pick_pending_ = false;
         last_pick_latency_ms_ = ms_between(pick_time_, Clock::now());
         std::fprintf(stderr,
-                     "ramus: new source %d: solve %.1f ms, upload %.1f ms, click to display "
-                     "%.1f ms (%ld triangles)\n",
-                     snap->source, snap->solve_ms, last_upload_ms_, last_pick_latency_ms_,
-                     static_cast<long>(snap->mesh->F.rows()));
+                     "ramus: new source %d: solve %.1f ms (geodesic %.1f, field %.1f, poisson "
+                     "%.1f), upload %.1f ms, click to display %.1f ms (%ld triangles)\n",
+                     snap->source, snap->solve_ms, snap->solve_timings.geodesic,
+                     snap->solve_timings.field, snap->solve_timings.poisson, last_upload_ms_,
+                     last_pick_latency_ms_, static_cast<long>(snap->mesh->F.rows()));
     }
 }
 
@@ -457,8 +458,11 @@ void Viewer::build_ui() {
         if (!worker_->ready() || worker_->failed()) {
             ImGui::ProgressBar(worker_->progress(), {220, 0}, worker_->stage().c_str());
         } else {
-            ImGui::Text("source %d   solve %.1f ms   click->shown %.1f ms", source_, last_solve_ms_,
-                        last_pick_latency_ms_);
+            ImGui::Text("source %d   U solve %.1f ms", source_, last_solve_ms_);
+            if (last_pick_latency_ms_ >= 0.0) {
+                ImGui::SameLine();
+                ImGui::Text("  click->shown %.1f ms", last_pick_latency_ms_);
+            }
             ImGui::TextUnformatted("click the surface: new source");
         }
     }
