@@ -90,7 +90,8 @@ TEST_F(ViewWindow, ResizeAndScriptedOrbitMatchHeadlessRender) {
                   "2 resize 400 300\n"
                   "4 drag 40 0\n"  // +10 degrees azimuth
                   "5 drag 0 -20\n" // -5 degrees elevation
-                  "6 key right\n"; // +5 degrees azimuth
+                  "6 key right\n"  // +5 degrees azimuth
+                  "7 key v\n";     // vsync off: the swapchain is re-created (MAILBOX/IMMEDIATE)
     }
     const fs::path shot = dir / "shot.png";
     const ViewRun r =
