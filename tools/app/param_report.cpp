@@ -121,11 +121,18 @@ ParamResult run_param(const ParamRequest& request) {
             r.timings.contraction += detection.timings.contraction_ms;
             r.timings.sphere_test += detection.timings.sphere_test_ms;
             r.timings.root_curvature += detection.timings.curvature_ms;
-            if (detection.root_vertex < 0) {
-                throw geometry::Error("root detection found no end-point in component " +
-                                      std::to_string(c) + ": give --root VERTEX");
+            if (detection.root_vertex >= 0) {
+                part_root = detection.root_vertex;
+            } else if (components > 1) {
+                // A blob without end-points (e.g. an octopus' eye): start U at its extremity,
+                // the vertex farthest from its centroid.
+                Eigen::Index far = 0;
+                (part.V.rowwise() - part.V.colwise().mean()).rowwise().squaredNorm().maxCoeff(&far);
+                part_root = static_cast<int>(far);
+                r.fallback_roots.push_back(to_mesh[static_cast<size_t>(far)]);
+            } else {
+                throw geometry::Error("root detection found no end-point: give --root VERTEX");
             }
-            part_root = detection.root_vertex;
         }
         auto to_global = [&](int v) {
             return components == 1 ? v : to_mesh[static_cast<size_t>(v)];
@@ -195,7 +202,8 @@ nlohmann::json param_report_json(const ParamResult& r) {
         for (int v : r.roots) {
             roots.push_back({{"vertex", v}, {"position", position(v)}});
         }
-        report["component_roots"] = roots; // one per component (extension)
+        report["component_roots"] = roots;           // one per component (extension)
+        report["fallback_roots"] = r.fallback_roots; // components without detected end-points
     }
     report["timings_ms"] = {{"load", r.timings.load},
                             {"geodesic", r.timings.geodesic},

@@ -45,6 +45,7 @@ struct ParamResult {
     std::vector<std::uint8_t> feature;  ///< #V Feature codes (root = 3)
     std::vector<int> roots;             ///< one per component, cleaned-mesh indices
     std::vector<int> endpoints;         ///< from root detection (components with auto roots)
+    std::vector<int> fallback_roots;    ///< roots of components where detection found none
     std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1)
     std::vector<int> branch_points;     ///< branch points from U
     std::string root_source;            ///< "user" | "auto"
