@@ -118,8 +118,9 @@ protected:
         c.u_max = u_max_;
         c.v_max = 1.0f;
         const float radius = b.radius();
-        c.contour.near_depth = std::max(cam.distance - radius, 1e-3f);
-        c.contour.far_depth = cam.distance + radius;
+        // Chroma-depth over the middle of the depth range the bounding sphere allows.
+        c.contour.near_depth = std::max(cam.distance - 0.6f * radius, 1e-3f);
+        c.contour.far_depth = cam.distance + 0.6f * radius;
         const auto& r = tree_->local_radius;
         c.scalar_min = float(r.minCoeff());
         c.scalar_max = float(r.maxCoeff());
@@ -243,7 +244,7 @@ TEST_F(StyleGallery, GalleryAndTimings) {
         CompositeParams params = frame_params(e, probe.bounds(), cam);
         params.glow_radius *= float(h) / 240.0f; // the same look at any size
         if (!params.contour.world_width) {
-            params.contour.width *= float(h) / 240.0f;
+            params.contour.width *= std::max(1.0f, float(h) / 480.0f);
         }
         params.line_width *= std::max(1.0f, float(h) / 480.0f);
         std::vector<double> ms;
