@@ -1,6 +1,10 @@
 # The `ramus` command line: the only code that links geometry and engine together.
 # tools/app/ holds the command implementations (a library, so tests/tools can drive them).
 file(GLOB_RECURSE RAMUS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+if(NOT RAMUS_BUILD_VIEWER)
+    # The windowed viewer (GLFW, ImGui) is left out; `ramus view` then says it was not built.
+    list(FILTER RAMUS_APP_SOURCES EXCLUDE REGEX "/app/viewer/")
+endif()
 add_library(ramus_app STATIC ${RAMUS_APP_SOURCES})
 target_link_libraries(ramus_app PUBLIC ramus::geometry ramus::passes ramus::engine
     CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)

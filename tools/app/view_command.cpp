@@ -10,7 +10,9 @@
 #include "tools/app/commands.h"
 
 #include "tools/app/cli_options.h"
+#if defined(RAMUS_HAVE_VIEWER)
 #include "tools/app/viewer/viewer_app.h"
+#endif
 
 #include <cmath>
 #include <fstream>
@@ -51,6 +53,11 @@ bool on_off(const std::string& value, const char* option) {
 }
 
 int run_view(const ViewArgs& args) {
+#if !defined(RAMUS_HAVE_VIEWER)
+    (void)args;
+    (void)on_off;
+    throw std::runtime_error("this ramus was built without the viewer (RAMUS_BUILD_VIEWER=OFF)");
+#else
     viewer::ViewerOptions o;
     const ImageSize size = parse_image_size(args.size);
     o.width = size.width;
@@ -93,10 +100,7 @@ int run_view(const ViewArgs& args) {
         text << in.rdbuf();
         o.shade = viewer::parse_shade_style_json(text.str(), o.shade);
     }
-#if defined(RAMUS_HAVE_VIEWER)
     return viewer::run_viewer(o);
-#else
-    throw std::runtime_error("this ramus was built without the viewer (RAMUS_BUILD_VIEWER=OFF)");
 #endif
 }
 
