@@ -4,11 +4,14 @@
 #include "engine/core/png_io.h"
 #include "engine/vulkan/context.h"
 #include "engine/vulkan/transfer.h"
+#include "tools/app/assets/brick_texture.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -102,7 +105,8 @@ FrameOptions demo_frame_options(std::uint32_t width, std::uint32_t height) {
 
 FrameRenderer::FrameRenderer(engine::Context& context)
     : context_(context), backend_(context), mask_depth_(context), shade_(context),
-      timestamps_(context, 8), graph_(std::make_unique<engine::RenderGraph>(backend_)) {}
+      contour_(context), jfa_(context), v_resolve_(context), composite_(context),
+      timestamps_(context, 64), graph_(std::make_unique<engine::RenderGraph>(backend_)) {}
 
 FrameRenderer::~FrameRenderer() {
     // The graph's physical resources go back to the backend before the backend itself.
@@ -157,6 +161,183 @@ RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOpti
         });
     graph.compile({options.width, options.height});
 
+    timestamps_.reset();
+    context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
+
+    RenderedFrame frame;
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.rgba.resize(bytes);
+    std::memcpy(frame.rgba.data(), readback_.mapped(), bytes);
+    frame.gpu_timings = timestamps_.results();
+    frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return frame;
+}
+
+std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::string& spec) {
+    const auto n = static_cast<std::size_t>(mesh.V.rows());
+    const auto from_field = [&](const Eigen::VectorXd& f) {
+        if (static_cast<std::size_t>(f.size()) != n) {
+            throw std::invalid_argument("scalar field length does not match the vertex count");
+        }
+        std::vector<float> out(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = static_cast<float>(f(static_cast<Eigen::Index>(i)));
+        }
+        return out;
+    };
+    if (spec.empty()) {
+        for (const auto& [name, field] : mesh.vertex_fields) {
+            if (name != "u") {
+                return from_field(field);
+            }
+        }
+        if (const auto it = mesh.vertex_fields.find("u"); it != mesh.vertex_fields.end()) {
+            return from_field(it->second);
+        }
+        return std::vector<float>(n, 0.0f);
+    }
+    if (const auto it = mesh.vertex_fields.find(spec); it != mesh.vertex_fields.end()) {
+        return from_field(it->second);
+    }
+    std::ifstream in(spec);
+    if (!in) {
+        throw std::invalid_argument("--scalar: '" + spec +
+                                    "' is neither a vertex field of the mesh nor a readable file");
+    }
+    std::vector<float> out;
+    double x = 0.0;
+    while (out.size() <= n && in >> x) {
+        if (!std::isfinite(x)) {
+            throw std::invalid_argument("--scalar: " + spec + " holds a non-finite value");
+        }
+        out.push_back(static_cast<float>(x));
+    }
+    if (!in.eof() && out.size() <= n) {
+        throw std::invalid_argument("--scalar: " + spec + " holds a value that is not a number");
+    }
+    if (out.size() != n) {
+        throw std::invalid_argument("--scalar: " + spec + " must hold one value per vertex (" +
+                                    std::to_string(n) + ")");
+    }
+    return out;
+}
+
+RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
+                                           std::span<const float> scalar,
+                                           const FrameOptions& options, const StyleOptions& style) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    if (options.width == 0 || options.height == 0) {
+        throw engine::Error("frame size must be non-zero");
+    }
+    if (scalar.size() != mesh.vertex_count()) {
+        throw engine::Error("the scalar needs one value per vertex");
+    }
+    if (!texture_loaded_ || texture_path_ != style.texture) {
+        const engine::Rgba8Image tex =
+            style.texture.empty() ? make_brick_texture() : engine::read_png_rgba(style.texture);
+        composite_.set_texture(tex.width, tex.height, tex.pixels);
+        texture_path_ = style.texture;
+        texture_loaded_ = true;
+    }
+    const VkDeviceSize bytes = VkDeviceSize{options.width} * options.height * 4;
+    if (!readback_ || readback_.size() != bytes) {
+        readback_ = engine::Buffer();
+        readback_ = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   engine::MemoryUsage::Readback);
+    }
+    const VkExtent2D extent{options.width, options.height};
+    const float aspect = float(options.width) / float(options.height);
+    const engine::CameraMatrices camera =
+        engine::orbit_camera(options.camera, mesh.bounds(), aspect);
+    const float radius = mesh.bounds().radius();
+    const float pixel_world =
+        2.0f * camera.tan_half_fov_y * camera.distance / float(options.height);
+
+    // Auto keys from the frame.
+    passes::CompositeParams params = style.params;
+    const auto [smin, smax] = std::minmax_element(scalar.begin(), scalar.end());
+    if (!style.is_set("u-max")) {
+        params.u_max = std::max(mesh.attribute_max(), 1e-6f);
+    }
+    if (!style.is_set("v-max")) {
+        params.v_max = std::max(radius / 15.0f, 1e-6f);
+    }
+    if (!style.is_set("contour-near")) {
+        params.contour.near_depth = std::max(camera.distance - 0.6f * radius, 1e-3f);
+    }
+    if (!style.is_set("contour-far")) {
+        params.contour.far_depth = camera.distance + 0.6f * radius;
+    }
+    if (!style.is_set("scalar-min")) {
+        params.scalar_min = *smin;
+    }
+    if (!style.is_set("scalar-max")) {
+        params.scalar_max = *smax;
+    }
+    const float extrusion =
+        style.contour_extrusion > 0.0f ? style.contour_extrusion : 1.2f * pixel_world;
+
+    engine::Buffer scalar_buffer = passes::upload_vertex_scalar(context_, scalar);
+    engine::RenderGraph& graph = *graph_;
+    graph.reset();
+    const passes::MaskDepthInputs mi = passes::import_mesh(graph, mesh);
+    const passes::MaskDepthOutputs md =
+        passes::add_mask_depth_pass(graph, mask_depth_, {camera}, mi);
+    passes::ContourParams cp;
+    cp.extent = extent;
+    cp.view = camera.view;
+    cp.projection = camera.projection;
+    cp.eye = camera.eye;
+    cp.extrusion = extrusion;
+    cp.triangle_count = mesh.index_count() / 3;
+    const passes::ContourOutputs co = passes::add_contour_pass(
+        graph, contour_, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
+    passes::JfaParams jp;
+    jp.extent = extent;
+    jp.depth_ref = camera.distance;
+    const passes::JfaOutputs jo = passes::add_jfa_pass(graph, jfa_, jp, {co.mask, co.v_depth});
+    const passes::PixelScale scale =
+        passes::perspective_pixel_scale(2.0f * std::atan(camera.tan_half_fov_y), options.height);
+    const passes::VResolveOutputs vo = passes::add_v_resolve_pass(
+        graph, v_resolve_, {extent, scale, jo.key_depth_ref, jo.key_exponent}, {jo.seeds, jo.keys});
+    engine::ImportedBuffer sb{};
+    sb.buffer = scalar_buffer.handle();
+    sb.size = scalar_buffer.size();
+    const engine::BufferHandle scalar_handle = graph.import_buffer("scalar", sb);
+    const passes::CompositeAttributesOutputs attrs = passes::add_composite_attributes_pass(
+        graph, composite_, {camera.view, camera.projection, mesh.index_count()},
+        {mi.vertices, mi.indices, scalar_handle, co.quads, co.args});
+    params.tan_half_fov_x = camera.tan_half_fov_x;
+    params.tan_half_fov_y = camera.tan_half_fov_y;
+    params.pixel_scale = scale.scale;
+    params.pixel_offset = scale.offset;
+    params.key_depth_ref = jo.key_depth_ref;
+    params.key_exponent = jo.key_exponent;
+    const engine::ImageHandle image =
+        passes::add_composite_pass(graph, composite_, params,
+                                   {md.normal, md.depth, md.attribute, co.v_depth, vo.v, jo.seeds,
+                                    jo.keys, attrs.scalar, attrs.contour_uv});
+
+    engine::ImportedBuffer host{};
+    host.buffer = readback_.handle();
+    host.size = readback_.size();
+    host.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.final.access = VK_ACCESS_2_HOST_READ_BIT;
+    engine::BufferHandle readback = graph.import_buffer("readback", host);
+    graph.add_pass(
+        "readback", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) {
+            b.read(image, engine::Access::TransferSrc);
+            readback = b.write(readback, engine::Access::TransferDst);
+        },
+        [image, readback](engine::PassContext& ctx) {
+            engine::cmd_copy_image_to_buffer(ctx.command_buffer(), ctx.image(image),
+                                             VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(image),
+                                             ctx.buffer(readback));
+        });
+    graph.compile(extent);
     timestamps_.reset();
     context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
 

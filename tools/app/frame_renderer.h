@@ -9,12 +9,18 @@
 #include "engine/vulkan/graph_backend.h"
 #include "engine/vulkan/graph_timestamps.h"
 #include "geometry/mesh/mesh.h"
+#include "passes/composite_pass.h"
+#include "passes/contour_pass.h"
+#include "passes/jfa_pass.h"
 #include "passes/mask_depth_pass.h"
 #include "passes/shade_pass.h"
+#include "passes/v_resolve_pass.h"
+#include "tools/app/style_options.h"
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,6 +64,12 @@ struct RenderedFrame {
     double wall_ms = 0.0; ///< graph build + compile + record + submit + wait (no PNG encoding)
 };
 
+/// The per-vertex scalar of the `scalar` style (--scalar NAME|FILE): a vertex field of the mesh,
+/// or a text file of one value per vertex; empty: the first vertex field other than "u", else
+/// "u", else zeros. Throws std::invalid_argument for an unknown field, an unreadable file or a
+/// wrong count.
+std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::string& spec);
+
 class FrameRenderer {
 public:
     /// The context must outlive the renderer.
@@ -68,6 +80,12 @@ public:
 
     /// Renders one frame of the mesh (sizes as validated by parse_image_size).
     RenderedFrame render(const engine::GpuMesh& mesh, const FrameOptions& options);
+    /// The illustrative frame (DESIGN.md steps 1-6): mask/depth -> contour geometry -> depth-aware
+    /// JFA -> V -> composite attributes -> composite with the given styles; auto style keys
+    /// (u-max, v-max, contour-near/far, scalar-min/max, contour-extrusion) are filled from the
+    /// mesh, the scalar and the camera. scalar: one value per mesh vertex.
+    RenderedFrame render_styled(const engine::GpuMesh& mesh, std::span<const float> scalar,
+                                const FrameOptions& options, const StyleOptions& style);
     /// Graphviz dot of the last rendered frame's graph.
     std::string graphviz() const;
 
@@ -76,6 +94,12 @@ private:
     engine::VulkanGraphBackend backend_;
     passes::MaskDepthKernels mask_depth_;
     passes::ShadeKernels shade_;
+    passes::ContourKernels contour_;
+    passes::JfaKernels jfa_;
+    passes::VResolveKernels v_resolve_;
+    passes::CompositeKernels composite_;
+    std::filesystem::path texture_path_;
+    bool texture_loaded_ = false;
     engine::GraphTimestamps timestamps_;
     engine::Buffer readback_;
     std::unique_ptr<engine::RenderGraph> graph_; // after backend_: destroyed first

@@ -1,6 +1,10 @@
 // `ramus render MESH --out FILE.png [--size WxH] [--camera az,el[,dist]] [--attribute NAME]
-//               [--verbose] [--validate] [--graph FILE.dot]`
-// Headless: reads the mesh, renders the shaded frame on the Vulkan device and writes the PNG.
+//               [--verbose] [--validate] [--graph FILE.dot]
+//               [--style a,b,... --style-file F --shading blinn|none --texture FILE
+//                --scalar NAME|FILE --KEY VALUE ...]`
+// Headless: reads the mesh, renders the frame on the Vulkan device and writes the PNG. With any
+// style option the full illustrative frame (tools/app/style_options.h) is rendered, else the
+// plain headlight-shaded frame.
 #include "tools/app/commands.h"
 
 #include "engine/core/error.h"
@@ -30,7 +34,20 @@ struct RenderArgs {
     int repeat = 1;
     bool verbose = false;
     bool validate = false;
+    StyleFlags style;
 };
+
+bool wants_style(const StyleFlags& flags) {
+    if (!flags.style_file.empty()) {
+        return true;
+    }
+    for (const auto& [key, value] : flags.values) {
+        if (!value.empty()) {
+            return true;
+        }
+    }
+    return false;
+}
 
 int run_render(const RenderArgs& args) {
     // Cheap argument checks first, so bad input fails before any device work.
@@ -42,6 +59,8 @@ int run_render(const RenderArgs& args) {
         options.camera = parse_camera(args.camera);
     }
     options.camera.up = parse_up_axis(args.up);
+    const bool styled = wants_style(args.style);
+    const StyleOptions style = styled ? resolve_style_options(args.style) : StyleOptions{};
     const geometry::Mesh mesh = geometry::read_mesh(args.mesh);
     if (args.verbose) {
         std::fprintf(stderr, "ramus: %s: %lld vertices, %lld triangles\n", args.mesh.c_str(),
@@ -57,6 +76,8 @@ int run_render(const RenderArgs& args) {
     int status = 0;
     {
         const engine::GpuMesh gpu_mesh = upload_mesh(context, mesh, args.attribute);
+        const std::vector<float> scalar =
+            styled ? resolve_vertex_scalar(mesh, style.scalar) : std::vector<float>{};
         FrameRenderer renderer(context);
         if (args.repeat < 1 || args.repeat > 1000) {
             throw std::invalid_argument("--repeat must be within 1..1000");
@@ -66,7 +87,8 @@ int run_render(const RenderArgs& args) {
         // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out.
         const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
         for (int i = 0; i < renders; ++i) {
-            repeats.push_back(renderer.render(gpu_mesh, options));
+            repeats.push_back(styled ? renderer.render_styled(gpu_mesh, scalar, options, style)
+                                     : renderer.render(gpu_mesh, options));
         }
         if (args.repeat > 1) {
             repeats.erase(repeats.begin());
@@ -117,6 +139,7 @@ void add_render_command(CLI::App& root, CommandRun& run) {
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");
+    add_style_flags(*sub, args->style);
     sub->callback([&run, args] {
         run = [args] {
             return run_render(*args);
