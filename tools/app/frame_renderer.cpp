@@ -2,11 +2,13 @@
 
 #include "engine/core/error.h"
 #include "engine/core/png_io.h"
+#include "engine/image/pfm.h"
 #include "engine/vulkan/context.h"
 #include "engine/vulkan/transfer.h"
 #include "tools/app/assets/brick_texture.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -225,7 +227,8 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
 
 RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
                                            std::span<const float> scalar,
-                                           const FrameOptions& options, const StyleOptions& style) {
+                                           const FrameOptions& options, const StyleOptions& style,
+                                           const std::filesystem::path& dump) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     if (options.width == 0 || options.height == 0) {
@@ -337,6 +340,42 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
                                              VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(image),
                                              ctx.buffer(readback));
         });
+    // --dump: mask (R8), depth, seeds, V, U read back beside the colour image.
+    const std::size_t n = std::size_t(options.width) * options.height;
+    std::vector<engine::Buffer> dumps;
+    if (!dump.empty()) {
+        const std::array<std::pair<engine::ImageHandle, VkDeviceSize>, 5> sources = {
+            std::pair{co.mask, VkDeviceSize(n)}, std::pair{md.depth, VkDeviceSize(4 * n)},
+            std::pair{jo.seeds, VkDeviceSize(4 * n)}, std::pair{vo.v, VkDeviceSize(4 * n)},
+            std::pair{md.attribute, VkDeviceSize(4 * n)}};
+        std::vector<engine::BufferHandle> handles;
+        for (std::size_t i = 0; i < sources.size(); ++i) {
+            dumps.emplace_back(context_, sources[i].second, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               engine::MemoryUsage::Readback);
+            engine::ImportedBuffer ib{};
+            ib.buffer = dumps.back().handle();
+            ib.size = dumps.back().size();
+            ib.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
+            ib.final.access = VK_ACCESS_2_HOST_READ_BIT;
+            handles.push_back(graph.import_buffer("dump." + std::to_string(i), ib));
+        }
+        graph.add_pass(
+            "dump", engine::PassKind::Transfer,
+            [&](engine::PassBuilder& b) {
+                for (std::size_t i = 0; i < sources.size(); ++i) {
+                    b.read(sources[i].first, engine::Access::TransferSrc);
+                    handles[i] = b.write(handles[i], engine::Access::TransferDst);
+                }
+            },
+            [sources, handles](engine::PassContext& ctx) {
+                for (std::size_t i = 0; i < sources.size(); ++i) {
+                    engine::cmd_copy_image_to_buffer(
+                        ctx.command_buffer(), ctx.image(sources[i].first),
+                        VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(sources[i].first),
+                        ctx.buffer(handles[i]));
+                }
+            });
+    }
     graph.compile(extent);
     timestamps_.reset();
     context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
@@ -348,6 +387,41 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
     std::memcpy(frame.rgba.data(), readback_.mapped(), bytes);
     frame.gpu_timings = timestamps_.results();
     frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (!dump.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(dump, ec);
+        if (ec) {
+            throw engine::Error("cannot create directory " + dump.string() + ": " + ec.message());
+        }
+        const int w = int(options.width), h = int(options.height);
+        std::vector<std::uint8_t> mask(n);
+        std::memcpy(mask.data(), dumps[0].mapped(), n);
+        // mask.png: 0 background, 128 surface, 255 contour.
+        for (std::uint8_t& m : mask) {
+            m = m >= 192 ? 255 : (m >= 64 ? 128 : 0);
+        }
+        engine::write_png(dump / "mask.png", options.width, options.height, 1, mask);
+        std::vector<float> f(n);
+        std::memcpy(f.data(), dumps[1].mapped(), 4 * n);
+        engine::image::write_pfm(dump / "depth.pfm", w, h, f,
+                                 "ramus depth: linear view depth, background = 0");
+        std::vector<std::uint32_t> seeds(n);
+        std::memcpy(seeds.data(), dumps[2].mapped(), 4 * n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t s = seeds[i];
+            const float dx = float(s & 0xffffu) - float(i % options.width);
+            const float dy = float(s >> 16) - float(i / options.width);
+            f[i] = s == 0xffffffffu ? std::numeric_limits<float>::infinity()
+                                    : std::sqrt(dx * dx + dy * dy);
+        }
+        engine::image::write_pfm(dump / "seed.pfm", w, h, f,
+                                 "ramus seed: pixel distance to the chosen JFA seed, +inf none");
+        std::memcpy(f.data(), dumps[3].mapped(), 4 * n);
+        engine::image::write_pfm(dump / "v.pfm", w, h, f,
+                                 "ramus v: V (world units), 0 on contour pixels, +inf no seed");
+        std::memcpy(f.data(), dumps[4].mapped(), 4 * n);
+        engine::image::write_pfm(dump / "u.pfm", w, h, f, "ramus u: U, background = 0");
+    }
     return frame;
 }
 

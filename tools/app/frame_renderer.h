@@ -83,9 +83,11 @@ public:
     /// The illustrative frame (DESIGN.md steps 1-6): mask/depth -> contour geometry -> depth-aware
     /// JFA -> V -> composite attributes -> composite with the given styles; auto style keys
     /// (u-max, v-max, contour-near/far, scalar-min/max, contour-extrusion) are filled from the
-    /// mesh, the scalar and the camera. scalar: one value per mesh vertex.
+    /// mesh, the scalar and the camera. scalar: one value per mesh vertex. dump: if not empty,
+    /// writes DESIGN.md's intermediate buffers there (mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm).
     RenderedFrame render_styled(const engine::GpuMesh& mesh, std::span<const float> scalar,
-                                const FrameOptions& options, const StyleOptions& style);
+                                const FrameOptions& options, const StyleOptions& style,
+                                const std::filesystem::path& dump = {});
     /// Graphviz dot of the last rendered frame's graph.
     std::string graphviz() const;
 

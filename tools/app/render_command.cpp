@@ -30,6 +30,7 @@ struct RenderArgs {
     std::string camera;
     std::string attribute;
     std::string graph;
+    std::string dump;
     std::string up = "y";
     int repeat = 1;
     bool verbose = false;
@@ -59,7 +60,7 @@ int run_render(const RenderArgs& args) {
         options.camera = parse_camera(args.camera);
     }
     options.camera.up = parse_up_axis(args.up);
-    const bool styled = wants_style(args.style);
+    const bool styled = wants_style(args.style) || !args.dump.empty();
     const StyleOptions style = styled ? resolve_style_options(args.style) : StyleOptions{};
     const geometry::Mesh mesh = geometry::read_mesh(args.mesh);
     if (args.verbose) {
@@ -87,7 +88,8 @@ int run_render(const RenderArgs& args) {
         // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out.
         const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
         for (int i = 0; i < renders; ++i) {
-            repeats.push_back(styled ? renderer.render_styled(gpu_mesh, scalar, options, style)
+            repeats.push_back(styled ? renderer.render_styled(gpu_mesh, scalar, options, style,
+                                                              i + 1 == renders ? args.dump : "")
                                      : renderer.render(gpu_mesh, options));
         }
         if (args.repeat > 1) {
@@ -139,6 +141,8 @@ void add_render_command(CLI::App& root, CommandRun& run) {
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");
+    sub->add_option("--dump", args->dump,
+                    "with a style: write mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm into DIR");
     add_style_flags(*sub, args->style);
     sub->callback([&run, args] {
         run = [args] {
