@@ -5,15 +5,21 @@
 #include <gtest/gtest.h>
 
 namespace ramus::test {
-inline std::filesystem::path shared_dir() { return std::filesystem::path(RAMUS_SHARED_DIR); }
+inline std::filesystem::path shared_dir() {
+    return std::filesystem::path(RAMUS_SHARED_DIR);
+}
 inline std::filesystem::path shared_mesh(const std::string& name) {
     return shared_dir() / "data" / "meshes" / name;
 }
 inline std::filesystem::path shared_reference(const std::string& name) {
     return shared_dir() / "data" / "reference" / name;
 }
-inline std::filesystem::path binary_dir() { return std::filesystem::path(RAMUS_BINARY_DIR); }
-inline std::filesystem::path source_dir() { return std::filesystem::path(RAMUS_SOURCE_DIR); }
+inline std::filesystem::path binary_dir() {
+    return std::filesystem::path(RAMUS_BINARY_DIR);
+}
+inline std::filesystem::path source_dir() {
+    return std::filesystem::path(RAMUS_SOURCE_DIR);
+}
 } // namespace ramus::test
 
 #define RAMUS_REQUIRE_SHARED_FILE(path)                                                            \

@@ -1,4 +1,5 @@
-// The command line's contract: usage errors exit 2, bad input exits 1 with one `ramus: error:` line.
+// The command line's contract: usage errors exit 2, bad input exits 1 with one `ramus: error:`
+// line.
 #include "tests/support/shared_data.h"
 
 #include <array>
@@ -13,7 +14,8 @@ struct Outcome {
 };
 
 Outcome run_ramus(const std::string& args) {
-    const std::string cmd = (ramus::test::binary_dir() / "ramus").string() + " " + args + " 2>&1 1>/dev/null";
+    const std::string cmd =
+        (ramus::test::binary_dir() / "ramus").string() + " " + args + " 2>&1 1>/dev/null";
     FILE* pipe = popen(cmd.c_str(), "r");
     std::string out;
     std::array<char, 4096> buf{};
@@ -25,8 +27,14 @@ Outcome run_ramus(const std::string& args) {
 }
 } // namespace
 
-TEST(Cli, NoSubcommandIsUsageError) { EXPECT_EQ(run_ramus("").exit_code, 2); }
+TEST(Cli, NoSubcommandIsUsageError) {
+    EXPECT_EQ(run_ramus("").exit_code, 2);
+}
 
-TEST(Cli, UnknownSubcommandIsUsageError) { EXPECT_EQ(run_ramus("frobnicate").exit_code, 2); }
+TEST(Cli, UnknownSubcommandIsUsageError) {
+    EXPECT_EQ(run_ramus("frobnicate").exit_code, 2);
+}
 
-TEST(Cli, HelpExitsZero) { EXPECT_EQ(run_ramus("--help").exit_code, 0); }
+TEST(Cli, HelpExitsZero) {
+    EXPECT_EQ(run_ramus("--help").exit_code, 0);
+}
