@@ -19,6 +19,41 @@
 
 namespace ramus::app {
 
+namespace {
+
+// The host-visible buffer the final colour image is copied into (re-created on a size change).
+void ensure_readback_buffer(engine::Context& context, engine::Buffer& buffer, VkDeviceSize bytes) {
+    if (!buffer || buffer.size() != bytes) {
+        buffer = engine::Buffer();
+        buffer = engine::Buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                engine::MemoryUsage::Readback);
+    }
+}
+
+// Copies `colour` into the imported host buffer; the graph makes the copy visible to the host.
+void add_readback_pass(engine::RenderGraph& graph, engine::ImageHandle colour,
+                       const engine::Buffer& buffer) {
+    engine::ImportedBuffer host{};
+    host.buffer = buffer.handle();
+    host.size = buffer.size();
+    host.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
+    host.final.access = VK_ACCESS_2_HOST_READ_BIT;
+    engine::BufferHandle readback = graph.import_buffer("readback", host);
+    graph.add_pass(
+        "readback", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) {
+            b.read(colour, engine::Access::TransferSrc);
+            readback = b.write(readback, engine::Access::TransferDst);
+        },
+        [colour, readback](engine::PassContext& ctx) {
+            engine::cmd_copy_image_to_buffer(ctx.command_buffer(), ctx.image(colour),
+                                             VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(colour),
+                                             ctx.buffer(readback));
+        });
+}
+
+} // namespace
+
 Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
     Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(V.rows(), 3);
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
@@ -122,11 +157,7 @@ RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOpti
         throw engine::Error("frame size must be non-zero");
     }
     const VkDeviceSize bytes = VkDeviceSize{options.width} * options.height * 4;
-    if (!readback_ || readback_.size() != bytes) {
-        readback_ = engine::Buffer();
-        readback_ = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   engine::MemoryUsage::Readback);
-    }
+    ensure_readback_buffer(context_, readback_, bytes);
     const float aspect = float(options.width) / float(options.height);
     const engine::CameraMatrices camera =
         engine::orbit_camera(options.camera, mesh.bounds(), aspect);
@@ -144,23 +175,7 @@ RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOpti
     const engine::ImageHandle shaded = passes::add_shade_pass(
         graph, shade_, shade, {targets.normal, targets.depth, targets.attribute});
 
-    engine::ImportedBuffer host{};
-    host.buffer = readback_.handle();
-    host.size = readback_.size();
-    host.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
-    host.final.access = VK_ACCESS_2_HOST_READ_BIT;
-    engine::BufferHandle readback = graph.import_buffer("readback", host);
-    graph.add_pass(
-        "readback", engine::PassKind::Transfer,
-        [&](engine::PassBuilder& b) {
-            b.read(shaded, engine::Access::TransferSrc);
-            readback = b.write(readback, engine::Access::TransferDst);
-        },
-        [shaded, readback](engine::PassContext& ctx) {
-            engine::cmd_copy_image_to_buffer(ctx.command_buffer(), ctx.image(shaded),
-                                             VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(shaded),
-                                             ctx.buffer(readback));
-        });
+    add_readback_pass(graph, shaded, readback_);
     graph.compile({options.width, options.height});
 
     timestamps_.reset();
@@ -245,11 +260,7 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
         texture_loaded_ = true;
     }
     const VkDeviceSize bytes = VkDeviceSize{options.width} * options.height * 4;
-    if (!readback_ || readback_.size() != bytes) {
-        readback_ = engine::Buffer();
-        readback_ = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   engine::MemoryUsage::Readback);
-    }
+    ensure_readback_buffer(context_, readback_, bytes);
     const VkExtent2D extent{options.width, options.height};
     const float aspect = float(options.width) / float(options.height);
     const engine::CameraMatrices camera =
@@ -323,23 +334,7 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
                                    {md.normal, md.depth, md.attribute, co.v_depth, vo.v, jo.seeds,
                                     jo.keys, attrs.scalar, attrs.contour_uv});
 
-    engine::ImportedBuffer host{};
-    host.buffer = readback_.handle();
-    host.size = readback_.size();
-    host.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
-    host.final.access = VK_ACCESS_2_HOST_READ_BIT;
-    engine::BufferHandle readback = graph.import_buffer("readback", host);
-    graph.add_pass(
-        "readback", engine::PassKind::Transfer,
-        [&](engine::PassBuilder& b) {
-            b.read(image, engine::Access::TransferSrc);
-            readback = b.write(readback, engine::Access::TransferDst);
-        },
-        [image, readback](engine::PassContext& ctx) {
-            engine::cmd_copy_image_to_buffer(ctx.command_buffer(), ctx.image(image),
-                                             VK_IMAGE_ASPECT_COLOR_BIT, ctx.image_extent(image),
-                                             ctx.buffer(readback));
-        });
+    add_readback_pass(graph, image, readback_);
     // --dump: mask (R8), depth, seeds, V, U read back beside the colour image.
     const std::size_t n = std::size_t(options.width) * options.height;
     std::vector<engine::Buffer> dumps;
