@@ -1,7 +1,9 @@
 #include "geometry/features/root_detection.h"
 
 #include "geometry/error.h"
-#include "geometry/features/mesh_graph.h"
+#include "geometry/features/edge_length.h"
+#include "geometry/features/flat_caps.h"
+#include "geometry/mesh/topology.h"
 #include "geometry/operators/triangle_geometry.h"
 
 #include <Eigen/Geometry>
@@ -22,7 +24,6 @@ namespace ramus::geometry {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using features_detail::VertexGraph;
 
 double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -137,6 +138,106 @@ bool sphere_test(const KdTree& tree, const Eigen::MatrixX3d& P, const Eigen::Vec
     return true;
 }
 
+// |area-weighted mean of H| over the vertices within `radius` of `seed` reachable from it on the
+// mesh (at least its one-ring), H = (L·x)·n / (2A) the signed cotangent mean curvature (Meyer et
+// al. 2003). Vertices flagged in `skip` (boundary and flat-cap vertices, whose L·x is one-sided
+// or zero) and vertices whose star leaves the region are not counted. Signed values average
+// noise out where |H| would accumulate it.
+double averaged_mean_curvature(const Mesh& mesh, const Topology& topo,
+                               const std::vector<char>& skip, int seed, double radius) {
+    const Eigen::Vector3d x0 = mesh.V.row(seed).transpose();
+    std::vector<int> region{seed};
+    std::unordered_map<int, int> index{{seed, 0}};
+    for (std::size_t q = 0; q < region.size(); ++q) {
+        for (const int u : topo.one_ring(region[q])) {
+            if (index.count(u) != 0) {
+                continue;
+            }
+            if (q > 0 && (mesh.V.row(u).transpose() - x0).norm() > radius) {
+                continue; // the seed's one-ring is always taken
+            }
+            index.emplace(u, static_cast<int>(region.size()));
+            region.push_back(u);
+        }
+    }
+    std::vector<Eigen::Vector3d> lx(region.size(), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> normal(region.size(), Eigen::Vector3d::Zero());
+    std::vector<double> area(region.size(), 0.0);
+    std::vector<int> faces;
+    for (const int v : region) {
+        for (const int f : topo.vertex_faces(v)) {
+            faces.push_back(f);
+        }
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    for (const int f : faces) {
+        const int id[3] = {mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
+        const Eigen::Vector3d p[3] = {mesh.V.row(id[0]).transpose(), mesh.V.row(id[1]).transpose(),
+                                      mesh.V.row(id[2]).transpose()};
+        const double a2 = detail::guarded_double_area(p[0], p[1], p[2]);
+        if (!(a2 > 0.0)) {
+            continue;
+        }
+        const Eigen::Vector3d fn = (p[1] - p[0]).cross(p[2] - p[0]); // area-weighted
+        for (int c = 0; c < 3; ++c) {
+            if (auto it = index.find(id[c]); it != index.end()) {
+                normal[static_cast<std::size_t>(it->second)] += fn;
+            }
+        }
+        for (int c = 0; c < 3; ++c) {
+            // The angle at corner c weighs the opposite edge (i, j): ½·cot·(x_j − x_i).
+            const int i = (c + 1) % 3;
+            const int j = (c + 2) % 3;
+            const double cot = (p[i] - p[c]).dot(p[j] - p[c]) / a2;
+            const Eigen::Vector3d e = p[j] - p[i];
+            if (auto it = index.find(id[i]); it != index.end()) {
+                lx[static_cast<std::size_t>(it->second)] += 0.5 * cot * e;
+            }
+            if (auto it = index.find(id[j]); it != index.end()) {
+                lx[static_cast<std::size_t>(it->second)] -= 0.5 * cot * e;
+            }
+            if (auto it = index.find(id[c]); it != index.end()) {
+                area[static_cast<std::size_t>(it->second)] += a2 / 6.0;
+            }
+        }
+    }
+    double sum = 0.0;
+    double weight = 0.0;
+    for (std::size_t r = 0; r < region.size(); ++r) {
+        // Only vertices whose whole star is inside the face set have a complete L·x.
+        bool complete = true;
+        for (const int f : topo.vertex_faces(region[r])) {
+            complete = complete && std::binary_search(faces.begin(), faces.end(), f);
+        }
+        if (!complete || !(area[r] > 0.0) || skip[static_cast<std::size_t>(region[r])] != 0) {
+            continue;
+        }
+        const double nn = normal[r].norm();
+        if (!(nn > 0.0)) {
+            continue;
+        }
+        sum += lx[r].dot(normal[r]) / (2.0 * nn); // signed H·A (sign set by the orientation)
+        weight += area[r];
+    }
+    return weight > 0.0 ? std::abs(sum / weight) : 0.0;
+}
+
+// The length-weighted centroid of a closed vertex loop (its first vertex if degenerate).
+Eigen::Vector3d loop_centroid(const Eigen::MatrixX3d& V, const std::vector<int>& loop) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    double length = 0.0;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+        const Eigen::Vector3d a = V.row(loop[i]).transpose();
+        const Eigen::Vector3d b = V.row(loop[(i + 1) % loop.size()]).transpose();
+        const double l = (b - a).norm();
+        centroid += 0.5 * l * (a + b);
+        length += l;
+    }
+    return length > 0.0 ? Eigen::Vector3d(centroid / length)
+                        : Eigen::Vector3d(V.row(loop.front()).transpose());
+}
+
 } // namespace
 
 RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options) {
@@ -144,12 +245,14 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
     const auto t_total = Clock::now();
     RootDetection out;
     const Eigen::Index n = mesh.V.rows();
-    const VertexGraph graph = features_detail::vertex_graph(mesh.F, n);
-    const std::vector<std::vector<int>> loops = features_detail::boundary_loops(mesh.F, n);
+    auto t0 = Clock::now();
+    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
+    const std::vector<std::vector<int>>& loops = topo.boundary_loops();
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    out.timings.setup_ms = ms_since(t0);
 
     // 1. Contraction.
-    auto t0 = Clock::now();
+    t0 = Clock::now();
     ContractionResult contraction = contract_mesh(mesh, options.contraction);
     out.contracted = std::move(contraction.positions);
     out.contraction_iterations = contraction.iterations;
@@ -158,7 +261,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
 
     // 2. Sphere test.
     t0 = Clock::now();
-    const double edge = features_detail::mean_edge_length(P, graph);
+    const double edge = features_detail::mean_edge_length(P, topo);
     const double r = std::max(options.k * edge, 1e-9 * diagonal);
     out.sphere_radius = r;
     const double r2 = r * r;
@@ -171,7 +274,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
     parallel_ranges(n, options.threads, [&](Eigen::Index b, Eigen::Index e) {
         Matches matches;
         for (Eigen::Index i = b; i < e; ++i) {
-            if (graph.degree(static_cast<int>(i)) == 0) {
+            if (topo.one_ring(static_cast<int>(i)).empty()) {
                 continue;
             }
             Eigen::Vector3d dir;
@@ -181,8 +284,10 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
             }
         }
     });
+    out.timings.sphere_query_ms = ms_since(t0);
 
     // 3. Clusters: candidate components on the mesh, joined within r in contracted space.
+    const auto t_cluster = Clock::now();
     std::vector<int> parent(static_cast<std::size_t>(n));
     std::iota(parent.begin(), parent.end(), 0);
     std::vector<int> cand;
@@ -195,9 +300,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         Matches matches;
         nanoflann::SearchParams params(32, 0.0f, false);
         for (const int i : cand) {
-            for (int k = graph.start[static_cast<std::size_t>(i)];
-                 k < graph.start[static_cast<std::size_t>(i) + 1]; ++k) {
-                const int j = graph.adj[static_cast<std::size_t>(k)];
+            for (const int j : topo.one_ring(i)) {
                 if (out.candidates[static_cast<std::size_t>(j)] != 0) {
                     unite(parent, i, j);
                 }
@@ -216,23 +319,18 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
     for (const int i : cand) {
         clusters[find(parent, i)].push_back(i);
     }
-    // Contracted boundary points: candidates next to a loop are that loop's open end.
-    std::vector<char> on_boundary(static_cast<std::size_t>(n), 0);
+    // Rim ends: boundary loops and flat caps (clipped vessel ends, open or closed by a planar
+    // disc). Their vertices are flagged; sphere-test clusters next to them are that end.
+    const std::vector<FlatCap> caps = find_flat_caps(mesh, topo, options.flat_caps);
+    std::vector<char> on_rim_end(static_cast<std::size_t>(n), 0);
     for (const auto& loop : loops) {
         for (const int v : loop) {
-            on_boundary[static_cast<std::size_t>(v)] = 1;
+            on_rim_end[static_cast<std::size_t>(v)] = 1;
         }
     }
-    std::vector<int> boundary_vertices;
-    for (Eigen::Index i = 0; i < n; ++i) {
-        if (on_boundary[static_cast<std::size_t>(i)] != 0) {
-            boundary_vertices.push_back(static_cast<int>(i));
-        }
-    }
-    std::vector<std::vector<int>> vertex_faces(static_cast<std::size_t>(n));
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-        for (int k = 0; k < 3; ++k) {
-            vertex_faces[static_cast<std::size_t>(mesh.F(f, k))].push_back(static_cast<int>(f));
+    for (const FlatCap& cap : caps) {
+        for (const int v : cap.vertices) {
+            on_rim_end[static_cast<std::size_t>(v)] = 1;
         }
     }
     std::vector<int> roots;
@@ -247,22 +345,28 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         if (static_cast<int>(members.size()) < options.min_cluster_size) {
             continue;
         }
-        bool at_loop = false;
-        for (const int m : members) {
-            if (on_boundary[static_cast<std::size_t>(m)] != 0) {
-                at_loop = true;
+        // A cluster within 2r (contracted) of a rim end's vertices is that end.
+        bool at_rim_end = false;
+        for (std::size_t a = 0; !at_rim_end && a < members.size(); ++a) {
+            const int m = members[a];
+            if (on_rim_end[static_cast<std::size_t>(m)] != 0) {
+                at_rim_end = true;
                 break;
             }
-        }
-        for (std::size_t a = 0; !at_loop && a < members.size(); ++a) {
-            for (const int b : boundary_vertices) {
-                if ((P.row(members[a]) - P.row(b)).squaredNorm() < 4.0 * r2) {
-                    at_loop = true;
+            if (loops.empty() && caps.empty()) {
+                continue;
+            }
+            matches.clear();
+            const Eigen::Vector3d p = P.row(m).transpose();
+            tree.radiusSearch(p.data(), 4.0 * r2, matches, params);
+            for (const auto& [j, dist2] : matches) {
+                if (on_rim_end[j] != 0) {
+                    at_rim_end = true;
                     break;
                 }
             }
         }
-        if (at_loop) {
+        if (at_rim_end) {
             continue;
         }
         Eigen::Vector3d d = Eigen::Vector3d::Zero();
@@ -278,10 +382,8 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         int tip = -1;
         for (const int m : members) {
             bool coherent = true;
-            for (int k = graph.start[static_cast<std::size_t>(m)];
-                 coherent && k < graph.start[static_cast<std::size_t>(m) + 1]; ++k) {
-                const int u = graph.adj[static_cast<std::size_t>(k)];
-                coherent = (P.row(u) - P.row(m)).squaredNorm() <= 100.0 * r2;
+            for (const int u : topo.one_ring(m)) {
+                coherent = coherent && (P.row(u) - P.row(m)).squaredNorm() <= 100.0 * r2;
             }
             if (coherent && (tip < 0 || P.row(m).dot(d) > P.row(tip).dot(d))) {
                 tip = m;
@@ -331,17 +433,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         out.endpoints.push_back(ep);
     }
     for (const auto& loop : loops) {
-        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-        double length = 0.0;
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-            const Eigen::Vector3d a = mesh.V.row(loop[i]).transpose();
-            const Eigen::Vector3d b = mesh.V.row(loop[(i + 1) % loop.size()]).transpose();
-            const double l = (b - a).norm();
-            centroid += 0.5 * l * (a + b);
-            length += l;
-        }
-        centroid = length > 0.0 ? Eigen::Vector3d(centroid / length)
-                                : Eigen::Vector3d(mesh.V.row(loop.front()).transpose());
+        const Eigen::Vector3d centroid = loop_centroid(mesh.V, loop);
         Endpoint ep;
         ep.kind = EndpointKind::loop;
         double nearest = std::numeric_limits<double>::infinity();
@@ -359,41 +451,54 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         ep.support = static_cast<int>(loop.size());
         out.endpoints.push_back(ep);
     }
-    out.timings.sphere_test_ms = ms_since(t0);
-
-    // 4. Root.
-    t0 = Clock::now();
-    const double original_edge = features_detail::mean_edge_length(mesh.V, graph);
-    bool any_loop = false;
-    bool any_cap = false;
-    for (const Endpoint& ep : out.endpoints) {
-        (ep.kind == EndpointKind::cap ? any_cap : any_loop) = true;
+    for (const FlatCap& cap : caps) {
+        Endpoint ep;
+        ep.kind = EndpointKind::flat_cap;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const int v : cap.vertices) {
+            const double dv = (mesh.V.row(v).transpose() - cap.centroid).norm();
+            if (dv < nearest) {
+                nearest = dv;
+                ep.vertex = v;
+            }
+        }
+        ep.radius = cap.radius;
+        ep.position = mesh.V.row(ep.vertex).transpose();
+        ep.support = static_cast<int>(cap.rim.size());
+        out.endpoints.push_back(ep);
     }
+    out.flat_caps = static_cast<int>(caps.size());
+    out.timings.clustering_ms = ms_since(t_cluster);
+    out.timings.sphere_test_ms = out.timings.sphere_query_ms + out.timings.clustering_ms;
+
+    // 4. Root: the end of least absolute mean curvature. Rim ends (loops, flat caps) bound a
+    //    tube of their rim radius R, whose mean curvature is 1/(2R); a rounded (sphere-test) end
+    //    is measured on the surface, averaged over its cap and the wall next to it.
+    t0 = Clock::now();
+    const double original_edge = features_detail::mean_edge_length(mesh.V, topo);
     for (Endpoint& ep : out.endpoints) {
-        if (ep.kind == EndpointKind::cap || any_cap) {
+        if (ep.kind == EndpointKind::cap) {
             const double radius =
                 std::max(options.curvature_radius * ep.radius, 2.0 * original_edge);
-            ep.mean_curvature = features_detail::averaged_mean_curvature(
-                mesh, graph, vertex_faces, on_boundary, ep.vertex, radius);
+            ep.mean_curvature = averaged_mean_curvature(mesh, topo, on_rim_end, ep.vertex, radius);
+        } else {
+            ep.mean_curvature =
+                ep.radius > 0.0 ? 0.5 / ep.radius : std::numeric_limits<double>::infinity();
         }
     }
     out.timings.curvature_ms = ms_since(t0);
+    t0 = Clock::now();
     for (std::size_t e = 0; e < out.endpoints.size(); ++e) {
-        const Endpoint& ep = out.endpoints[e];
-        if (out.root < 0) {
-            out.root = static_cast<int>(e);
-            continue;
-        }
-        const Endpoint& best = out.endpoints[static_cast<std::size_t>(out.root)];
-        const bool better =
-            any_cap ? ep.mean_curvature < best.mean_curvature : ep.radius > best.radius;
-        if (better) {
+        if (out.root < 0 || out.endpoints[e].mean_curvature <
+                                out.endpoints[static_cast<std::size_t>(out.root)].mean_curvature) {
             out.root = static_cast<int>(e);
         }
     }
     if (out.root >= 0) {
         out.root_vertex = out.endpoints[static_cast<std::size_t>(out.root)].vertex;
     }
+    out.timings.clustering_ms += ms_since(t0);
+    out.timings.sphere_test_ms = out.timings.sphere_query_ms + out.timings.clustering_ms;
     out.timings.total_ms = ms_since(t_total);
     return out;
 }

@@ -14,19 +14,27 @@
 //    other (r is the test's own scale: two candidate sets closer than one test ball see the same
 //    tip). The end-point is represented by the original-mesh vertex on the tip's axis (the
 //    vertex maximizing its offset along the tip direction minus its distance from the axis).
-// 4. Root = the end-point whose absolute mean curvature, averaged (area-weighted) over the
-//    original-surface vertices within a small radius of it (1.5 tube radii), is minimal — the
-//    widest vessel end. Mean curvature is the cotangent mean-curvature normal |L·x| / (2·A) (Meyer
-//    et al. 2003).
+// 4. Root = the end-point of minimal absolute mean curvature — the widest vessel end (paper).
+//    For a rounded end the curvature is measured on the original surface: the cotangent mean
+//    curvature (L·x)·n / (2·A) (Meyer et al. 2003), area-weighted over the vertices within 1.5
+//    tube radii of it. A rim end (below) bounds a tube of its rim radius R: 1/(2R), the mean
+//    curvature of that tube (so with rim ends only, the root is the end of largest rim radius,
+//    the inlet convention of vessel toolkits).
 //
-// Open meshes: each boundary loop is an end-point (kind loop), represented by the loop vertex
-// nearest the loop centroid; sphere-test candidates that belong to a loop's contracted end are
-// dropped. With loops only, the root is the loop of largest mean radius (the inlet convention of
-// vessel toolkits). With caps and loops, the paper's rule is applied to all ends: a loop's mean
-// curvature is averaged over the tube wall next to it (boundary vertices excluded).
+// Rim ends: clipped vessel ends, where the sphere test on the contracted mesh is not reliable
+// (a wide inlet with side branches right behind it, or a short wide stub, contracts to a
+// junction, not to a tip):
+//  - open meshes: each boundary loop is an end-point (kind loop), represented by the loop vertex
+//    nearest the loop centroid;
+//  - closed meshes: each flat cap (a planar disc with a sharp rim, as SimVascular closes its
+//    inlets and outlets, geometry/features/flat_caps.h) is an end-point (kind flat_cap),
+//    represented by the cap vertex nearest the rim centroid.
+//  Sphere-test clusters whose contracted points lie within 2r of a rim end's vertices are that
+//  end and are dropped.
 //
 // Input: a triangle mesh (any orientation; several components and boundaries are fine). Lengths
 // in the mesh's units; every radius is relative to the mesh (edge lengths, bounding box).
+#include "geometry/features/flat_caps.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/skeleton/mesh_contraction.h"
 
@@ -35,19 +43,23 @@
 
 namespace ramus::geometry {
 
-enum class EndpointKind { cap, loop };
+/// cap: a rounded end found by the sphere test; loop: a boundary loop; flat_cap: a planar cap.
+enum class EndpointKind { cap, loop, flat_cap };
 
 struct Endpoint {
     /// Representative vertex of the input mesh, and its position.
     int vertex = -1;
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
     EndpointKind kind = EndpointKind::cap;
-    /// Loop: mean distance of the loop's vertices from its centroid. Cap: a rough tube radius
-    /// (mean distance between original and contracted points near the tip; retraction inflates it).
+    /// Loop / flat cap: mean distance of the rim vertices from the rim centroid. Cap: a rough
+    /// tube radius (mean distance between original and contracted points near the tip;
+    /// retraction inflates it).
     double radius = 0.0;
-    /// The averaged absolute mean curvature (1/length); 0 for loops of a mesh without caps.
+    /// Absolute mean curvature (1/length) the root is chosen by: cap: averaged over the surface
+    /// near it; loop / flat cap: 1/(2·radius).
     double mean_curvature = 0.0;
-    /// Cap: number of sphere-test candidate vertices merged into it. Loop: loop vertex count.
+    /// Cap: number of sphere-test candidate vertices merged into it. Loop / flat cap: rim vertex
+    /// count.
     int support = 0;
 };
 
@@ -73,12 +85,19 @@ struct RootDetectionOptions {
     double curvature_radius = 1.5;
     /// Threads for the sphere test (0: hardware concurrency, at most 8).
     int threads = 0;
+    /// Flat-cap detection (closed meshes whose ends are planar caps).
+    FlatCapOptions flat_caps;
 };
 
+/// Wall times in milliseconds.
 struct RootDetectionTimings {
+    double setup_ms = 0.0; ///< topology (edges, rings, boundary loops)
     double contraction_ms = 0.0;
-    double sphere_test_ms = 0.0; ///< k-d tree, sphere tests, clustering, representatives
-    double curvature_ms = 0.0;
+    double sphere_query_ms = 0.0; ///< k-d tree and the per-vertex sphere tests
+    /// Clusters, tips, representatives, multi-scale verification, loops, flat caps, root choice.
+    double clustering_ms = 0.0;
+    double sphere_test_ms = 0.0; ///< sphere_query_ms + clustering_ms
+    double curvature_ms = 0.0;   ///< the end-points' mean curvature
     double total_ms = 0.0;
 };
 
@@ -95,6 +114,8 @@ struct RootDetection {
     int contraction_iterations = 0;
     /// The sphere radius r used.
     double sphere_radius = 0.0;
+    /// Flat caps found (each is an end-point of kind flat_cap).
+    int flat_caps = 0;
     RootDetectionTimings timings;
 };
 

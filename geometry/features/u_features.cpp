@@ -2,7 +2,8 @@
 
 #include "geometry/curvature/curvature.h"
 #include "geometry/error.h"
-#include "geometry/features/mesh_graph.h"
+#include "geometry/features/edge_length.h"
+#include "geometry/mesh/topology.h"
 
 #include <algorithm>
 #include <cmath>
@@ -97,7 +98,11 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     if (!(options.cluster_radius >= 0.0) || !(options.curvature_neighbourhood > 0.0)) {
         throw InvalidInput("u features: invalid options");
     }
-    const features_detail::OrderedRings rings = features_detail::ordered_rings(mesh.F, n);
+    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
+    // A closed fan: an interior manifold vertex, whose one-ring is cyclically ordered.
+    auto closed_fan = [&](int v) {
+        return topo.is_manifold_vertex(v) && !topo.is_boundary_vertex(v);
+    };
     auto higher = [&](int j, int i) {
         // Symbolic perturbation: ties broken by index; +inf (unreached) counts as higher.
         const double uj = U[j];
@@ -110,31 +115,29 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         if (!std::isfinite(U[v])) {
             continue;
         }
-        const int b = rings.start[static_cast<std::size_t>(v)];
-        const int e = rings.start[static_cast<std::size_t>(v) + 1];
-        if (e - b < 2) {
+        const auto ring = topo.one_ring(vi);
+        if (ring.size() < 2) {
             continue;
         }
+        const bool closed = closed_fan(vi);
         bool any_higher = false;
         int changes = 0;
-        for (int k = b; k < e; ++k) {
-            const bool h = higher(rings.ring[static_cast<std::size_t>(k)], vi);
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+            const bool h = higher(ring[k], vi);
             any_higher = any_higher || h;
-            const int next = (k + 1 < e) ? k + 1 : b;
-            if (k + 1 < e || rings.closed[static_cast<std::size_t>(v)] != 0) {
-                changes += h != higher(rings.ring[static_cast<std::size_t>(next)], vi) ? 1 : 0;
+            if (k + 1 < ring.size() || closed) {
+                changes += h != higher(ring[(k + 1) % ring.size()], vi) ? 1 : 0;
             }
         }
         if (!any_higher) {
             out.maxima.push_back(vi);
-        } else if (rings.closed[static_cast<std::size_t>(v)] != 0 && changes >= 4) {
+        } else if (closed && changes >= 4) {
             out.saddles.push_back(vi);
         }
     }
 
     // Local tube radius per feature from the averaged mean curvature.
-    const features_detail::VertexGraph graph = features_detail::vertex_graph(mesh.F, n);
-    const double edge = features_detail::mean_edge_length(mesh.V, graph);
+    const double edge = features_detail::mean_edge_length(mesh.V, topo);
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     const Curvature curvature = compute_curvature(mesh.V, mesh.F);
     auto reach_of = [&](const std::vector<int>& features) {
@@ -152,9 +155,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
             seen[static_cast<std::size_t>(v)] = 1;
             for (std::size_t q = 0; q < region.size(); ++q) {
                 const int a = region[q];
-                for (int k = graph.start[static_cast<std::size_t>(a)];
-                     k < graph.start[static_cast<std::size_t>(a) + 1]; ++k) {
-                    const int u = graph.adj[static_cast<std::size_t>(k)];
+                for (const int u : topo.one_ring(a)) {
                     if (seen[static_cast<std::size_t>(u)] == 0 &&
                         (mesh.V.row(u) - mesh.V.row(v)).norm() <= hood) {
                         seen[static_cast<std::size_t>(u)] = 1;
@@ -245,7 +246,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     // Maxima on one boundary loop are the same (open) end.
     std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
     {
-        const auto loops = features_detail::boundary_loops(mesh.F, n);
+        const auto& loops = topo.boundary_loops();
         for (std::size_t l = 0; l < loops.size(); ++l) {
             for (const int v : loops[l]) {
                 loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);

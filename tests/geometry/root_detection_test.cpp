@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace ramus::geometry {
 namespace {
@@ -97,7 +98,8 @@ TEST_P(RootDetectionShapes, FindsEveryTipAndTheTrunk) {
         EXPECT_EQ(p.position, tree.mesh.V.row(p.vertex).transpose());
         const bool open_mesh = c.ends != TubeEnds::capped;
         if (!open_mesh) {
-            EXPECT_EQ(p.kind, EndpointKind::cap);
+            // Rounded tips, or the generator's planar trunk end (a flat cap): no loops.
+            EXPECT_NE(p.kind, EndpointKind::loop);
         }
     }
 }
@@ -141,12 +143,16 @@ TEST(RootDetection, RejectsBadInput) {
     EXPECT_THROW((void)detect_root(tree.mesh, bad), InvalidInput);
 }
 
-// Real meshes: the documented ends (SOURCES.md) and root.
+// Real meshes: the documented ends (SOURCES.md) and root. `endpoints_max` > 0 where the count
+// is documented as approximate (then [endpoints, endpoints_max]); `root_alt` where either of two
+// ends is the documented root (the coronary stub's two caps).
 struct RealCase {
     const char* file;
     int endpoints;
     Eigen::Vector3d root;
     double root_radius;
+    int endpoints_max = 0;
+    Eigen::Vector3d root_alt = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 class RootDetectionReal : public ::testing::TestWithParam<RealCase> {};
@@ -159,23 +165,41 @@ TEST_P(RootDetectionReal, DocumentedEndsAndRoot) {
     const RootDetection det = detect_root(mesh);
     ASSERT_GE(det.root, 0);
     const Endpoint& root = det.endpoints[static_cast<std::size_t>(det.root)];
-    const double off = (root.position - c.root).norm();
+    double off = (root.position - c.root).norm();
+    if (c.root_alt.allFinite()) {
+        off = std::min(off, (root.position - c.root_alt).norm());
+    }
     std::printf("[root_detection] %s: %zu end-points (documented %d), root vertex %d at (%.4g, "
                 "%.4g, %.4g), %.2f radii from the documented root | contraction %.0f ms, sphere "
                 "%.0f ms, curvature %.1f ms\n",
                 c.file, det.endpoints.size(), c.endpoints, det.root_vertex, root.position.x(),
                 root.position.y(), root.position.z(), off / c.root_radius,
                 det.timings.contraction_ms, det.timings.sphere_test_ms, det.timings.curvature_ms);
-    EXPECT_EQ(static_cast<int>(det.endpoints.size()), c.endpoints);
+    if (c.endpoints_max > 0) {
+        EXPECT_GE(static_cast<int>(det.endpoints.size()), c.endpoints);
+        EXPECT_LE(static_cast<int>(det.endpoints.size()), c.endpoints_max);
+    } else {
+        EXPECT_EQ(static_cast<int>(det.endpoints.size()), c.endpoints);
+    }
     EXPECT_LT(off, 1.5 * c.root_radius);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, RootDetectionReal,
-    ::testing::Values(RealCase{"aorta_bifurcation_open.ply", 3, {221.0, 177.8, 21.0}, 7.69},
-                      RealCase{"aorta_bifurcation_closed.ply", 3, {221.0, 178.0, 21.0}, 7.69},
-                      RealCase{"carotid_bifurcation_open.ply", 3, {0.0588, 0.0625, 0.0811}, 0.0025},
-                      RealCase{"cerebral_tree_open.ply", 9, {22.33, 11.72, 50.50}, 2.77}),
+    ::testing::Values(
+        RealCase{"aorta_bifurcation_open.ply", 3, {221.0, 177.8, 21.0}, 7.69},
+        RealCase{"aorta_bifurcation_closed.ply", 3, {221.0, 178.0, 21.0}, 7.69},
+        RealCase{"carotid_bifurcation_open.ply", 3, {0.0588, 0.0625, 0.0811}, 0.0025},
+        RealCase{"cerebral_tree_open.ply", 9, {22.33, 11.72, 50.50}, 2.77},
+        RealCase{"aortic_arch_open.ply", 5, {12.65, 14.88, 7.66}, 1.59},
+        // Flat-capped SimVascular models: the root end contracts to a junction
+        // (coronaries leave right behind it), so only flat-cap detection sees it.
+        // The stub's two caps (r ~1.6) are both the documented root; ~7 coronary
+        // ends (approximate in SOURCES.md).
+        RealCase{
+            "coronary_tree_closed.ply", 8, {76.47, 105.9, 111.1}, 1.6, 10, {78.42, 106.4, 110.2}},
+        // 9 planar caps (ModelFaceID); the root is the ascending-aorta inlet.
+        RealCase{"coronary_aneurysms_capped.ply", 9, {-0.76, 0.67, -16.05}, 1.24, 10}),
     [](const auto& info) {
         std::string name = info.param.file;
         return name.substr(0, name.find('.'));
