@@ -9,3 +9,10 @@ target_link_libraries(ramus_geometry
 if(EXISTS /usr/include/nanoflann.hpp)
     target_compile_definitions(ramus_geometry PRIVATE RAMUS_HAVE_NANOFLANN=1)
 endif()
+
+# CHOLMOD (SuiteSparse) for the supernodal factorization of fill-heavy matrices. Debian 12 ships
+# neither a CMake config nor a pkg-config file for it.
+find_path(RAMUS_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(RAMUS_CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(ramus_geometry SYSTEM PRIVATE ${RAMUS_CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ramus_geometry PRIVATE ${RAMUS_CHOLMOD_LIBRARY})

@@ -8,9 +8,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <string>
+#include <thread>
 
 namespace ramus::geometry {
 namespace {
@@ -121,53 +124,84 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     timings_.operators = ms_since(t0);
 
     t0 = Clock::now();
-    auto ordering = std::make_shared<const SharedPatternOrdering>(L_);
+    auto ordering = std::make_shared<const SharedPatternOrdering>(L_, options.backend);
     timings_.ordering = ms_since(t0);
+    timings_.backend = ordering->backend();
+    timings_.factor_nonzeros = ordering->factor_nonzeros();
 
     t0 = Clock::now();
     const Eigen::Index nnz = L_.nonZeros();
     const double* Lv = L_.valuePtr();
     const std::vector<int>& diag = assembler.diagonal_slots();
-    std::vector<double> values(static_cast<size_t>(nnz));
     const bool want_neumann = options.boundary != HeatBoundary::dirichlet || !has_boundary();
     const bool want_dirichlet = options.boundary != HeatBoundary::neumann && has_boundary();
-    // Heat step M − tL.
-    for (Eigen::Index k = 0; k < nnz; ++k) {
-        values[k] = -t_ * Lv[k];
+    // Poisson −L + εM: on its own thread (or first) while the heat matrices factorize here.
+    const double eps = 1e-10 / t_;
+    auto factor_poisson = [&] {
+        std::vector<double> values(static_cast<size_t>(nnz));
+        for (Eigen::Index k = 0; k < nnz; ++k) {
+            values[k] = -Lv[k];
+        }
+        for (Eigen::Index v = 0; v < n; ++v) {
+            values[diag[v]] += eps * mass_[v];
+        }
+        poisson_ = std::make_unique<SharedPatternLdlt>(ordering);
+        poisson_->factorize(values.data());
+    };
+    std::exception_ptr poisson_error;
+    std::thread poisson_thread;
+    if (options.parallel && !std::getenv("RAMUS_DEBUG_SERIAL")) {
+        poisson_thread = std::thread([&] {
+            try {
+                factor_poisson();
+            } catch (...) {
+                poisson_error = std::current_exception();
+            }
+        });
+    } else {
+        factor_poisson();
     }
-    for (Eigen::Index v = 0; v < n; ++v) {
-        values[diag[v]] += mass_[v];
-    }
-    if (want_neumann || options.boundary == HeatBoundary::average) {
-        heat_neumann_ = std::make_unique<SharedPatternLdlt>(ordering);
-        heat_neumann_->factorize(values.data());
-    }
-    if (want_dirichlet) {
-        // u = 0 on boundary vertices: their rows and columns become identity-like (diagonal kept),
-        // which keeps the pattern and the symmetry.
-        const int* outer = L_.outerIndexPtr();
-        const int* inner = L_.innerIndexPtr();
-        for (Eigen::Index j = 0; j < n; ++j) {
-            for (int k = outer[j]; k < outer[j + 1]; ++k) {
-                const int i = inner[k];
-                if (i != j && (boundary_[i] || boundary_[j])) {
-                    values[k] = 0.0;
+    try {
+        std::vector<double> values(static_cast<size_t>(nnz));
+        // Heat step M − tL.
+        for (Eigen::Index k = 0; k < nnz; ++k) {
+            values[k] = -t_ * Lv[k];
+        }
+        for (Eigen::Index v = 0; v < n; ++v) {
+            values[diag[v]] += mass_[v];
+        }
+        if (want_neumann || options.boundary == HeatBoundary::average) {
+            heat_neumann_ = std::make_unique<SharedPatternLdlt>(ordering);
+            heat_neumann_->factorize(values.data());
+        }
+        if (want_dirichlet) {
+            // u = 0 on boundary vertices: their rows and columns become identity-like (diagonal
+            // kept), which keeps the pattern and the symmetry.
+            const int* outer = L_.outerIndexPtr();
+            const int* inner = L_.innerIndexPtr();
+            for (Eigen::Index j = 0; j < n; ++j) {
+                for (int k = outer[j]; k < outer[j + 1]; ++k) {
+                    const int i = inner[k];
+                    if (i != j && (boundary_[i] || boundary_[j])) {
+                        values[k] = 0.0;
+                    }
                 }
             }
+            heat_dirichlet_ = std::make_unique<SharedPatternLdlt>(ordering);
+            heat_dirichlet_->factorize(values.data());
         }
-        heat_dirichlet_ = std::make_unique<SharedPatternLdlt>(ordering);
-        heat_dirichlet_->factorize(values.data());
+    } catch (...) {
+        if (poisson_thread.joinable()) {
+            poisson_thread.join();
+        }
+        throw;
     }
-    // Poisson −L + εM.
-    const double eps = 1e-10 / t_;
-    for (Eigen::Index k = 0; k < nnz; ++k) {
-        values[k] = -Lv[k];
+    if (poisson_thread.joinable()) {
+        poisson_thread.join();
     }
-    for (Eigen::Index v = 0; v < n; ++v) {
-        values[diag[v]] += eps * mass_[v];
+    if (poisson_error) {
+        std::rethrow_exception(poisson_error);
     }
-    poisson_ = std::make_unique<SharedPatternLdlt>(ordering);
-    poisson_->factorize(values.data());
     timings_.factorize = ms_since(t0);
 }
 
@@ -209,7 +243,10 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
                                std::to_string(n) + " vertices)");
         }
     }
+    auto t0 = Clock::now();
     const Eigen::VectorXd u = heat(sources);
+    solve_timings_.heat = ms_since(t0);
+    t0 = Clock::now();
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces.
     Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
@@ -226,6 +263,8 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
         div[b] -= g1.dot(x);
         div[c] -= g2.dot(x);
     }
+    solve_timings_.normalize = ms_since(t0);
+    t0 = Clock::now();
     Eigen::VectorXd phi = solve_poisson(div);
     // Other components get +inf; the shift uses the sources' own components.
     const std::vector<int>& comp = components_;
@@ -249,6 +288,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
             throw SolverError("heat geodesic produced non-finite distances");
         }
     }
+    solve_timings_.poisson = ms_since(t0);
     return phi;
 }
 

@@ -37,6 +37,11 @@ struct HeatGeodesicOptions {
     /// t = time_factor · h² (h = mean edge length). 1 is the paper's choice; larger smooths.
     double time_factor = 1.0;
     HeatBoundary boundary = HeatBoundary::average;
+    /// Sparse factorization backend (shared_pattern_ldlt.h); automatic picks from the fill.
+    LdltBackend backend = LdltBackend::automatic;
+    /// Factorize the Poisson matrix on a second thread while this one factorizes the heat step
+    /// (the factorizations are independent; results are identical either way).
+    bool parallel = true;
 };
 
 /// Milliseconds spent in the constructor, per stage.
@@ -44,6 +49,15 @@ struct HeatGeodesicSetupTimings {
     double operators = 0.0; ///< Laplacian pattern + values, mass, gradient basis, boundary
     double ordering = 0.0;  ///< AMD ordering + permuted pattern (once for all matrices)
     double factorize = 0.0; ///< symbolic + numeric factorization of every matrix
+    LdltBackend backend = LdltBackend::simplicial; ///< the backend used
+    double factor_nonzeros = 0.0; ///< entries of L below the diagonal (elimination-tree count)
+};
+
+/// Milliseconds of the last distance() call, per step.
+struct HeatGeodesicSolveTimings {
+    double heat = 0.0;      ///< heat step back-substitution(s)
+    double normalize = 0.0; ///< X = −∇u/|∇u| and ∇·X
+    double poisson = 0.0;   ///< Poisson back-substitution and shift
 };
 
 class HeatGeodesicSolver {
@@ -83,6 +97,9 @@ public:
     [[nodiscard]] const std::vector<char>& boundary_vertices() const { return boundary_; }
     [[nodiscard]] bool has_boundary() const { return boundary_count_ > 0; }
     [[nodiscard]] const HeatGeodesicSetupTimings& setup_timings() const { return timings_; }
+    [[nodiscard]] const HeatGeodesicSolveTimings& last_solve_timings() const {
+        return solve_timings_;
+    }
 
 private:
     Eigen::VectorXd heat(const std::vector<int>& sources) const;
@@ -97,6 +114,7 @@ private:
     double h_ = 0.0, t_ = 0.0;
     HeatGeodesicOptions options_;
     HeatGeodesicSetupTimings timings_;
+    mutable HeatGeodesicSolveTimings solve_timings_;
     std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_;
 };
 

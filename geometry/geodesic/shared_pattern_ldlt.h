@@ -5,18 +5,43 @@
 // (SharedPatternOrdering); each SharedPatternLdlt then only runs Eigen's cheap symbolic pass on the
 // pre-permuted upper triangle and factorizes values scattered straight into it — no second
 // ordering, no per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial LDLᵀ + AMD).
+//
+// Backend: Eigen's simplicial LDLᵀ is fastest while the factor stays sparse (vessel trees up to a
+// few 10^5 vertices); grid-like meshes fill in far more (a 500k-vertex torus grid: ~47 s
+// simplicial) and go to CHOLMOD's supernodal LLᵀ (geometry/geodesic/cholmod_supernodal.h). The
+// automatic choice counts the factor's entries per column from the elimination tree right after
+// the ordering (O(nnz(L)), stopped early once the choice is clear) and estimates the flops
+// Σ c_j²: supernodal when flops / nnz(L) ≥ kSupernodalFlopsPerEntry (CHOLMOD's own switch is the
+// same ratio at 40; ours is higher because Eigen's simplicial code is faster than CHOLMOD's).
+#include "geometry/geodesic/cholmod_supernodal.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ramus::geometry {
 
+enum class LdltBackend {
+    automatic,  ///< from the fill estimate (see above)
+    simplicial, ///< Eigen SimplicialLDLT
+    supernodal, ///< CHOLMOD supernodal LLᵀ
+};
+
+/// "automatic" | "simplicial" | "supernodal"; parse throws InvalidInput on anything else.
+const char* to_string(LdltBackend backend);
+LdltBackend parse_ldlt_backend(const std::string& name);
+
+inline constexpr double kSupernodalFlopsPerEntry = 200.0;
+inline constexpr double kSupernodalEntriesPerColumn = 60.0;
+
 class SharedPatternOrdering {
 public:
     /// `pattern`: a square, compressed, structurally symmetric matrix with every diagonal entry
-    /// stored (values ignored).
-    explicit SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern);
+    /// stored (values ignored). Runs the CHOLMOD analysis too when the backend is supernodal.
+    explicit SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,
+                                   LdltBackend backend = LdltBackend::automatic);
 
     [[nodiscard]] Eigen::Index size() const { return upper_.rows(); }
     /// Upper triangle of P·A·Pᵀ (pattern only; values are scratch).
@@ -25,16 +50,34 @@ public:
     [[nodiscard]] const std::vector<int>& value_map() const { return map_; }
     /// new index of original row i: perm()[i].
     [[nodiscard]] const std::vector<int>& perm() const { return perm_; }
+    /// The backend chosen (never automatic).
+    [[nodiscard]] LdltBackend backend() const { return backend_; }
+    /// Entries of L below the diagonal and factorization flops from the elimination tree (with
+    /// a forced supernodal backend: CHOLMOD's stored entries and flops).
+    [[nodiscard]] double factor_nonzeros() const { return factor_nonzeros_; }
+    [[nodiscard]] double factor_flops() const { return factor_flops_; }
+    [[nodiscard]] bool fill_counted() const { return fill_counted_; }
+    /// The CHOLMOD analysis (supernodal backend only, else null).
+    [[nodiscard]] const std::shared_ptr<const CholmodSymbolic>& cholmod_symbolic() const {
+        return symbolic_;
+    }
 
 private:
+    void count_fill(double stop_flops);
+
     Eigen::SparseMatrix<double> upper_;
     std::vector<int> map_;
     std::vector<int> perm_;
+    LdltBackend backend_ = LdltBackend::simplicial;
+    double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
+    bool fill_counted_ = false;
+    std::shared_ptr<const CholmodSymbolic> symbolic_;
 };
 
 class SharedPatternLdlt {
 public:
     explicit SharedPatternLdlt(std::shared_ptr<const SharedPatternOrdering> ordering);
+    ~SharedPatternLdlt();
 
     /// Factorizes the matrix whose values (in the original pattern's order) are `values`.
     /// Throws SolverError when the matrix is not numerically positive definite.
@@ -48,6 +91,7 @@ private:
     Eigen::SparseMatrix<double> upper_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
         ldlt_;
+    std::unique_ptr<CholmodFactor> cholmod_; // supernodal backend
     mutable Eigen::VectorXd scratch_;
 };
 

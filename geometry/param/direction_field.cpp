@@ -5,15 +5,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 namespace ramus::geometry {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-inline Vec3 aligned(const Vec3& x, const Vec3& ref) {
-    return x.dot(ref) < 0.0 ? Vec3(-x) : x;
-}
 
 } // namespace
 
@@ -44,11 +42,67 @@ Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d&
     return Z;
 }
 
+namespace {
+
+// Runs body(begin, end) over [0, count) split in `threads` contiguous ranges (the last on this
+// thread). Each index is written by one range only, so the result does not depend on `threads`.
+template <typename Body>
+void parallel_ranges(Eigen::Index count, int threads, const Body& body) {
+    if (threads <= 1 || count < 4096) {
+        body(Eigen::Index{0}, count);
+        return;
+    }
+    std::vector<std::thread> workers;
+    const Eigen::Index chunk = (count + threads - 1) / threads;
+    for (int t = 0; t + 1 < threads; ++t) {
+        workers.emplace_back(body, t * chunk, std::min(count, (t + 1) * chunk));
+    }
+    body((threads - 1) * chunk, count);
+    for (std::thread& w : workers) {
+        w.join();
+    }
+}
+
+inline double dot3(const double* a, const double* b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// dst += x, or −x where x disagrees with ref.
+inline void add_aligned(double* dst, const double* x, const double* ref) {
+    if (dot3(x, ref) < 0.0) {
+        dst[0] -= x[0];
+        dst[1] -= x[1];
+        dst[2] -= x[2];
+    } else {
+        dst[0] += x[0];
+        dst[1] += x[1];
+        dst[2] += x[2];
+    }
+}
+
+// x minus its component along the unit n, normalized (zero stays zero).
+inline void project_unit(double* x, const double* n) {
+    const double d = dot3(x, n);
+    x[0] -= d * n[0];
+    x[1] -= d * n[1];
+    x[2] -= d * n[2];
+    const double len = std::sqrt(dot3(x, x));
+    if (len > 0.0) {
+        x[0] /= len;
+        x[1] /= len;
+        x[2] /= len;
+    } else {
+        x[0] = x[1] = x[2] = 0.0;
+    }
+}
+
+} // namespace
+
 Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                               const Eigen::MatrixX3d& Z,
                               const Eigen::SparseMatrix<double>& adjacency,
                               const Eigen::MatrixX3d& vertex_normals,
-                              const Eigen::VectorXd& face_areas, int iterations) {
+                              const Eigen::VectorXd& face_areas, int iterations, int threads) {
     const Eigen::Index n = V.rows(), m = F.rows();
     if (Z.rows() != m || face_areas.size() != m || vertex_normals.rows() != n ||
         adjacency.rows() != n || adjacency.cols() != n) {
@@ -57,61 +111,71 @@ Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i&
     if (iterations < 0) {
         throw InvalidInput("field smoothing iterations must be non-negative");
     }
-    // Row-major: the one-ring loop reads neighbours at random, one cache line per vector.
-    using RowField = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-    RowField zv = RowField::Zero(n, 3);
-    for (Eigen::Index f = 0; f < m; ++f) {
-        const Vec3 z = face_areas[f] * Vec3(Z.row(f));
-        for (int k = 0; k < 3; ++k) {
-            const int v = F(f, k);
-            zv.row(v) += aligned(z, zv.row(v)).transpose();
+    // Flat row-major copies: the one-ring loop reads neighbours at random, one cache line each.
+    std::vector<double> zv(static_cast<size_t>(3 * n), 0.0), next(static_cast<size_t>(3 * n));
+    std::vector<double> normals(static_cast<size_t>(3 * n));
+    for (Eigen::Index v = 0; v < n; ++v) {
+        for (int d = 0; d < 3; ++d) {
+            normals[3 * v + d] = vertex_normals(v, d);
         }
     }
-    auto project = [&](RowField& X) {
-        for (Eigen::Index v = 0; v < n; ++v) {
-            const Vec3 nv = vertex_normals.row(v);
-            Vec3 x = X.row(v);
-            x -= x.dot(nv) * nv;
-            const double len = x.norm();
-            X.row(v) = len > 0.0 ? Vec3(x / len) : Vec3::Zero();
+    // Face → vertex: sequential, each z aligned with the vertex's running sum.
+    for (Eigen::Index f = 0; f < m; ++f) {
+        const double z[3] = {face_areas[f] * Z(f, 0), face_areas[f] * Z(f, 1),
+                             face_areas[f] * Z(f, 2)};
+        for (int k = 0; k < 3; ++k) {
+            double* dst = &zv[3 * static_cast<size_t>(F(f, k))];
+            const double ref[3] = {dst[0], dst[1], dst[2]};
+            add_aligned(dst, z, ref);
         }
-    };
-    project(zv);
-    RowField next(n, 3);
+    }
+    for (Eigen::Index v = 0; v < n; ++v) {
+        project_unit(&zv[3 * v], &normals[3 * v]);
+    }
     const int* outer = adjacency.outerIndexPtr();
     const int* inner = adjacency.innerIndexPtr();
     for (int it = 0; it < iterations; ++it) {
-        for (Eigen::Index v = 0; v < n; ++v) {
-            const Vec3 self = zv.row(v);
-            Vec3 sum = self;
-            for (int k = outer[v]; k < outer[v + 1]; ++k) {
-                const int u = inner[k];
-                if (u != v) {
-                    sum += aligned(zv.row(u), self.squaredNorm() > 0.0 ? self : sum);
+        // Jacobi: reads zv, writes next — vertices are independent.
+        parallel_ranges(n, threads, [&](Eigen::Index begin, Eigen::Index end) {
+            for (Eigen::Index v = begin; v < end; ++v) {
+                const double* self = &zv[3 * v];
+                const bool self_zero = dot3(self, self) <= 0.0;
+                double sum[3] = {self[0], self[1], self[2]};
+                for (int k = outer[v]; k < outer[v + 1]; ++k) {
+                    const int u = inner[k];
+                    if (u != v) {
+                        const double ref[3] = {sum[0], sum[1], sum[2]};
+                        add_aligned(sum, &zv[3 * static_cast<size_t>(u)], self_zero ? ref : self);
+                    }
                 }
+                project_unit(sum, &normals[3 * v]);
+                next[3 * v] = sum[0];
+                next[3 * v + 1] = sum[1];
+                next[3 * v + 2] = sum[2];
             }
-            next.row(v) = sum;
-        }
-        project(next);
+        });
         zv.swap(next);
     }
+    // Vertex → face: mean of the corners aligned with Eq. (1)'s z_f, in the face plane.
     Eigen::MatrixX3d out(m, 3);
-    for (Eigen::Index f = 0; f < m; ++f) {
-        const Vec3 ref = Z.row(f);
-        Vec3 sum = Vec3::Zero();
-        for (int k = 0; k < 3; ++k) {
-            sum += aligned(zv.row(F(f, k)), ref);
+    parallel_ranges(m, threads, [&](Eigen::Index begin, Eigen::Index end) {
+        for (Eigen::Index f = begin; f < end; ++f) {
+            const Vec3 ref = Z.row(f);
+            Vec3 sum = Vec3::Zero();
+            for (int k = 0; k < 3; ++k) {
+                add_aligned(sum.data(), &zv[3 * static_cast<size_t>(F(f, k))], ref.data());
+            }
+            const Vec3 p0 = V.row(F(f, 0));
+            Vec3 nf = (Vec3(V.row(F(f, 1))) - p0).cross(Vec3(V.row(F(f, 2))) - p0);
+            const double nlen = nf.norm();
+            if (nlen > 0.0) {
+                nf /= nlen;
+                sum -= sum.dot(nf) * nf;
+            }
+            const double len = sum.norm();
+            out.row(f) = len > 1e-6 ? Vec3(sum / len) : ref;
         }
-        const Vec3 p0 = V.row(F(f, 0));
-        Vec3 nf = (Vec3(V.row(F(f, 1))) - p0).cross(Vec3(V.row(F(f, 2))) - p0);
-        const double nlen = nf.norm();
-        if (nlen > 0.0) {
-            nf /= nlen;
-            sum -= sum.dot(nf) * nf;
-        }
-        const double len = sum.norm();
-        out.row(f) = len > 1e-6 ? Vec3(sum / len) : ref;
-    }
+    });
     return out;
 }
 

@@ -30,10 +30,12 @@ Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d&
 /// Smooths an oriented face field Z (#F×3) as described above and returns unit face vectors.
 /// `adjacency`: any #V×#V matrix whose column v stores v's one-ring (e.g. the cotan Laplacian's
 /// pattern; the diagonal entry is skipped); `vertex_normals` #V×3 unit; `face_areas` #F.
+/// `threads` > 1 splits the Jacobi sweeps and the lifting over that many threads; the result is
+/// the same for every thread count (each output is written by one thread, in the same order).
 Eigen::MatrixX3d smooth_field(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                               const Eigen::MatrixX3d& Z,
                               const Eigen::SparseMatrix<double>& adjacency,
                               const Eigen::MatrixX3d& vertex_normals,
-                              const Eigen::VectorXd& face_areas, int iterations);
+                              const Eigen::VectorXd& face_areas, int iterations, int threads = 1);
 
 } // namespace ramus::geometry

@@ -2,7 +2,6 @@
 
 #include "geometry/curvature/curvature.h"
 #include "geometry/error.h"
-#include "geometry/operators/divergence.h"
 #include "geometry/operators/gradient.h"
 
 #include <chrono>
@@ -58,7 +57,9 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
         worker = std::thread(curvature_job);
     }
     try {
-        heat_ = std::make_unique<HeatGeodesicSolver>(mesh.V, mesh.F, options.heat);
+        HeatGeodesicOptions heat_options = options.heat;
+        heat_options.parallel = heat_options.parallel && options.parallel;
+        heat_ = std::make_unique<HeatGeodesicSolver>(mesh.V, mesh.F, heat_options);
     } catch (...) {
         if (worker.joinable()) {
             worker.join();
@@ -98,19 +99,26 @@ UResult UCoordinateSolver::solve(int source) const {
     const Eigen::MatrixX3d Z0 =
         orient_field(C_, gradG, options_.isotropic_blend ? &anisotropy_ : nullptr);
     r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
-                       options_.smoothing_iterations);
+                       options_.smoothing_iterations, options_.parallel ? 2 : 1);
     r.timings.field = ms_since(t0);
 
     t0 = Clock::now();
-    // Faces outside the source's component carry no field (their U is +inf below).
-    Eigen::MatrixX3d Zs = r.Z;
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-        if (!std::isfinite(r.G[F(f, 0)])) {
-            Zs.row(f).setZero();
+    // ∇·Z (geometry/operators/divergence.h), skipping faces outside the source's component:
+    // they carry no field (their U is +inf below).
+    Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
+    {
+        const Eigen::MatrixX3d& basis = heat_->gradient_basis();
+        const Eigen::VectorXd& areas = heat_->face_areas();
+        for (Eigen::Index f = 0; f < F.rows(); ++f) {
+            if (!std::isfinite(r.G[F(f, 0)])) {
+                continue;
+            }
+            const Eigen::RowVector3d x = areas[f] * r.Z.row(f);
+            for (int c = 0; c < 3; ++c) {
+                div[F(f, c)] -= basis.row(3 * f + c).dot(x);
+            }
         }
     }
-    const Eigen::VectorXd div =
-        divergence_from_basis(heat_->gradient_basis(), heat_->face_areas(), F, Zs, n);
     r.U = heat_->solve_poisson(div);
     const double u0 = r.U[source];
     double max_g = 0.0, max_u = -std::numeric_limits<double>::infinity();
@@ -129,7 +137,6 @@ UResult UCoordinateSolver::solve(int source) const {
         r.U[v] = std::isfinite(r.G[v]) ? r.U[v] * scale : std::numeric_limits<double>::infinity();
     }
     r.timings.poisson = ms_since(t0);
-    r.C = C_;
     r.timings.total = ms_since(t_start);
     return r;
 }
@@ -142,6 +149,7 @@ UResult compute_u(const Mesh& mesh, int source, const UOptions& options) {
     }
     const UCoordinateSolver solver(mesh, options);
     UResult r = solver.solve(source);
+    r.C = solver.min_curvature_directions();
     r.timings.geodesic += solver.setup_timings().geodesic;
     r.timings.curvature += solver.setup_timings().curvature;
     r.timings.total = ms_since(t0);

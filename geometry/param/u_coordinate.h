@@ -42,9 +42,11 @@ struct UTimings {
 
 struct UResult {
     int source = -1;
-    Eigen::VectorXd G;  ///< #V geodesic distance from the source
-    Eigen::VectorXd U;  ///< #V, U(source) = 0, max U = max G
-    Eigen::MatrixX3d C; ///< #F×3 minimal-curvature directions (unoriented)
+    Eigen::VectorXd G; ///< #V geodesic distance from the source
+    Eigen::VectorXd U; ///< #V, U(source) = 0, max U = max G
+    /// #F×3 minimal-curvature directions (unoriented); compute_u fills it, UCoordinateSolver::solve
+    /// leaves it empty (the solver's min_curvature_directions() holds it, without a copy).
+    Eigen::MatrixX3d C;
     Eigen::MatrixX3d Z; ///< #F×3 the smoothed unit field whose potential is U
     UTimings timings;
 };

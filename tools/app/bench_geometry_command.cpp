@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -40,6 +41,7 @@ double ms_since(Clock::time_point t0) {
 struct BenchArgs {
     std::vector<std::string> meshes;
     int repeats = 5;
+    std::string backend = "automatic";
     std::string child; // internal: run one mesh and print a JSON line
 };
 
@@ -82,6 +84,25 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
     return m;
 }
 
+// Heap to reserve on huge pages (prepare_heap): the pipeline peaks at 1–2 KiB per triangle
+// (2 KiB on fill-heavy grids); the reservation is virtual until touched, so 2 KiB is safe.
+// Files count as the binary PLY they hold (~13 B per triangle and 6 B of vertex).
+std::size_t bench_heap_bytes(const std::string& spec) {
+    std::uintmax_t triangles = 0;
+    if (spec.rfind("torus:", 0) == 0) {
+        int nu = 0, nv = 0;
+        std::sscanf(spec.c_str() + 6, "%dx%d", &nu, &nv);
+        triangles = 2ull * static_cast<std::uintmax_t>(std::max(nu, 0)) * std::max(nv, 0);
+    } else if (spec.rfind("tree:", 0) == 0) {
+        triangles = std::strtoull(spec.c_str() + 5, nullptr, 10);
+    } else {
+        std::error_code ec;
+        const std::uintmax_t bytes = std::filesystem::file_size(spec, ec);
+        triangles = ec ? 0 : bytes / 19;
+    }
+    return static_cast<std::size_t>(std::min<std::uintmax_t>(triangles * 2048, 4ull << 30));
+}
+
 nlohmann::json stage_json(const geometry::UTimings& t) {
     return {{"geodesic", t.geodesic},
             {"curvature", t.curvature},
@@ -92,18 +113,20 @@ nlohmann::json stage_json(const geometry::UTimings& t) {
 
 // One mesh, in this (fresh) process.
 int run_child(const BenchArgs& args) {
-    prepare_heap(0);
     const auto t0 = Clock::now();
+    prepare_heap(bench_heap_bytes(args.child));
     const geometry::Mesh mesh = load_bench_mesh(args.child);
     const double load = ms_since(t0);
     const int source = 0;
+    geometry::UOptions options;
+    options.heat.backend = geometry::parse_ldlt_backend(args.backend);
     double cpu0 = process_cpu_ms();
-    const geometry::UResult first = geometry::compute_u(mesh, source);
+    const geometry::UResult first = geometry::compute_u(mesh, source, options);
     const double first_cpu = process_cpu_ms() - cpu0;
     std::vector<double> g, c, f, p, total, cpu;
     for (int i = 0; i < args.repeats; ++i) {
         cpu0 = process_cpu_ms();
-        const geometry::UResult r = geometry::compute_u(mesh, source);
+        const geometry::UResult r = geometry::compute_u(mesh, source, options);
         cpu.push_back(process_cpu_ms() - cpu0);
         g.push_back(r.timings.geodesic);
         c.push_back(r.timings.curvature);
@@ -111,12 +134,20 @@ int run_child(const BenchArgs& args) {
         p.push_back(r.timings.poisson);
         total.push_back(r.timings.total);
     }
-    const geometry::UCoordinateSolver solver(mesh);
-    std::vector<double> again;
+    const geometry::UCoordinateSolver solver(mesh, options);
+    std::vector<double> again, heat, normalize, phi, field, poisson;
     for (int i = 0; i < std::max(3, args.repeats); ++i) {
         const int s = static_cast<int>((static_cast<long long>(i + 1) * 7919) % mesh.V.rows());
-        again.push_back(solver.solve(s).timings.total);
+        const geometry::UResult r = solver.solve(s);
+        const geometry::HeatGeodesicSolveTimings& h = solver.geodesic().last_solve_timings();
+        again.push_back(r.timings.total);
+        heat.push_back(h.heat);
+        normalize.push_back(h.normalize);
+        phi.push_back(h.poisson);
+        field.push_back(r.timings.field);
+        poisson.push_back(r.timings.poisson);
     }
+    const geometry::HeatGeodesicSetupTimings& setup = solver.geodesic().setup_timings();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     nlohmann::json out = {{"mesh", args.child},
@@ -133,13 +164,25 @@ int run_child(const BenchArgs& args) {
                           {"first_cpu_ms", first_cpu},
                           {"warm_cpu_ms", median(cpu)},
                           {"new_source_ms", median(again)},
+                          {"new_source",
+                           {{"heat", median(heat)},
+                            {"normalize", median(normalize)},
+                            {"phi", median(phi)},
+                            {"field", median(field)},
+                            {"poisson", median(poisson)}}},
+                          {"backend", geometry::to_string(setup.backend)},
+                          {"factor_nonzeros", setup.factor_nonzeros},
+                          {"setup",
+                           {{"operators", setup.operators},
+                            {"ordering", setup.ordering},
+                            {"factorize", setup.factorize}}},
                           {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
     std::printf("%s\n", out.dump().c_str());
     return 0;
 }
 
 // Runs `self bench geometry --child SPEC --repeats N`, returns its stdout.
-std::string run_in_child(const std::string& spec, int repeats) {
+std::string run_in_child(const std::string& spec, int repeats, const std::string& backend) {
     int fds[2];
     if (pipe(fds) != 0) {
         throw std::runtime_error("bench: cannot create a pipe");
@@ -154,7 +197,7 @@ std::string run_in_child(const std::string& spec, int repeats) {
         close(fds[1]);
         const std::string reps = std::to_string(repeats);
         execl("/proc/self/exe", "ramus", "bench", "geometry", "--child", spec.c_str(), "--repeats",
-              reps.c_str(), static_cast<char*>(nullptr));
+              reps.c_str(), "--backend", backend.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(fds[1]);
@@ -203,6 +246,7 @@ int run_bench(const BenchArgs& args) {
     if (!args.child.empty()) {
         return run_child(args);
     }
+    (void)geometry::parse_ldlt_backend(args.backend); // a bad name fails before any child runs
     std::vector<std::string> meshes = args.meshes.empty() ? default_meshes() : args.meshes;
     if (meshes.empty()) {
         throw std::invalid_argument("no meshes given and none found in ../shared/data/meshes");
@@ -212,9 +256,10 @@ int run_bench(const BenchArgs& args) {
     std::printf("%-26s %8s | %7s %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s %7s | %6s %5s\n", "mesh",
                 "tris", "geo1", "curv1", "field1", "pois1", "total1", "cpu1", "geo", "curv",
                 "field", "pois", "total", "cpu", "newsrc", "MiB");
+    std::vector<nlohmann::json> rows;
     int failures = 0;
     for (const std::string& spec : meshes) {
-        const std::string text = run_in_child(spec, args.repeats);
+        const std::string text = run_in_child(spec, args.repeats, args.backend);
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(text);
@@ -239,10 +284,32 @@ int run_bench(const BenchArgs& args) {
             w["total"].get<double>(), j["warm_cpu_ms"].get<double>(),
             j["new_source_ms"].get<double>(), j["peak_rss_mib"].get<double>());
         std::fflush(stdout);
+        j["name"] = name.substr(0, 26);
+        rows.push_back(j);
+    }
+    std::printf(
+        "\nsetup and new source, ms (warm medians; newsrc = heat + normalize + phi + field + "
+        "poisson)\n");
+    std::printf("%-26s %8s | %-10s %7s | %7s %7s %7s | %7s %7s %7s %7s %7s | %7s\n", "mesh",
+                "vertices", "backend", "nnzL/n", "ops", "order", "factor", "heat", "norm", "phi",
+                "field", "pois", "newsrc");
+    for (const nlohmann::json& j : rows) {
+        const auto& s = j["setup"];
+        const auto& n = j["new_source"];
+        const double verts = std::max(1.0, j["vertices"].get<double>());
+        std::printf(
+            "%-26s %8ld | %-10s %7.1f | %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f "
+            "| %7.1f\n",
+            j["name"].get<std::string>().c_str(), j["vertices"].get<long>(),
+            j["backend"].get<std::string>().c_str(), j["factor_nonzeros"].get<double>() / verts,
+            s["operators"].get<double>(), s["ordering"].get<double>(), s["factorize"].get<double>(),
+            n["heat"].get<double>(), n["normalize"].get<double>(), n["phi"].get<double>(),
+            n["field"].get<double>(), n["poisson"].get<double>(), j["new_source_ms"].get<double>());
     }
     std::printf("(ms wall; cpu = process CPU ms over all threads, comparable on a loaded machine; "
-                "curvature runs on a second thread during factorization, so total < sum of "
-                "stages; newsrc = a new source on the factored mesh)\n");
+                "curvature and the Poisson factorization run on second threads, so total < sum "
+                "of stages; newsrc = a new source on the factored mesh; nnzL/n = factor entries "
+                "per vertex)\n");
     return failures == 0 ? 0 : 1;
 }
 
@@ -258,6 +325,9 @@ void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
     sub->add_option("--repeats", args->repeats, "warm repeats per mesh")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
+    sub->add_option("--backend", args->backend,
+                    "sparse factorization: automatic | simplicial (Eigen) | supernodal (CHOLMOD)")
+        ->capture_default_str();
     sub->add_option("--child", args->child, "internal: benchmark one mesh in this process")
         ->group("");
     sub->callback([&run, args] {

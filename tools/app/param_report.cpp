@@ -30,6 +30,10 @@ void prepare_heap(std::size_t expected_bytes) {
     // unmapped and faulted in again.
     mallopt(M_MMAP_MAX, 0);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // One arena for every thread: the curvature and factorization workers then allocate from the
+    // prepared (huge-page, never trimmed) main heap instead of fresh mmap'd arenas that fault in
+    // 4 KiB at a time. The threads allocate rarely and in large blocks: no lock contention.
+    mallopt(M_ARENA_MAX, 1);
     mallopt(M_TOP_PAD, 16 << 20);
     if (expected_bytes == 0) {
         return;

@@ -1,0 +1,116 @@
+// The sparse factorization backends (geometry/geodesic/shared_pattern_ldlt.h) agree: Eigen's
+// simplicial LDLᵀ and CHOLMOD's supernodal LLᵀ give the same G and U on closed and open meshes;
+// the elimination-tree fill count equals the entries of Eigen's factor; threads change nothing.
+#include "geometry/error.h"
+#include "geometry/geodesic/heat_geodesic.h"
+#include "geometry/geodesic/shared_pattern_ldlt.h"
+#include "geometry/operators/cotan_laplacian.h"
+#include "geometry/param/u_coordinate.h"
+#include "geometry/shapes/primitives.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <memory>
+
+namespace ramus::geometry {
+namespace {
+
+// max |a − b| / max |a| over finite entries.
+double relative_difference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double diff = 0.0, scale = 0.0;
+    for (Eigen::Index i = 0; i < a.size(); ++i) {
+        if (std::isfinite(a[i])) {
+            diff = std::max(diff, std::abs(a[i] - b[i]));
+            scale = std::max(scale, std::abs(a[i]));
+        }
+    }
+    return diff / scale;
+}
+
+Eigen::VectorXd distance_with(const Mesh& m, LdltBackend backend, int source) {
+    HeatGeodesicOptions opt;
+    opt.backend = backend;
+    const HeatGeodesicSolver solver(m.V, m.F, opt);
+    EXPECT_EQ(solver.setup_timings().backend, backend);
+    return solver.distance(source);
+}
+
+TEST(SolverBackend, SimplicialAndSupernodalGiveTheSameGeodesics) {
+    const Mesh closed = make_torus(3.0, 1.0, 60, 24);
+    const Mesh open = make_cylinder(1.0, 4.0, 32, 24, false); // boundary: Neumann + Dirichlet
+    for (const Mesh* m : {&closed, &open}) {
+        const Eigen::VectorXd a = distance_with(*m, LdltBackend::simplicial, 5);
+        const Eigen::VectorXd b = distance_with(*m, LdltBackend::supernodal, 5);
+        EXPECT_GT(a.maxCoeff(), 1.0);
+        EXPECT_LT(relative_difference(a, b), 1e-8);
+    }
+}
+
+TEST(SolverBackend, SimplicialAndSupernodalGiveTheSameU) {
+    const Mesh m = make_bent_tube(0.5, 3.0, 2.0, 1.5, 24, true);
+    UOptions a, b;
+    a.heat.backend = LdltBackend::simplicial;
+    b.heat.backend = LdltBackend::supernodal;
+    const UResult ra = compute_u(m, 0, a);
+    const UResult rb = compute_u(m, 0, b);
+    EXPECT_LT(relative_difference(ra.G, rb.G), 1e-8);
+    EXPECT_LT(relative_difference(ra.U, rb.U), 1e-8);
+}
+
+TEST(SolverBackend, FillCountMatchesEigensFactor) {
+    const Mesh m = make_torus(3.0, 1.0, 40, 16);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    const SharedPatternOrdering ordering(L, LdltBackend::automatic);
+    ASSERT_TRUE(ordering.fill_counted());
+    // Eigen's simplicial factor of the same permuted pattern stores exactly these entries.
+    // Diagonally dominant values on the permuted pattern: no entry of L cancels to zero.
+    Eigen::SparseMatrix<double> A = ordering.permuted_upper();
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+            it.valueRef() = it.row() == it.col() ? 100.0 : -1.0;
+        }
+    }
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
+        ldlt(A);
+    ASSERT_EQ(ldlt.info(), Eigen::Success);
+    const Eigen::SparseMatrix<double> factor = ldlt.matrixL();
+    // Eigen stores L's unit diagonal too.
+    EXPECT_EQ(ordering.factor_nonzeros() + static_cast<double>(A.rows()),
+              static_cast<double>(factor.nonZeros()));
+    EXPECT_GT(ordering.factor_flops(), ordering.factor_nonzeros());
+}
+
+TEST(SolverBackend, ParseAndName) {
+    for (LdltBackend b :
+         {LdltBackend::automatic, LdltBackend::simplicial, LdltBackend::supernodal}) {
+        EXPECT_EQ(parse_ldlt_backend(to_string(b)), b);
+    }
+    EXPECT_THROW((void)parse_ldlt_backend("dense"), InvalidInput);
+}
+
+TEST(SolverBackend, ThreadsDoNotChangeTheResult) {
+    const Mesh m = make_torus(3.0, 1.0, 120, 48); // > 4096 vertices: smoothing splits in two
+    UOptions serial, parallel;
+    serial.parallel = false;
+    const UResult a = compute_u(m, 7, serial);
+    const UResult b = compute_u(m, 7, parallel);
+    EXPECT_EQ(a.G, b.G);
+    EXPECT_EQ(a.U, b.U);
+    EXPECT_EQ(a.Z, b.Z);
+}
+
+TEST(SolverBackend, SupernodalRejectsAnIndefiniteMatrix) {
+    Eigen::SparseMatrix<double> A(3, 3);
+    A.insert(0, 0) = 1.0;
+    A.insert(1, 1) = -1.0;
+    A.insert(2, 2) = 1.0;
+    A.makeCompressed();
+    const auto ordering = std::make_shared<const SharedPatternOrdering>(A, LdltBackend::supernodal);
+    SharedPatternLdlt ldlt(ordering);
+    const double values[3] = {1.0, -1.0, 1.0};
+    EXPECT_THROW(ldlt.factorize(values), SolverError);
+}
+
+} // namespace
+} // namespace ramus::geometry
