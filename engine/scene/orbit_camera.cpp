@@ -14,7 +14,9 @@ CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, f
         throw Error("camera aspect ratio must be positive");
     }
     if (!std::isfinite(spec.azimuth_deg) || !std::isfinite(spec.elevation_deg) ||
-        !std::isfinite(spec.distance) || !(spec.fov_y_deg > 1.0f && spec.fov_y_deg < 170.0f)) {
+        !std::isfinite(spec.distance) || !(spec.fov_y_deg > 1.0f && spec.fov_y_deg < 170.0f) ||
+        !std::isfinite(spec.target_offset.x) || !std::isfinite(spec.target_offset.y) ||
+        !std::isfinite(spec.target_offset.z)) {
         throw Error("camera parameters must be finite (field of view in (1, 170) degrees)");
     }
     CameraMatrices cam;
@@ -55,10 +57,13 @@ CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, f
         // Never inside the bounding sphere (keeps the near plane in front of the mesh).
         cam.distance = std::max(d, 1.01f * radius);
     }
-    cam.eye = center + cam.distance * dir;
-    cam.view = glm::lookAtRH(cam.eye, center, world_up);
-    cam.far_plane = cam.distance + 1.1f * radius;
-    cam.near_plane = std::max(cam.distance - 1.1f * radius, 1e-3f * cam.far_plane);
+    cam.target = center + spec.target_offset;
+    cam.eye = cam.target + cam.distance * dir;
+    cam.view = glm::lookAtRH(cam.eye, cam.target, world_up);
+    // Depth of the centre: distance + offset·dir (exactly distance for a zero offset).
+    cam.center_depth = cam.distance + glm::dot(spec.target_offset, dir);
+    cam.far_plane = std::max(cam.center_depth + 1.1f * radius, 1e-3f);
+    cam.near_plane = std::max(cam.center_depth - 1.1f * radius, 1e-3f * cam.far_plane);
     cam.projection =
         glm::perspectiveRH_ZO(glm::radians(spec.fov_y_deg), aspect, cam.near_plane, cam.far_plane);
     cam.projection[1][1] *= -1.0f; // Vulkan clip space: y points down.

@@ -8,8 +8,11 @@
 #include "tests/support/shared_data.h"
 
 #include "engine/core/png_io.h"
+#include "geometry/io/read_mesh.h"
+#include "geometry/io/write_mesh.h"
 #include "geometry/shapes/tube_tree.h"
 #include "tools/app/frame_renderer.h"
+#include "tools/app/style_options.h"
 #include "tools/app/viewer/camera_control.h"
 #include "tools/app/viewer/input_script.h"
 #include "tools/app/viewer/viewer_app.h"
@@ -231,17 +234,176 @@ TEST(ViewCamera, DragZoomAndReset) {
     EXPECT_EQ(c.zoom_factor(), 1.0f);
 }
 
-TEST(ViewStyle, JsonRoundTripAndErrors) {
-    using namespace ramus::app::viewer;
-    ramus::passes::ShadeParams s;
-    s.base_colour = {0.1f, 0.2f, 0.3f};
-    s.ambient = 0.5f;
-    s.colour_by_attribute = true;
-    const ramus::passes::ShadeParams back = parse_shade_style_json(shade_style_json(s));
-    EXPECT_FLOAT_EQ(back.base_colour.y, 0.2f);
-    EXPECT_FLOAT_EQ(back.ambient, 0.5f);
-    EXPECT_TRUE(back.colour_by_attribute);
-    EXPECT_THROW(parse_shade_style_json("{"), std::invalid_argument);
-    EXPECT_THROW(parse_shade_style_json("{\"ambient\": 2}"), std::invalid_argument);
-    EXPECT_THROW(parse_shade_style_json("{\"base_colour\": [1, 2]}"), std::invalid_argument);
+namespace {
+
+struct PrintedView {
+    double az = 0, el = 0;
+    unsigned w = 0, h = 0, frames = 0;
+    glm::vec3 offset{0.0f};
+    float distance = 0.0f;
+    std::string frame;
+};
+
+PrintedView parse_printed(const std::string& out) {
+    PrintedView v;
+    char frame[32] = {};
+    const int n = std::sscanf(out.c_str(),
+                              "camera %lf,%lf size %ux%u frames %u offset %f,%f,%f distance %f "
+                              "frame %31s",
+                              &v.az, &v.el, &v.w, &v.h, &v.frames, &v.offset.x, &v.offset.y,
+                              &v.offset.z, &v.distance, frame);
+    v.frame = n == 10 ? frame : "";
+    return v;
+}
+
+/// PSNR over RGB, the fraction of pixels with a channel off by more than 5, and the covered
+/// (non-white) fraction of `a`.
+struct Compare {
+    double psnr = 0.0, failing = 1.0, covered = 0.0;
+};
+
+Compare compare(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b,
+                std::size_t pixels) {
+    std::size_t covered = 0, failing = 0;
+    double squared = 0.0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        int worst = 0;
+        bool white = true;
+        for (int c = 0; c < 3; ++c) {
+            const int d = int(a[4 * p + c]) - int(b[4 * p + c]);
+            squared += double(d) * d;
+            worst = std::max(worst, std::abs(d));
+            white = white && a[4 * p + c] == 255;
+        }
+        failing += worst > 5;
+        covered += !white;
+    }
+    const double mse = squared / (3.0 * pixels);
+    Compare r;
+    r.psnr = mse == 0.0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / mse);
+    r.failing = double(failing) / pixels;
+    r.covered = double(covered) / pixels;
+    return r;
+}
+
+glm::vec2 project_px(const ramus::engine::CameraMatrices& c, glm::vec3 p, float w, float h) {
+    const glm::vec4 clip = c.projection * c.view * glm::vec4(p, 1.0f);
+    return {(clip.x / clip.w * 0.5f + 0.5f) * w, (clip.y / clip.w * 0.5f + 0.5f) * h};
+}
+
+} // namespace
+
+// Pan by a scripted middle drag and shift+arrow keys, after a zoom: the screenshot matches a
+// headless render with the printed target offset, and the bounds' centre (at the target's
+// depth before the pan) moved by exactly the panned pixels.
+TEST_F(ViewWindow, ScriptedPanMatchesHeadlessRenderWithTheOffset) {
+    REQUIRE_VIEWER_ENV();
+    using namespace ramus;
+    const fs::path dir = fresh_dir("pan");
+    {
+        std::ofstream script(dir / "script.txt");
+        script << "1 scroll 2\n"        // zoom in (distance 0.81 of the framed one)
+                  "2 pan 30 -12\n"      // middle drag: 30 px right, 12 px up
+                  "3 key shift+right\n" // +20 px
+                  "4 key shift+down\n"; // +20 px down
+    }
+    const fs::path shot = dir / "shot.png";
+    const ViewRun r =
+        run_view(dir, "--size 360x270 --frames 6 --param off --validate --script '" +
+                          (dir / "script.txt").string() + "' --screenshot '" + shot.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    const PrintedView v = parse_printed(r.out);
+    ASSERT_EQ(v.frame, "shaded") << r.out;
+    EXPECT_GT(glm::length(v.offset), 0.0f);
+
+    app::FrameOptions options = app::demo_frame_options(360, 270);
+    options.camera.target_offset = v.offset;
+    options.camera.distance = v.distance;
+    const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
+    app::RenderedFrame ref;
+    engine::Bounds bounds;
+    {
+        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
+        bounds = mesh.bounds();
+        app::FrameRenderer renderer(context());
+        ref = renderer.render(mesh, options);
+    }
+    const engine::Rgba8Image image = engine::read_png_rgba(shot);
+    ASSERT_EQ(image.width, 360u);
+    ASSERT_EQ(image.height, 270u);
+    const Compare c = compare(image.pixels, ref.rgba, std::size_t{360} * 270);
+    RecordProperty("psnr_db", std::to_string(c.psnr));
+    EXPECT_GT(c.covered, 0.03);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_LE(c.failing, 0.001);
+
+    // The pan in pixels: 30 + 20 right, -12 + 20 down.
+    engine::OrbitCameraSpec unpanned = options.camera;
+    unpanned.target_offset = glm::vec3(0.0f);
+    const auto before = engine::orbit_camera(unpanned, bounds, 360.0f / 270.0f);
+    const auto after = engine::orbit_camera(options.camera, bounds, 360.0f / 270.0f);
+    const glm::vec2 p0 = project_px(before, bounds.center(), 360, 270);
+    const glm::vec2 p1 = project_px(after, bounds.center(), 360, 270);
+    EXPECT_NEAR(p1.x - p0.x, 50.0f, 0.05f);
+    EXPECT_NEAR(p1.y - p0.y, 8.0f, 0.05f);
+}
+
+// Style keys set live (as the UI sets them), saved with J, read back by `ramus render
+// --style-file`'s resolve_style_options: the headless illustrative frame with the saved file
+// matches the viewer's screenshot.
+TEST_F(ViewWindow, SavedStyleRendersLikeTheViewer) {
+    REQUIRE_VIEWER_ENV();
+    using namespace ramus;
+    const fs::path dir = fresh_dir("style");
+    // The demo tree with an analytic U (height above its lowest point) as a PARAM-like file.
+    geometry::Mesh mesh = geometry::make_demo_vessel_tree().mesh;
+    const double zmin = mesh.V.col(2).minCoeff();
+    mesh.vertex_fields["u"] = (mesh.V.col(2).array() - zmin).matrix();
+    const fs::path ply = dir / "tree_u.ply";
+    geometry::write_mesh(ply, mesh);
+    {
+        std::ofstream script(dir / "script.txt");
+        script << "1 style style hatching,contour,isolines\n"
+                  "1 style hatching-frequency 2.5\n"
+                  "2 style contour-colour 0.1,0.5,0.2\n"
+                  "2 style contour-chroma false\n"
+                  "2 style ink 0.3,0.05,0.05\n"
+                  "3 style base-colour 0.8,0.7,0.3\n"
+                  "3 style line-width 2.5\n"
+                  "4 key j\n";
+    }
+    const fs::path shot = dir / "shot.png", style = dir / "saved.json";
+    const ViewRun r =
+        run_view(dir, "'" + ply.string() +
+                          "' --up z --size 320x240 --frames 6 --param off --validate --script '" +
+                          (dir / "script.txt").string() + "' --screenshot '" + shot.string() +
+                          "' --style-out '" + style.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    const PrintedView v = parse_printed(r.out);
+    ASSERT_EQ(v.frame, "styled") << r.out;
+    ASSERT_TRUE(fs::exists(style));
+
+    app::StyleFlags flags;
+    flags.style_file = style.string();
+    const app::StyleOptions options = app::resolve_style_options(flags);
+    EXPECT_EQ(options.params.styles, app::parse_style_list("hatching,contour,isolines"));
+    EXPECT_FLOAT_EQ(options.params.line_width, 2.5f);
+    const geometry::Mesh back = geometry::read_mesh(ply);
+    app::FrameOptions fo = app::demo_frame_options(320, 240);
+    app::RenderedFrame ref;
+    {
+        const engine::GpuMesh gpu = app::upload_mesh(context(), back);
+        app::FrameRenderer renderer(context());
+        ref = renderer.render_styled(gpu, app::resolve_vertex_scalar(back, options.scalar), fo,
+                                     options);
+    }
+    const engine::Rgba8Image image = engine::read_png_rgba(shot);
+    ASSERT_EQ(image.width, 320u);
+    const Compare c = compare(image.pixels, ref.rgba, std::size_t{320} * 240);
+    RecordProperty("psnr_db", std::to_string(c.psnr));
+    EXPECT_GT(c.covered, 0.03);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_LE(c.failing, 0.001);
 }

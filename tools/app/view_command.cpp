@@ -1,23 +1,25 @@
-// `ramus view [MESH|PARAM.ply] [--size WxH] [--camera az,el] [--up y|z] [--style FILE.json]
+// `ramus view [MESH|PARAM.ply] [--size WxH] [--camera az,el] [--up y|z]
+//             [--style a,b,... --style-file F --KEY VALUE ...] [--style-out FILE.json]
 //             [--vsync on|off] [--param on|off] [--frames N --screenshot FILE.png --orbit DEG]
 //             [--script FILE] [--screenshot-ui] [--no-ui] [--validate] [--verbose]`
-// The interactive window (tools/app/viewer/): without MESH the built-in demo vessel tree.
-// Mouse: left drag orbits, wheel zooms, left click picks a new source vertex (U recomputed).
-// Keys: arrows orbit, +/- zoom, R reset, S screenshot, J save style JSON, V vsync, H hide UI,
-// Q/Esc quit. With --frames N it renders N frames (orbiting by --orbit degrees in total, the
-// last frame at the full angle), saves the last one to --screenshot and exits 0, printing
-// "camera AZ,EL size WxH frames N" on stdout.
+// The interactive window (tools/app/viewer/): without MESH the built-in demo vessel tree. The
+// style flags are `ramus render`'s (tools/app/style_options.h); with any of them the
+// illustrative frame is drawn from the start, else once the mesh has U.
+// Mouse: left drag orbits, middle or shift+left drag pans, wheel zooms, left click picks a new
+// source vertex (U recomputed). Keys: arrows orbit, shift+arrows pan, +/- zoom, R (Home) resets
+// the view, S screenshot, J save the style file, V vsync, H hide UI, Q/Esc quit. With --frames N it
+// renders N frames (orbiting by --orbit degrees in total, the last frame at the full angle), saves
+// the last one to --screenshot and exits 0, printing "camera AZ,EL size WxH frames N" on stdout.
 #include "tools/app/commands.h"
 
 #include "tools/app/cli_options.h"
+#include "tools/app/style_options.h"
 #if defined(RAMUS_HAVE_VIEWER)
 #include "tools/app/viewer/viewer_app.h"
 #endif
 
 #include <cmath>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -29,7 +31,7 @@ struct ViewArgs {
     std::string size = "1280x720";
     std::string camera;
     std::string up;
-    std::string style;
+    StyleFlags style;
     std::string style_out = "ramus-style.json";
     std::string vsync = "on";
     std::string param = "on";
@@ -91,14 +93,10 @@ int run_view(const ViewArgs& args) {
     if (!args.script.empty()) {
         o.script = viewer::read_input_script(args.script);
     }
-    if (!args.style.empty()) {
-        std::ifstream in(args.style);
-        if (!in) {
-            throw std::invalid_argument("cannot read style file '" + args.style + "'");
-        }
-        std::ostringstream text;
-        text << in.rdbuf();
-        o.shade = viewer::parse_shade_style_json(text.str(), o.shade);
+    o.style = viewer::StyleState::from_flags(args.style);
+    o.styled = !args.style.style_file.empty();
+    for (const auto& [key, value] : args.style.values) {
+        o.styled = o.styled || !value.empty();
     }
     return viewer::run_viewer(o);
 #endif
@@ -117,8 +115,8 @@ void add_view_command(CLI::App& root, CommandRun& run) {
     sub->add_option("--up", args->up,
                     "world axis up on screen: y or z (default z for the demo "
                     "tree, y for files)");
-    sub->add_option("--style", args->style, "style JSON file (as saved with J)");
-    sub->add_option("--style-out", args->style_out, "where J saves the style (ramus-style.json)");
+    sub->add_option("--style-out", args->style_out,
+                    "where J saves the style file for --style-file (ramus-style.json)");
     sub->add_option("--vsync", args->vsync, "on (FIFO, default) or off (MAILBOX/IMMEDIATE)");
     sub->add_option("--param", args->param,
                     "on (default): parameterize in the background; off: show the file as is");
@@ -131,6 +129,7 @@ void add_view_command(CLI::App& root, CommandRun& run) {
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");
     sub->add_flag("--verbose", args->verbose, "print the device and timings to stderr");
+    add_style_flags(*sub, args->style);
     sub->callback([&run, args] {
         run = [args] {
             return run_view(*args);

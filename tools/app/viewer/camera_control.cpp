@@ -20,6 +20,24 @@ void CameraControl::zoom(double notches) {
         std::clamp(zoom_ * std::pow(kZoomStep, static_cast<float>(notches)), kMinZoom, kMaxZoom);
 }
 
+void CameraControl::pan(double dx_pixels, double dy_pixels, const engine::CameraMatrices& camera,
+                        std::uint32_t height_pixels) {
+    if (height_pixels == 0 || !std::isfinite(dx_pixels) || !std::isfinite(dy_pixels)) {
+        return;
+    }
+    const float world_per_pixel =
+        2.0f * camera.tan_half_fov_y * camera.distance / static_cast<float>(height_pixels);
+    // Rows of the view rotation: the camera's right and up axes in world space.
+    const glm::vec3 right(camera.view[0][0], camera.view[1][0], camera.view[2][0]);
+    const glm::vec3 up(camera.view[0][1], camera.view[1][1], camera.view[2][1]);
+    // The scene follows the cursor, so the target moves the other way (screen y points down).
+    const glm::vec3 delta = world_per_pixel * (-static_cast<float>(dx_pixels) * right +
+                                               static_cast<float>(dy_pixels) * up);
+    if (std::isfinite(delta.x) && std::isfinite(delta.y) && std::isfinite(delta.z)) {
+        spec_.target_offset += delta;
+    }
+}
+
 void CameraControl::reset() {
     spec_ = initial_;
     zoom_ = 1.0f;

@@ -12,7 +12,10 @@ namespace {
 
 const char* const kKeys[] = {"left", "right", "up", "down", "plus", "minus"};
 
-bool valid_key(const std::string& k) {
+bool valid_key(std::string k) {
+    if (k.rfind("shift+", 0) == 0) {
+        k = k.substr(6);
+    }
     if (k.size() == 1) {
         return std::isalnum(static_cast<unsigned char>(k[0])) != 0;
     }
@@ -69,6 +72,21 @@ std::vector<ScriptEvent> parse_input_script(const std::string& text) {
         } else if (kind == "drag") {
             e.kind = ScriptEvent::Kind::drag;
             two_numbers();
+        } else if (kind == "pan") {
+            e.kind = ScriptEvent::Kind::pan;
+            two_numbers();
+        } else if (kind == "style") {
+            e.kind = ScriptEvent::Kind::style;
+            if (!(in >> e.key)) {
+                fail("'style' needs a key and a value");
+            }
+            std::getline(in >> std::ws, e.value);
+            while (!e.value.empty() && std::isspace(static_cast<unsigned char>(e.value.back()))) {
+                e.value.pop_back();
+            }
+            if (e.value.empty()) {
+                fail("'style " + e.key + "' needs a value");
+            }
         } else if (kind == "click") {
             e.kind = ScriptEvent::Kind::click;
             two_numbers();

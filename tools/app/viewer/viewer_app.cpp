@@ -12,6 +12,7 @@
 #include "tools/app/viewer/param_worker.h"
 #include "tools/app/viewer/picking.h"
 #include "tools/app/viewer/presenter.h"
+#include "tools/app/viewer/style_panel.h"
 #include "tools/app/viewer/window.h"
 
 #define GLFW_INCLUDE_VULKAN
@@ -124,36 +125,43 @@ struct FrameStats {
 class Viewer final : public InputSink {
 public:
     explicit Viewer(const ViewerOptions& options)
-        : options_(options), camera_(options.camera), shade_(options.shade) {}
+        : options_(options), camera_(options.camera), style_(options.style),
+          styled_(options.styled) {}
 
     int run();
 
-    void on_mouse_button(int button, bool pressed, double x, double y) override {
-        if (button != GLFW_MOUSE_BUTTON_LEFT) {
+    void on_mouse_button(int button, bool pressed, double x, double y, int mods) override {
+        if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_MIDDLE) {
             return;
         }
         if (pressed) {
             if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) {
                 return;
             }
-            dragging_ = true;
+            const bool pan = button == GLFW_MOUSE_BUTTON_MIDDLE || (mods & GLFW_MOD_SHIFT) != 0;
+            drag_ = pan ? Drag::pan : Drag::orbit;
             moved_ = 0.0;
             last_x_ = x;
             last_y_ = y;
-        } else if (dragging_) {
-            dragging_ = false;
-            if (moved_ < 3.0) {
+        } else if (drag_ != Drag::none) {
+            const bool was_orbit = drag_ == Drag::orbit;
+            drag_ = Drag::none;
+            if (was_orbit && moved_ < 3.0) {
                 click(x, y);
             }
         }
     }
     void on_cursor(double x, double y) override {
-        if (!dragging_) {
+        if (drag_ == Drag::none) {
             return;
         }
         const double dx = x - last_x_, dy = y - last_y_;
         moved_ += std::abs(dx) + std::abs(dy);
-        camera_.drag(dx, dy);
+        if (drag_ == Drag::pan) {
+            pan(dx, dy);
+        } else {
+            camera_.drag(dx, dy);
+        }
         last_x_ = x;
         last_y_ = y;
     }
@@ -163,32 +171,42 @@ public:
         }
         camera_.zoom(dy);
     }
-    void on_key(int key, bool pressed) override {
+    void on_key(int key, bool pressed, bool repeat, int mods) override {
         if (!pressed || (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard)) {
             return;
         }
-        switch (key) {
+        const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+        const float step = kKeyPanPixels;
+        switch (key) { // navigation: auto-repeat moves on
         case GLFW_KEY_LEFT:
-            camera_.orbit(-kKeyStepDeg);
-            break;
+            shift ? pan(-step, 0.0) : camera_.orbit(-kKeyStepDeg);
+            return;
         case GLFW_KEY_RIGHT:
-            camera_.orbit(kKeyStepDeg);
-            break;
+            shift ? pan(step, 0.0) : camera_.orbit(kKeyStepDeg);
+            return;
         case GLFW_KEY_UP:
-            camera_.orbit(0.0f, kKeyStepDeg);
-            break;
+            shift ? pan(0.0, -step) : camera_.orbit(0.0f, kKeyStepDeg);
+            return;
         case GLFW_KEY_DOWN:
-            camera_.orbit(0.0f, -kKeyStepDeg);
-            break;
+            shift ? pan(0.0, step) : camera_.orbit(0.0f, -kKeyStepDeg);
+            return;
         case GLFW_KEY_EQUAL:
         case GLFW_KEY_KP_ADD:
             camera_.zoom(1.0);
-            break;
+            return;
         case GLFW_KEY_MINUS:
         case GLFW_KEY_KP_SUBTRACT:
             camera_.zoom(-1.0);
+            return;
+        default:
             break;
+        }
+        if (repeat) {
+            return; // toggles and actions: once per press
+        }
+        switch (key) {
         case GLFW_KEY_R:
+        case GLFW_KEY_HOME:
             camera_.reset();
             break;
         case GLFW_KEY_S:
@@ -222,10 +240,25 @@ private:
     void draw_glyphs();
     void save_style();
     void save_png(const std::filesystem::path& path, const Screenshot& shot);
+    void pan(double dx, double dy) { camera_.pan(dx, dy, last_camera_, last_extent_.height); }
+    bool mesh_has_u() const { return mesh_ && mesh_->vertex_fields.count("u") != 0; }
+    bool styled_frame() const { return styled_ || (illustrate_ && mesh_has_u()); }
+    const std::vector<float>& scalar();
+    passes::ShadeParams shade_params() const;
+    float model_radius() const {
+        return gpu_mesh_ ? std::max(gpu_mesh_->bounds().radius(), 1e-6f) : 1.0f;
+    }
 
     ViewerOptions options_;
     CameraControl camera_;
-    passes::ShadeParams shade_;
+    StyleState style_;
+    StylePanel panel_;
+    bool styled_ = false;       // the illustrative frame from the start (style flags given)
+    bool illustrate_ = true;    // UI: the illustrative frame once U exists
+    bool colour_by_u_ = false;  // shaded frame: colour by U
+    std::vector<float> scalar_; // the scalar style's values for mesh_
+    const geometry::Mesh* scalar_mesh_ = nullptr;
+    std::string scalar_spec_;
     std::unique_ptr<Window> window_;
     std::unique_ptr<engine::Context> context_;
     std::unique_ptr<FrameRenderer> renderer_;
@@ -241,7 +274,8 @@ private:
     int root_ = -1, source_ = -1;
     bool show_endpoints_ = true, show_branch_points_ = true, show_root_ = true;
     bool show_ui_ = true, vsync_ = true, save_requested_ = false;
-    bool dragging_ = false;
+    enum class Drag { none, orbit, pan };
+    Drag drag_ = Drag::none;
     double moved_ = 0.0, last_x_ = 0.0, last_y_ = 0.0;
     std::size_t script_next_ = 0;
     Clock::time_point pick_time_{};
@@ -264,7 +298,7 @@ void Viewer::load_mesh() {
         throw engine::Error("the mesh has no triangles");
     }
     if (mesh.vertex_fields.count("u")) {
-        shade_.colour_by_attribute = true;
+        colour_by_u_ = true;
     }
     if (auto it = mesh.vertex_fields.find("feature"); it != mesh.vertex_fields.end()) {
         for (Eigen::Index v = 0; v < it->second.size(); ++v) {
@@ -337,6 +371,16 @@ bool Viewer::apply_script(std::uint64_t frame) {
         case ScriptEvent::Kind::drag:
             camera_.drag(e.a, e.b);
             break;
+        case ScriptEvent::Kind::pan:
+            pan(e.a, e.b);
+            break;
+        case ScriptEvent::Kind::style:
+            try {
+                style_.set(e.key, e.value);
+            } catch (const std::invalid_argument& err) {
+                throw engine::Error(std::string("script: ") + err.what());
+            }
+            break;
         case ScriptEvent::Kind::scroll:
             camera_.zoom(e.a);
             break;
@@ -347,15 +391,17 @@ bool Viewer::apply_script(std::uint64_t frame) {
             static const std::pair<const char*, int> named[] = {
                 {"left", GLFW_KEY_LEFT}, {"right", GLFW_KEY_RIGHT}, {"up", GLFW_KEY_UP},
                 {"down", GLFW_KEY_DOWN}, {"plus", GLFW_KEY_EQUAL},  {"minus", GLFW_KEY_MINUS}};
+            const bool shift = e.key.rfind("shift+", 0) == 0;
+            const std::string name_only = shift ? e.key.substr(6) : e.key;
             int key = GLFW_KEY_UNKNOWN;
             for (const auto& [name, code] : named) {
-                if (e.key == name)
+                if (name_only == name)
                     key = code;
             }
-            if (key == GLFW_KEY_UNKNOWN && e.key.size() == 1) {
-                key = std::toupper(static_cast<unsigned char>(e.key[0])); // GLFW keys are ASCII
+            if (key == GLFW_KEY_UNKNOWN && name_only.size() == 1) {
+                key = std::toupper(static_cast<unsigned char>(name_only[0])); // GLFW: ASCII
             }
-            on_key(key, true);
+            on_key(key, true, false, shift ? GLFW_MOD_SHIFT : 0);
             break;
         }
         case ScriptEvent::Kind::wait:
@@ -395,7 +441,7 @@ void Viewer::take_param_result() {
     source_ = snap->source;
     last_solve_ms_ = snap->solve_ms;
     if (snap->first) {
-        shade_.colour_by_attribute = true;
+        colour_by_u_ = true;
         if (options_.verbose) {
             std::fprintf(stderr, "ramus: parameterized in %.0f ms (setup) + %.1f ms (U)\n",
                          worker_->setup_ms(), snap->solve_ms);
@@ -466,18 +512,36 @@ void Viewer::build_ui() {
             ImGui::TextUnformatted("click the surface: new source");
         }
     }
+    {
+        const glm::vec3 t = camera_.angles().target_offset;
+        ImGui::Text("camera %.1f,%.1f  zoom %.2f  pan %.3g,%.3g,%.3g", camera_.angles().azimuth_deg,
+                    camera_.angles().elevation_deg, camera_.zoom_factor(), t.x, t.y, t.z);
+        ImGui::TextUnformatted("drag: orbit  shift/middle drag: pan  wheel: zoom  R: reset");
+    }
     if (ImGui::CollapsingHeader("style", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::ColorEdit3("surface", &shade_.base_colour.x);
-        ImGui::ColorEdit3("background", &shade_.background.x);
-        ImGui::SliderFloat("ambient", &shade_.ambient, 0.0f, 1.0f);
-        ImGui::SliderFloat("specular", &shade_.specular, 0.0f, 1.0f);
-        ImGui::Checkbox("colour by U", &shade_.colour_by_attribute);
+        ImGui::Checkbox("illustrative frame", &illustrate_);
+        ImGui::SameLine();
+        ImGui::TextDisabled(styled_frame() ? "(composite)"
+                            : mesh_has_u() ? "(shaded)"
+                                           : "(shaded: no U yet)");
+        if (!styled_frame()) {
+            ImGui::Checkbox("colour by U", &colour_by_u_);
+        }
         if (ImGui::Button("save style (J)")) {
             save_style();
         }
         ImGui::SameLine();
         if (ImGui::Button("screenshot (S)")) {
             save_requested_ = true;
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("reset all")) {
+            style_ = StyleState();
+        }
+        std::string message;
+        panel_.draw(style_, model_radius(), message);
+        if (!message.empty()) {
+            status_ = message;
         }
     }
     if (ImGui::CollapsingHeader("glyphs", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -494,10 +558,42 @@ void Viewer::build_ui() {
 }
 
 void Viewer::save_style() {
-    std::ofstream out(options_.style_out);
-    out << shade_style_json(shade_) << "\n";
-    status_ = out ? "style saved to " + options_.style_out.string()
-                  : "cannot write " + options_.style_out.string();
+    try {
+        style_.save(options_.style_out);
+        status_ = "style saved to " + options_.style_out.string();
+    } catch (const std::invalid_argument& e) {
+        status_ = e.what();
+    }
+    if (options_.verbose) {
+        std::fprintf(stderr, "ramus: %s\n", status_.c_str());
+    }
+}
+
+const std::vector<float>& Viewer::scalar() {
+    const std::string& spec = style_.options().scalar;
+    if (scalar_mesh_ != mesh_.get() || scalar_spec_ != spec) {
+        scalar_mesh_ = mesh_.get();
+        scalar_spec_ = spec;
+        try {
+            scalar_ = resolve_vertex_scalar(*mesh_, spec);
+        } catch (const std::invalid_argument& e) {
+            status_ = e.what();
+            scalar_.assign(static_cast<std::size_t>(mesh_->V.rows()), 0.0f);
+        }
+    }
+    return scalar_;
+}
+
+passes::ShadeParams Viewer::shade_params() const {
+    // The shaded frame uses the style's surface keys.
+    const passes::CompositeParams& p = style_.options().params;
+    passes::ShadeParams shade;
+    shade.base_colour = p.base_colour;
+    shade.background = p.background;
+    shade.ambient = p.ambient;
+    shade.specular = p.specular;
+    shade.colour_by_attribute = colour_by_u_;
+    return shade;
 }
 
 void Viewer::save_png(const std::filesystem::path& path, const Screenshot& shot) {
@@ -564,7 +660,7 @@ int Viewer::run() {
             FrameOptions fo;
             fo.width = extent.width;
             fo.height = extent.height;
-            fo.shade = shade_;
+            fo.shade = shade_params();
             const float aspect = float(extent.width) / float(extent.height);
             engine::OrbitCameraSpec framing = camera_.angles();
             framing.distance = 0.0f;
@@ -573,7 +669,10 @@ int Viewer::run() {
             fo.camera = camera_.spec(framed);
             last_camera_ = engine::orbit_camera(fo.camera, gpu_mesh_->bounds(), aspect);
             last_extent_ = extent;
-            const RenderedFrame rendered = renderer_->render(*gpu_mesh_, fo);
+            const RenderedFrame rendered =
+                styled_frame()
+                    ? renderer_->render_styled(*gpu_mesh_, scalar(), fo, style_.options())
+                    : renderer_->render(*gpu_mesh_, fo);
 
             gui_->new_frame();
             if (show_ui_) {
@@ -625,9 +724,12 @@ int Viewer::run() {
                     save_png(options_.screenshot, shot);
                 }
                 const engine::OrbitCameraSpec& a = camera_.angles();
-                std::printf("camera %.6g,%.6g size %ux%u frames %llu\n", a.azimuth_deg,
-                            a.elevation_deg, extent.width, extent.height,
-                            static_cast<unsigned long long>(frame));
+                std::printf("camera %.6g,%.6g size %ux%u frames %llu offset %.9g,%.9g,%.9g "
+                            "distance %.9g frame %s\n",
+                            a.azimuth_deg, a.elevation_deg, extent.width, extent.height,
+                            static_cast<unsigned long long>(frame), a.target_offset.x,
+                            a.target_offset.y, a.target_offset.z, fo.camera.distance,
+                            styled_frame() ? "styled" : "shaded");
                 if (options_.verbose && frame_ms_.size() > 3) {
                     const auto median = [](std::vector<double> v) {
                         v.erase(v.begin(), v.begin() + 3); // pipeline compilation, first uploads

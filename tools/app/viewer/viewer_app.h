@@ -3,8 +3,8 @@
 // headless `ramus render`. See tools/app/view_command.cpp for the command line and
 // tools/app/viewer/*.h for the parts (window, presenter, camera control, script, param worker).
 #include "engine/scene/orbit_camera.h"
-#include "passes/shade_pass.h"
 #include "tools/app/viewer/input_script.h"
+#include "tools/app/viewer/style_controls.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -18,7 +18,11 @@ struct ViewerOptions {
     std::filesystem::path mesh; ///< empty: the built-in demo vessel tree
     std::uint32_t width = 1280, height = 720;
     engine::OrbitCameraSpec camera; ///< initial view
-    passes::ShadeParams shade;
+    /// The style (tools/app/style_options.h keys). The illustrative frame (render_styled) is
+    /// drawn once the mesh has U (background parameterization or a PARAM.ply), or from the start
+    /// when `styled` is set (any style flag or file given); before that, the shaded frame.
+    StyleState style;
+    bool styled = false;
     bool vsync = true;
     bool validate = false;
     bool verbose = false;
@@ -31,18 +35,12 @@ struct ViewerOptions {
     bool screenshot_ui = false; ///< the screenshot includes the UI overlay and glyphs
     bool show_ui = true;
     std::vector<ScriptEvent> script;
-    std::filesystem::path style_out = "ramus-style.json"; ///< where the UI saves the style
+    /// Where J / "save style" writes the style file (`ramus render --style-file` reads it).
+    std::filesystem::path style_out = "ramus-style.json";
 };
 
 /// Runs the window until it closes (or the frames are done). Returns the exit code; throws
 /// engine::Error / geometry::Error for failures (no display, device, bad mesh).
 int run_viewer(const ViewerOptions& options);
-
-/// The style as JSON text (`ramus view --style FILE.json` reads it back).
-std::string shade_style_json(const passes::ShadeParams& shade);
-/// Parses shade_style_json output (missing keys keep `base`'s values); throws
-/// std::invalid_argument for malformed JSON or values out of range.
-passes::ShadeParams parse_shade_style_json(const std::string& text,
-                                           const passes::ShadeParams& base = {});
 
 } // namespace ramus::app::viewer

@@ -46,11 +46,11 @@ Window::Window(std::uint32_t width, std::uint32_t height, const std::string& tit
         glfwTerminate();
         throw engine::Error("cannot create a window: " + why);
     }
-    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
         if (InputSink* s = sink_of(w)) {
             double x = 0.0, y = 0.0;
             glfwGetCursorPos(w, &x, &y);
-            s->on_mouse_button(button, action == GLFW_PRESS, x, y);
+            s->on_mouse_button(button, action == GLFW_PRESS, x, y, mods);
         }
     });
     glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
@@ -63,9 +63,9 @@ Window::Window(std::uint32_t width, std::uint32_t height, const std::string& tit
             s->on_scroll(dy);
         }
     });
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-        if (InputSink* s = sink_of(w); s && action != GLFW_REPEAT) {
-            s->on_key(key, action == GLFW_PRESS);
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+        if (InputSink* s = sink_of(w)) {
+            s->on_key(key, action != GLFW_RELEASE, action == GLFW_REPEAT, mods);
         }
     });
 }

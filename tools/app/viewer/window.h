@@ -15,14 +15,15 @@ struct GLFWwindow;
 
 namespace ramus::app::viewer {
 
-/// Receives raw window input (pixel coordinates of the window, y down).
+/// Receives raw window input (pixel coordinates of the window, y down; mods = GLFW_MOD_* bits).
 class InputSink {
 public:
     virtual ~InputSink() = default;
-    virtual void on_mouse_button(int button, bool pressed, double x, double y) = 0;
+    virtual void on_mouse_button(int button, bool pressed, double x, double y, int mods) = 0;
     virtual void on_cursor(double x, double y) = 0;
     virtual void on_scroll(double dy) = 0;
-    virtual void on_key(int key, bool pressed) = 0;
+    /// pressed: press or auto-repeat (repeat = true); released keys come with pressed = false.
+    virtual void on_key(int key, bool pressed, bool repeat, int mods) = 0;
 };
 
 class Window {
