@@ -4,7 +4,13 @@
 #include "engine/core/png_io.h"
 #include "engine/image/pfm.h"
 #include "engine/vulkan/context.h"
+#include "engine/vulkan/descriptors.h"
+#include "engine/vulkan/pipeline.h"
 #include "engine/vulkan/transfer.h"
+#include "geometry/error.h"
+#include "geometry/features/root_detection.h"
+#include "geometry/mesh/topology.h"
+#include "geometry/param/u_coordinate.h"
 #include "tools/app/assets/brick_texture.h"
 
 #include <algorithm>
@@ -52,7 +58,98 @@ void add_readback_pass(engine::RenderGraph& graph, engine::ImageHandle colour,
         });
 }
 
+double det3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    return a.dot(b.cross(c));
+}
+
+// Reads whole storage buffers back through a compute copy (the GPU mesh's buffers have no
+// TRANSFER_SRC usage).
+std::vector<std::uint32_t> read_storage_words(engine::Context& context, VkBuffer src,
+                                              std::uint32_t words) {
+    const engine::UniqueDescriptorSetLayout layout =
+        engine::DescriptorLayoutBuilder()
+            .binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
+            .binding(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
+            .build(context);
+    const engine::Pipeline pipeline = engine::ComputePipelineBuilder()
+                                          .shader("buffer_copy.comp")
+                                          .set_layout(layout.get())
+                                          .push_constants(sizeof(std::uint32_t))
+                                          .build(context);
+    engine::DescriptorPool pool(context, 1, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
+    const VkDescriptorSet set = pool.allocate(layout.get());
+    engine::Buffer dst(context, VkDeviceSize{words} * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                       engine::MemoryUsage::Readback);
+    engine::DescriptorWriter()
+        .storage_buffer(0, src, 0, VkDeviceSize{words} * 4)
+        .storage_buffer(1, dst.handle())
+        .update(context, set);
+    context.submit_once([&](VkCommandBuffer cmd) {
+        pipeline.bind(cmd);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set,
+                                0, nullptr);
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(words),
+                           &words);
+        vkCmdDispatch(cmd, std::min<std::uint32_t>((words + 63) / 64, 4096), 1, 1);
+        VkMemoryBarrier2 barrier{};
+        barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo dep{};
+        dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &barrier;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    std::vector<std::uint32_t> out(words);
+    std::memcpy(out.data(), dst.mapped(), std::size_t{words} * 4);
+    return out;
+}
+
 } // namespace
+
+MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+    MeshScale m;
+    if (V.rows() == 0 || F.rows() == 0) {
+        return m;
+    }
+    const Eigen::Vector3d o = V.colwise().mean().transpose();
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const Eigen::Vector3d a = V.row(F(f, 0)).transpose() - o;
+        const Eigen::Vector3d b = V.row(F(f, 1)).transpose() - o;
+        const Eigen::Vector3d c = V.row(F(f, 2)).transpose() - o;
+        m.area += 0.5 * (b - a).cross(c - a).norm();
+        m.open_volume += det3(a, b, c) / 6.0;
+    }
+    m.volume = m.open_volume;
+    const geometry::Topology topology(F, V.rows());
+    for (const std::vector<int>& loop : topology.boundary_loops()) {
+        if (loop.size() < 3) {
+            continue;
+        }
+        ++m.boundary_loops;
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (int v : loop) {
+            c += V.row(v).transpose();
+        }
+        c = c / double(loop.size()) - o;
+        // The loop follows its faces' half-edges a -> b; the cap triangle (b, a, c) continues the
+        // orientation across the boundary.
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+            const Eigen::Vector3d a = V.row(loop[i]).transpose() - o;
+            const Eigen::Vector3d b = V.row(loop[(i + 1) % loop.size()]).transpose() - o;
+            m.volume += det3(b, a, c) / 6.0;
+        }
+    }
+    const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+    m.radius = m.area > 0.0 && m.volume != 0.0 ? 2.0 * std::abs(m.volume) / m.area : 0.0;
+    if (!(m.radius > 0.0) || !std::isfinite(m.radius)) {
+        m.radius = diagonal > 0.0 ? 0.05 * diagonal : 1.0;
+    }
+    return m;
+}
 
 Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
     Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(V.rows(), 3);
@@ -98,7 +195,10 @@ std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
             }
         }
     }
-    const Eigen::MatrixX3d N = area_weighted_normals(mesh.V, mesh.F);
+    Eigen::MatrixX3d N = area_weighted_normals(mesh.V, mesh.F);
+    if (measure_mesh(mesh.V, mesh.F).inward()) {
+        N = -N;
+    }
     std::vector<engine::MeshVertex> out(static_cast<std::size_t>(n));
     for (Eigen::Index v = 0; v < n; ++v) {
         engine::MeshVertex& mv = out[static_cast<std::size_t>(v)];
@@ -138,6 +238,34 @@ FrameOptions demo_frame_options(std::uint32_t width, std::uint32_t height) {
     options.height = height;
     options.camera.up = engine::UpAxis::Z; // the generated trees grow along +Z
     return options;
+}
+
+DemoScene make_demo_scene(const geometry::TubeTree& tree) {
+    DemoScene scene;
+    scene.mesh = tree.mesh;
+    try {
+        const geometry::RootDetection rd = geometry::detect_root(scene.mesh);
+        if (rd.root >= 0) {
+            scene.root = rd.endpoints[static_cast<std::size_t>(rd.root)].vertex;
+        }
+    } catch (const geometry::Error&) {
+        scene.root = -1; // fall back to the generator's root end below
+    }
+    if (scene.root < 0) {
+        Eigen::Index nearest = 0;
+        (scene.mesh.V.rowwise() - tree.root.position.transpose())
+            .rowwise()
+            .squaredNorm()
+            .minCoeff(&nearest);
+        scene.root = static_cast<int>(nearest);
+    }
+    scene.mesh.vertex_fields["u"] = geometry::compute_u(scene.mesh, scene.root).U;
+    scene.scalar.resize(static_cast<std::size_t>(tree.local_radius.size()));
+    for (std::size_t i = 0; i < scene.scalar.size(); ++i) {
+        scene.scalar[i] = static_cast<float>(tree.local_radius(static_cast<Eigen::Index>(i)));
+    }
+    scene.scale = measure_mesh(scene.mesh.V, scene.mesh.F);
+    return scene;
 }
 
 FrameRenderer::FrameRenderer(engine::Context& context)
@@ -204,8 +332,9 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
         return out;
     };
     if (spec.empty()) {
+        // "feature" (param's 0/1/2/3 point classes) is categorical, not a scalar field.
         for (const auto& [name, field] : mesh.vertex_fields) {
-            if (name != "u") {
+            if (name != "u" && name != "feature") {
                 return from_field(field);
             }
         }
@@ -269,14 +398,18 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
     const float pixel_world =
         2.0f * camera.tan_half_fov_y * camera.distance / float(options.height);
 
-    // Auto keys from the frame.
-    passes::CompositeParams params = style.params;
+    // Auto keys from the frame: world lengths from r̄, glow radius from r̄ at the reference depth.
+    const double vessel_radius =
+        options.vessel_radius > 0.0 ? options.vessel_radius : measure(mesh).radius;
+    StyleOptions scaled = style;
+    apply_length_defaults(scaled, vessel_radius);
+    passes::CompositeParams params = scaled.params;
+    if (!style.is_set("glow-radius")) {
+        params.glow_radius = default_glow_radius_px(vessel_radius, pixel_world, options.height);
+    }
     const auto [smin, smax] = std::minmax_element(scalar.begin(), scalar.end());
     if (!style.is_set("u-max")) {
         params.u_max = std::max(mesh.attribute_max(), 1e-6f);
-    }
-    if (!style.is_set("v-max")) {
-        params.v_max = std::max(radius / 15.0f, 1e-6f);
     }
     if (!style.is_set("contour-near")) {
         params.contour.near_depth = std::max(camera.distance - 0.6f * radius, 1e-3f);
@@ -418,6 +551,44 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
         engine::image::write_pfm(dump / "u.pfm", w, h, f, "ramus u: U, background = 0");
     }
     return frame;
+}
+
+MeshScale FrameRenderer::measure(const engine::GpuMesh& mesh) {
+    const engine::Bounds& b = mesh.bounds();
+    MeasuredMesh key;
+    key.vertices = mesh.vertex_buffer().handle();
+    key.indices = mesh.index_buffer().handle();
+    key.vertex_count = mesh.vertex_count();
+    key.index_count = mesh.index_count();
+    key.min = b.min;
+    key.max = b.max;
+    if (key.vertices == measured_.vertices && key.indices == measured_.indices &&
+        key.vertex_count == measured_.vertex_count && key.index_count == measured_.index_count &&
+        key.min == measured_.min && key.max == measured_.max) {
+        return measured_.scale;
+    }
+    constexpr std::uint32_t kFloats = sizeof(engine::MeshVertex) / 4;
+    const std::vector<std::uint32_t> vw =
+        read_storage_words(context_, key.vertices, key.vertex_count * kFloats);
+    const std::vector<std::uint32_t> iw =
+        read_storage_words(context_, key.indices, key.index_count);
+    Eigen::MatrixX3d V(key.vertex_count, 3);
+    for (std::uint32_t v = 0; v < key.vertex_count; ++v) {
+        for (int k = 0; k < 3; ++k) {
+            float x = 0.0f;
+            std::memcpy(&x, &vw[std::size_t(v) * kFloats + k], 4);
+            V(v, k) = x;
+        }
+    }
+    Eigen::MatrixX3i F(key.index_count / 3, 3);
+    for (std::uint32_t f = 0; f < key.index_count / 3; ++f) {
+        for (int k = 0; k < 3; ++k) {
+            F(f, k) = int(iw[3 * std::size_t(f) + k]);
+        }
+    }
+    key.scale = measure_mesh(V, F);
+    measured_ = key;
+    return key.scale;
 }
 
 std::string FrameRenderer::graphviz() const {

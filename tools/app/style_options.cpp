@@ -115,7 +115,12 @@ std::string fmt(bool b) {
 struct Entry {
     StyleParameter doc;
     std::function<void(StyleOptions&, std::string_view)> set;
+    std::function<float&(StyleOptions&)> ref = {}; ///< world-unit keys: the value
 };
+
+std::string radius_rule(float factor, int power) {
+    return power > 0 ? fmt(factor) + " r̄" : fmt(factor) + " / r̄";
+}
 
 std::vector<Entry> make_entries() {
     const CompositeParams d;
@@ -143,6 +148,23 @@ std::vector<Entry> make_entries() {
                          ref(o) = parse_colour(key, v);
                      }});
     };
+    // World-unit keys: default radius_factor * r̄^power (apply_length_defaults).
+    auto length = [&e](std::string key, float factor, int power, std::string help, float lo,
+                       float hi, std::function<float&(StyleOptions&)> ref) {
+        StyleParameter doc{key, "auto",
+                           help + " (auto: " + radius_rule(factor, power) +
+                               ", r̄ = the mesh's mean vessel radius 2 |volume| / area)",
+                           factor, power};
+        e.push_back({doc,
+                     [key, lo, hi, ref](StyleOptions& o, std::string_view v) {
+                         const float x = parse_float(key, v);
+                         if (x < lo || x > hi) {
+                             bad(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "]");
+                         }
+                         ref(o) = x;
+                     },
+                     ref});
+    };
     constexpr float inf = std::numeric_limits<float>::max();
     const float pos = 1e-6f;
     e.push_back({{"style", "hatching",
@@ -167,12 +189,13 @@ std::vector<Entry> make_entries() {
                  [](StyleOptions& o, std::string_view v) {
                      o.texture = trim(v);
                  }});
-    e.push_back({{"scalar", "auto",
-                  "per-vertex scalar: a vertex field name (e.g. geodesic) or a text file with "
-                  "one value per vertex; auto: the first extra field, else U"},
-                 [](StyleOptions& o, std::string_view v) {
-                     o.scalar = trim(v);
-                 }});
+    e.push_back(
+        {{"scalar", "auto",
+          "per-vertex scalar: a vertex field name (e.g. geodesic) or a text file with "
+          "one value per vertex; auto: the first extra field other than feature (by name), else U"},
+         [](StyleOptions& o, std::string_view v) {
+             o.scalar = trim(v);
+         }});
     e.push_back(
         {{"colour-map", "viridis", "colour map of u, v, scalar: viridis, inferno, coolwarm"},
          [](StyleOptions& o, std::string_view v) {
@@ -200,32 +223,31 @@ std::vector<Entry> make_entries() {
          [](StyleOptions& o) -> float& { return o.params.ambient; });
     real("specular", d.specular, "specular term of the shading", 0.0f, 10.0f,
          [](StyleOptions& o) -> float& { return o.params.specular; });
-    real("u-period", d.u_period, "uv: world units of U per colour repeat", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.u_period; });
-    real("v-period", d.v_period, "uv: world units of V per colour repeat", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.v_period; });
+    length("u-period", 0.75f, 1, "uv: world units of U per colour repeat", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.u_period; });
+    length("v-period", 0.19f, 1, "uv: world units of V per colour repeat", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.v_period; });
     real(
         "u-max", d.u_max, "u: U at the top of the colour map (auto: the mesh's maximum)", pos, inf,
         [](StyleOptions& o) -> float& { return o.params.u_max; }, true);
-    real(
-        "v-max", d.v_max, "v: V at the top of the colour map (auto: 1/15 of the model size)", pos,
-        inf, [](StyleOptions& o) -> float& { return o.params.v_max; }, true);
-    real("u-spacing", d.u_spacing, "isolines: world units between U isolines", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.u_spacing; });
-    real("v-spacing", d.v_spacing, "isolines: world units between V isolines", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.v_spacing; });
+    length("v-max", 1.5f, 1, "v: V at the top of the colour map (V of a tube's centre line = r)",
+           pos, inf, [](StyleOptions& o) -> float& { return o.params.v_max; });
+    length("u-spacing", 1.0f, 1, "isolines: world units between U isolines", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.u_spacing; });
+    length("v-spacing", 0.5f, 1, "isolines: world units between V isolines", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.v_spacing; });
     real("line-width", d.line_width, "isolines: line width in pixels", pos, 64.0f,
          [](StyleOptions& o) -> float& { return o.params.line_width; });
     real("glow-line-spacing", d.glow_line_spacing,
          "isolines with glow: spacing (pixels) of the background's depth-aware metric; 0 off", 0.0f,
          4096.0f, [](StyleOptions& o) -> float& { return o.params.glow_line_spacing; });
-    real("hatching-frequency", d.hatching.frequency, "hatching f: strokes per world unit of U", pos,
-         1e4f, [](StyleOptions& o) -> float& { return o.params.hatching.frequency; });
+    length("hatching-frequency", 5.3f, -1, "hatching f: strokes per world unit of U", pos, 1e30f,
+           [](StyleOptions& o) -> float& { return o.params.hatching.frequency; });
     real("hatching-width", d.hatching.width, "hatching w (Eq. 7; larger: thinner strokes)", 0.0f,
          1.0f, [](StyleOptions& o) -> float& { return o.params.hatching.width; });
-    real("hatching-length", d.hatching.length,
-         "hatching l (Eq. 8): stroke length from the contour, world units of V", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.hatching.length; });
+    length("hatching-length", 0.45f, 1,
+           "hatching l (Eq. 8): stroke length from the contour, world units of V", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.hatching.length; });
     real("hatching-falloff", d.hatching.falloff, "hatching s (Eq. 8): falloff exponent", pos, 64.0f,
          [](StyleOptions& o) -> float& { return o.params.hatching.falloff; });
     e.push_back({{"hatching-layers", std::to_string(d.hatching.layers),
@@ -240,7 +262,8 @@ std::vector<Entry> make_entries() {
     real("hatching-layer-offset", d.hatching.layer_offset,
          "hatching: offset between layers, in bins", -1e3f, 1e3f,
          [](StyleOptions& o) -> float& { return o.params.hatching.layer_offset; });
-    real("hatching-tilt", d.hatching.tilt, "hatching: o = o_k + tilt V (tilted strokes)", -1e3f,
+    real("hatching-tilt", d.hatching.tilt,
+         "hatching: o = o_k + tilt V (tilted strokes; U offset per unit of V, unitless)", -1e3f,
          1e3f, [](StyleOptions& o) -> float& { return o.params.hatching.tilt; });
     e.push_back({{"hatching-seed", std::to_string(d.hatching.seed),
                   "hatching: pseudo-random seed of the per-bin variation"},
@@ -258,17 +281,20 @@ std::vector<Entry> make_entries() {
          [](StyleOptions& o) -> bool& { return o.params.hatching.scalar_drives_variation; });
     real("hatching-ink", d.hatching.ink, "hatching: stroke opacity", 0.0f, 1.0f,
          [](StyleOptions& o) -> float& { return o.params.hatching.ink; });
-    real("glow-radius", d.glow_radius,
-         "glow: radius in pixels of structures at the reference depth (the camera distance); "
-         "scales with (reference / depth)^3",
-         pos, 4096.0f, [](StyleOptions& o) -> float& { return o.params.glow_radius; });
+    real(
+        "glow-radius", d.glow_radius,
+        "glow: radius in pixels of structures at the reference depth (the camera distance); "
+        "scales with (reference / depth)^3 (auto: 3.8 r̄ in world units at the reference depth, at "
+        "most 0.2 of the image height, "
+        "r̄ = the mesh's mean vessel radius 2 |volume| / area)",
+        pos, 4096.0f, [](StyleOptions& o) -> float& { return o.params.glow_radius; }, true);
     real("glow-strength", d.glow_strength, "glow: opacity", 0.0f, 1.0f,
          [](StyleOptions& o) -> float& { return o.params.glow_strength; });
     colour("glow-colour", d.glow_colour, "glow colour (linear RGB)",
            [](StyleOptions& o) -> glm::vec3& { return o.params.glow_colour; });
     real("contour-width", d.contour.width,
          "contour: margin width from the silhouette inwards (pixels, or world units with "
-         "contour-world-width)",
+         "contour-world-width: then the default is 0.15 r̄)",
          pos, inf, [](StyleOptions& o) -> float& { return o.params.contour.width; });
     flag("contour-world-width", d.contour.world_width,
          "contour: the margin width is in world units (else pixels)",
@@ -287,8 +313,8 @@ std::vector<Entry> make_entries() {
            [](StyleOptions& o) -> glm::vec3& { return o.params.contour.colour; });
     flag("contour-dashed", d.contour.dashed, "contour: dashes along U",
          [](StyleOptions& o) -> bool& { return o.params.contour.dashed; });
-    real("contour-dash-spacing", d.contour.dash_spacing, "contour: world units of U per dash", pos,
-         inf, [](StyleOptions& o) -> float& { return o.params.contour.dash_spacing; });
+    length("contour-dash-spacing", 0.38f, 1, "contour: world units of U per dash", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.contour.dash_spacing; });
     real("contour-dash-duty", d.contour.dash_duty, "contour: drawn fraction of each dash period",
          pos, 1.0f, [](StyleOptions& o) -> float& { return o.params.contour.dash_duty; });
     flag("contour-dash-scalar", d.contour.dash_follows_scalar,
@@ -299,26 +325,26 @@ std::vector<Entry> make_entries() {
          [](StyleOptions& o) -> float& { return o.params.contour.dash_scalar_factor; });
     flag("contour-arrows", d.contour.arrows, "contour: arrow decals along grad U in the margin",
          [](StyleOptions& o) -> bool& { return o.params.contour.arrows; });
-    real("contour-arrow-spacing", d.contour.arrow_spacing, "contour: world units of U per arrow",
-         pos, inf, [](StyleOptions& o) -> float& { return o.params.contour.arrow_spacing; });
+    length("contour-arrow-spacing", 0.75f, 1, "contour: world units of U per arrow", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.contour.arrow_spacing; });
     real(
         "contour-extrusion", 0.0f,
         "contour geometry extrusion d (world units; auto: about one pixel)", 0.0f, inf,
         [](StyleOptions& o) -> float& { return o.contour_extrusion; }, true);
-    real("decal-u", d.decal_u, "decals: world units of U per arrow", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.decal_u; });
-    real("decal-v", d.decal_v, "decals: world units of V per arrow", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.decal_v; });
+    length("decal-u", 0.75f, 1, "decals: world units of U per arrow", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.decal_u; });
+    length("decal-v", 0.38f, 1, "decals: world units of V per arrow", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.decal_v; });
     colour("decal-colour", d.decal_colour, "decals: arrow colour",
            [](StyleOptions& o) -> glm::vec3& { return o.params.decal_colour; });
-    real("texture-u", d.texture_u, "texture: world units of U per repeat", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.texture_u; });
-    real("texture-v", d.texture_v, "texture: world units of V per repeat", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.texture_v; });
+    length("texture-u", 0.75f, 1, "texture: world units of U per repeat", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.texture_u; });
+    length("texture-v", 0.38f, 1, "texture: world units of V per repeat", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.texture_v; });
     real("texture-opacity", d.texture_opacity, "texture: opacity over the albedo", 0.0f, 1.0f,
          [](StyleOptions& o) -> float& { return o.params.texture_opacity; });
-    real("stipple-spacing", d.stipple_spacing, "stipple: world units between dots", pos, inf,
-         [](StyleOptions& o) -> float& { return o.params.stipple_spacing; });
+    length("stipple-spacing", 0.045f, 1, "stipple: world units between dots", pos, inf,
+           [](StyleOptions& o) -> float& { return o.params.stipple_spacing; });
     real("stipple-size", d.stipple_size, "stipple: dot size (1: touching at full darkness)", pos,
          4.0f, [](StyleOptions& o) -> float& { return o.params.stipple_size; });
     real(
@@ -460,6 +486,28 @@ void load_style_file(const std::filesystem::path& path, StyleOptions& options) {
     }
 }
 
+void apply_length_defaults(StyleOptions& options, double vessel_radius) {
+    if (!(vessel_radius > 0.0) || !std::isfinite(vessel_radius)) {
+        throw std::invalid_argument("the mesh's vessel radius must be positive and finite");
+    }
+    for (const Entry& e : entries()) {
+        if (e.doc.radius_factor == 0.0f || options.is_set(e.doc.key)) {
+            continue;
+        }
+        e.ref(options) =
+            float(double(e.doc.radius_factor) * std::pow(vessel_radius, e.doc.radius_power));
+    }
+    if (options.params.contour.world_width && !options.is_set("contour-width")) {
+        options.params.contour.width = float(0.15 * vessel_radius);
+    }
+}
+
+float default_glow_radius_px(double vessel_radius, double pixel_world, std::uint32_t height) {
+    const double px = 3.8 * vessel_radius / pixel_world;
+    const double hi = std::max(2.0, 0.2 * double(height));
+    return float(std::clamp(std::isfinite(px) ? px : hi, 2.0, hi));
+}
+
 void validate_style_options(const StyleOptions& options) {
     passes::CompositeParams p = options.params;
     // Auto keys are filled by the frame; validate them only when given.
@@ -472,6 +520,63 @@ void validate_style_options(const StyleOptions& options) {
     } catch (const engine::Error& e) {
         throw std::invalid_argument(e.what());
     }
+}
+
+const std::vector<StylePreset>& demo_gallery() {
+    static const std::vector<StylePreset> g = {
+        {"uv", "style=uv", "Fig. 7"},
+        {"u", "style=u", "Fig. 1"},
+        {"v", "style=v", "Fig. 5"},
+        {"isolines", "style=isolines", "Figs. 1, 7"},
+        {"hatching", "style=hatching", "Fig. 11 (right)"},
+        {"glow", "style=glow,isolines;glow-line-spacing=6", "Fig. 9"},
+        {"contour", "style=contour", "Fig. 16"},
+        {"contour_dashed",
+         "style=contour;contour-dashed=true;contour-chroma=false;contour-dash-scalar=true",
+         "Fig. 15"},
+        {"contour_arrows",
+         "style=contour;contour-arrows=true;contour-width=14;contour-chroma=false;"
+         "contour-colour=0.1,0.1,0.45",
+         "Fig. 14 (top)"},
+        {"decals", "style=decals", "Fig. 14 (bottom)"},
+        {"texture", "style=texture", "Fig. 23"},
+        {"stipple", "style=stipple", "Fig. 21"},
+        {"scalar", "style=scalar", "Fig. 17 (colour map only)"},
+        {"hatching_scalar", "style=hatching;hatching-scalar-variation=true", "Fig. 12"},
+        {"fig10_glow_hatching",
+         "style=glow,hatching;base-colour=0.85,0.85,0.85;glow-colour=0.9,0.55,0.1", "Fig. 10"},
+        {"fig17_scalar_chroma_hatching", "style=scalar,contour,hatching;hatching-ink=0.6",
+         "Fig. 17"},
+    };
+    return g;
+}
+
+StyleOptions preset_style_options(const StylePreset& preset, std::uint32_t height) {
+    StyleOptions o;
+    const std::string& spec = preset.spec;
+    std::size_t start = 0;
+    while (start < spec.size()) {
+        const std::size_t end = std::min(spec.find(';', start), spec.size());
+        const std::string kv = spec.substr(start, end - start);
+        const std::size_t eq = kv.find('=');
+        if (eq == std::string::npos) {
+            throw std::invalid_argument("style preset " + preset.name + ": '" + kv +
+                                        "' is not key=value");
+        }
+        set_style_parameter(o, kv.substr(0, eq), kv.substr(eq + 1));
+        start = end + 1;
+    }
+    // Pixel sizes (contour width, line width, glow-line spacing) are tuned for 480 rows; keep the
+    // look at other sizes. World lengths and the
+    // glow radius follow the mesh (apply_length_defaults, default_glow_radius_px).
+    const float k = std::max(1.0f, float(height) / 480.0f);
+    if (!o.params.contour.world_width) {
+        o.params.contour.width *= k;
+    }
+    o.params.line_width *= k;
+    o.params.glow_line_spacing *= k;
+    validate_style_options(o);
+    return o;
 }
 
 void add_style_flags(CLI::App& command, StyleFlags& flags) {

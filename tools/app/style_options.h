@@ -43,6 +43,10 @@ struct StyleParameter {
     std::string key;
     std::string default_value; ///< as text; "auto" where the frame decides
     std::string help;
+    /// World-unit keys whose default scales with the mesh (apply_length_defaults): the default is
+    /// radius_factor * r̄^radius_power (power 1: a length, -1: a frequency per length); 0: none.
+    float radius_factor = 0.0f;
+    int radius_power = 0;
 };
 
 /// Every key, in the order of --help.
@@ -56,9 +60,38 @@ void set_style_parameter(StyleOptions& options, std::string_view key, std::strin
 /// Throws std::invalid_argument for unreadable files, bad JSON or bad keys/values.
 void load_style_file(const std::filesystem::path& path, StyleOptions& options);
 
+/// The scaling rule of the world-unit defaults. r̄ is the mesh's characteristic vessel radius
+/// (frame_renderer.h MeshScale: 2 |volume| / area, the area-weighted mean tube radius). Every
+/// style length in world units that is not set (flag or style file) becomes
+/// radius_factor * r̄^radius_power (see style_parameters()), so a mesh in metres and the same mesh
+/// in millimetres give the same image. The factors reproduce the former fixed defaults on the
+/// built-in demo tree (r̄ = 1.327). Keys given explicitly are kept as given.
+void apply_length_defaults(StyleOptions& options, double vessel_radius);
+
+/// Glow radius in pixels at the reference depth when glow-radius is not set: 3.8 r̄ in world
+/// units at that depth (pixel_world = the world size of one pixel there), within
+/// [2, 0.2 height] pixels (a glow reaching over the whole frame says nothing).
+float default_glow_radius_px(double vessel_radius, double pixel_world, std::uint32_t height);
+
 /// Checks the combined parameters (passes::validate_composite_params) and converts its error to
 /// std::invalid_argument.
 void validate_style_options(const StyleOptions& options);
+
+/// A named style: "key=value;key=value" assignments (as set_style_parameter takes them) and the
+/// paper figure it reproduces.
+struct StylePreset {
+    std::string name;
+    std::string spec;
+    std::string figure;
+};
+
+/// The `ramus demo` gallery (docs/gallery/README.md): one preset per style plus the combinations
+/// of the paper's Figures 10 and 17.
+const std::vector<StylePreset>& demo_gallery();
+
+/// Options of a preset; pixel sizes (contour width, line width) are tuned for 480 rows and
+/// scaled up for taller images. Throws std::invalid_argument for a bad spec.
+StyleOptions preset_style_options(const StylePreset& preset, std::uint32_t height);
 
 /// Raw flag values collected by CLI11 (each key's text, empty when not given).
 struct StyleFlags {
