@@ -6,6 +6,7 @@
 #include "engine/vulkan/transfer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -22,8 +23,9 @@ struct CompositeUniforms {
     glm::vec4 base_colour, background, camera, jfa, glow_colour, uv_map, isolines;
     glm::vec4 hatch0, hatch1, hatch2, contour0, contour1, contour_colour, decal, decal_colour;
     glm::vec4 tex, stipple, scalar, ink;
+    std::uint32_t legend_text[4]; // max, mid, min labels (legend_label_codes)
 };
-static_assert(sizeof(CompositeUniforms) == 20 * 16);
+static_assert(sizeof(CompositeUniforms) == 21 * 16);
 
 struct DrawPush {
     glm::mat4 view;
@@ -82,6 +84,10 @@ CompositeUniforms pack(const CompositeParams& p) {
     u.stipple = {p.stipple_spacing, p.stipple_size, 0.0f, 0.0f};
     u.scalar = {p.scalar_min, p.scalar_max, p.legend ? 1.0f : 0.0f, 0.0f};
     u.ink = glm::vec4(p.ink, 1.0f);
+    u.legend_text[0] = legend_label_codes(p.scalar_max);
+    u.legend_text[1] = legend_label_codes(0.5f * (p.scalar_min + p.scalar_max));
+    u.legend_text[2] = legend_label_codes(p.scalar_min);
+    u.legend_text[3] = 0xffffffffu;
     return u;
 }
 
@@ -97,6 +103,44 @@ VkRenderingAttachmentInfo cleared(VkImageView view, VkImageLayout layout, VkClea
 }
 
 } // namespace
+
+std::string legend_label(float value) {
+    char buf[32];
+    for (int digits = 3; digits >= 1; --digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(value));
+        if (std::strlen(buf) <= 8) {
+            break;
+        }
+    }
+    std::string s(buf);
+    for (char& c : s) {
+        c = c == 'e' ? 'E' : c;
+    }
+    return s.substr(0, 8);
+}
+
+std::uint32_t legend_label_codes(float value) {
+    const std::string s = legend_label(value);
+    std::uint32_t codes = 0xffffffffu;
+    for (std::size_t i = 0; i < s.size() && i < 8; ++i) {
+        std::uint32_t c = 15;
+        const char ch = s[i];
+        if (ch >= '0' && ch <= '9') {
+            c = std::uint32_t(ch - '0');
+        } else if (ch == '.') {
+            c = 10;
+        } else if (ch == '-') {
+            c = 11;
+        } else if (ch == 'E') {
+            c = 12;
+        } else if (ch == '+') {
+            c = 13;
+        }
+        codes &= ~(15u << (4 * i));
+        codes |= c << (4 * i);
+    }
+    return codes;
+}
 
 void validate_composite_params(const CompositeParams& p) {
     const HatchingStyle& h = p.hatching;

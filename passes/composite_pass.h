@@ -27,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -124,10 +125,17 @@ struct CompositeParams {
     float texture_u = 1.0f, texture_v = 0.5f, texture_opacity = 1.0f;
     // stipple: cell spacing (world) and dot size (1: dots touch at full darkness).
     float stipple_spacing = 0.06f, stipple_size = 1.0f;
-    // scalar: colour map range and legend bar.
+    // scalar: colour map range and legend bar (labelled with max, mid and min, legend_label).
     float scalar_min = 0.0f, scalar_max = 1.0f;
     bool legend = true;
 };
+
+/// The scalar legend's label of a value: printf %.3g (fewer digits while longer than 8
+/// characters), exponent marker 'E', e.g. "0.00198", "1.5E+04", "-12.5".
+std::string legend_label(float value);
+/// The label as the composite shader's font codes (shaders/common/style_font.glsl): 4 bits per
+/// character, first in the lowest bits, 15 after the last.
+std::uint32_t legend_label_codes(float value);
 
 /// Throws engine::Error naming the first invalid parameter (non-finite, non-positive spacing,
 /// layers outside 1..8, ...).

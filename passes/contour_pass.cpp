@@ -20,6 +20,11 @@ struct ExtractPush {
     std::uint32_t triangle_count;
     std::uint32_t capacity;
     float extrusion;
+    float pad0;
+    float depth_row[4]; // linear view depth = -(dot(row.xyz, p) + row.w)
+    float min_extrusion_px;
+    float pixel_scale;
+    float pixel_offset;
 };
 
 struct DrawPush {
@@ -115,6 +120,12 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     if (!(params.extrusion > 0.0f) || !std::isfinite(params.extrusion)) {
         throw engine::Error("contour: extrusion must be positive and finite");
     }
+    if (!(params.min_extrusion_px >= 0.0f) || !std::isfinite(params.min_extrusion_px) ||
+        !(params.pixel_scale >= 0.0f) || !(params.pixel_offset >= 0.0f) ||
+        !std::isfinite(params.pixel_scale) || !std::isfinite(params.pixel_offset)) {
+        throw engine::Error(
+            "contour: min_extrusion_px and the pixel scale must be finite and >= 0");
+    }
     const std::uint32_t max_quads =
         params.max_quads ? params.max_quads : std::min<std::uint32_t>(params.triangle_count, 65536);
     const std::uint32_t capacity = 6 * max_quads;
@@ -145,6 +156,12 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     ep.triangle_count = params.triangle_count;
     ep.capacity = capacity;
     ep.extrusion = params.extrusion;
+    for (int k = 0; k < 4; ++k) {
+        ep.depth_row[k] = params.view[k][2];
+    }
+    ep.min_extrusion_px = params.min_extrusion_px;
+    ep.pixel_scale = params.pixel_scale;
+    ep.pixel_offset = params.pixel_offset;
     struct ExtractData {
         BufferHandle vertices, indices, quads, args;
     };

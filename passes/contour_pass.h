@@ -43,6 +43,13 @@ struct ContourParams {
     glm::vec3 view_dir{0.0f, 0.0f, 1.0f};
     /// Extrusion distance d along the normal (world units): the contour margin's width.
     float extrusion = 0.01f;
+    /// Screen-space floor of the extrusion: at each crossing d >= min_extrusion_px * d_p(z), with
+    /// d_p(z) = pixel_scale * z + pixel_offset the world size of one pixel at linear view depth z
+    /// (v_resolve_pass.h PixelScale). A quad thinner than a pixel covers no pixel centre, so a
+    /// structure farther than the depth the world d was chosen for would lose its contour pixels
+    /// (and its margin) along parts of its silhouette. 0: off (d everywhere).
+    float min_extrusion_px = 0.0f;
+    float pixel_scale = 0.0f, pixel_offset = 0.0f;
     std::uint32_t triangle_count = 0;
     /// Quads the vertex buffer holds; crossings beyond are dropped. 0: one per triangle up to
     /// 65536.

@@ -11,6 +11,7 @@
 #include "common/style_chroma_depth.glsl"
 #include "common/style_colour_maps.glsl"
 #include "common/style_dashes.glsl"
+#include "common/style_font.glsl"
 #include "common/style_decals.glsl"
 #include "common/style_glow.glsl"
 #include "common/style_hatching.glsl"
@@ -54,6 +55,7 @@ layout(set = 0, binding = 11, std140) uniform Params {
     vec4 stipple;       // spacing, dot size, unused, unused
     vec4 scalar;        // min, max, legend, unused
     vec4 ink;           // rgb linear ink colour of lines and strokes
+    uvec4 legend_text;  // max, mid, min labels (common/style_font.glsl codes)
 } P;
 
 const uint S_UV = 1u, S_U = 2u, S_V = 4u, S_ISOLINES = 8u, S_HATCHING = 16u, S_GLOW = 32u,
@@ -159,6 +161,29 @@ vec3 legend(ivec2 p, bool inside_bar, out bool hit) {
     return style_to_linear(style_colour_map(P.flags.z, t));
 }
 
+/// The legend's max / mid / min labels, right-aligned left of the bar at its top, middle and
+/// bottom, in the ink colour (font pixels of max(1, height / 240) screen pixels).
+bool legend_label_hit(ivec2 p) {
+    const int x1 = g_size.x - max(g_size.x / 40, 12), x0 = x1 - max(g_size.x / 60, 8);
+    const int y0 = g_size.y / 5, y1 = g_size.y - g_size.y / 5;
+    const int scale = max(1, g_size.y / 240);
+    const int right = x0 - 3 * scale;
+    if (p.x >= right || p.x < right - 32 * scale || p.y < y0 - 4 * scale ||
+        p.y > y1 + 4 * scale) {
+        return false;
+    }
+    const int ys[3] = int[3](y0, (y0 + y1) / 2, y1 - 1);
+    for (int i = 0; i < 3; ++i) {
+        const uint text = P.legend_text[i];
+        const int width = style_text_length(text) * 4 * scale - scale;
+        const ivec2 origin = ivec2(right - width, ys[i] - (5 * scale) / 2);
+        if (style_text(text, p, origin, scale)) {
+            return true;
+        }
+    }
+    return false;
+}
+
 void main() {
     g_size = imageSize(out_image);
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -170,6 +195,10 @@ void main() {
         const vec3 l = legend(p, true, hit);
         if (hit) {
             imageStore(out_image, p, vec4(encode_display(l), 1.0));
+            return;
+        }
+        if (legend_label_hit(p)) {
+            imageStore(out_image, p, vec4(encode_display(P.ink.rgb), 1.0));
             return;
         }
     }

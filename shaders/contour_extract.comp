@@ -4,7 +4,7 @@
 // vertices (v_cam: unit vector from the vertex to the eye, or the constant view direction for an
 // orthographic camera); where s changes sign along two edges, one quad is emitted: the two
 // crossing points (V = 0) and the same points extruded by d along the interpolated normal
-// (V = d), with U interpolated. Quads go to a vertex buffer as two triangles (6 vertices of
+// (V = d; d is at least min_extrusion_px pixels at the crossing's depth), with U interpolated. Quads go to a vertex buffer as two triangles (6 vertices of
 // vec3 position + vec2 (U, V)); the indirect draw's vertexCount grows by atomicMax so it never
 // counts vertices beyond the buffer's capacity.
 layout(local_size_x = 64) in;
@@ -27,7 +27,17 @@ layout(push_constant) uniform Push {
     uint triangle_count;
     uint capacity;  // quad vertices the buffer holds
     float extrusion; // d, world units
+    vec4 depth_row;  // linear view depth z = -(dot(depth_row.xyz, p) + depth_row.w)
+    float min_extrusion_px; // d >= min_extrusion_px * (pixel_scale * z + pixel_offset)
+    float pixel_scale;
+    float pixel_offset;
 } pc;
+
+/// The extrusion at a crossing point: at least min_extrusion_px pixels wide on screen.
+float extrusion_at(vec3 p) {
+    const float z = -(dot(pc.depth_row.xyz, p) + pc.depth_row.w);
+    return max(pc.extrusion, pc.min_extrusion_px * (pc.pixel_scale * max(z, 0.0) + pc.pixel_offset));
+}
 
 vec3 position(uint v) { return vec3(vertices[7 * v], vertices[7 * v + 1], vertices[7 * v + 2]); }
 vec3 normal(uint v) { return vec3(vertices[7 * v + 3], vertices[7 * v + 4], vertices[7 * v + 5]); }
@@ -81,14 +91,14 @@ void main() {
     if (base + 6u > pc.capacity) {
         return;
     }
-    const float d = pc.extrusion;
+    const float da = extrusion_at(cp[0]), db = extrusion_at(cp[1]);
     const vec3 a0 = cp[0], b0 = cp[1];
-    const vec3 a1 = cp[0] + d * cn[0], b1 = cp[1] + d * cn[1];
+    const vec3 a1 = cp[0] + da * cn[0], b1 = cp[1] + db * cn[1];
     put(base + 0u, a0, cu[0], 0.0);
     put(base + 1u, b0, cu[1], 0.0);
-    put(base + 2u, b1, cu[1], d);
+    put(base + 2u, b1, cu[1], db);
     put(base + 3u, a0, cu[0], 0.0);
-    put(base + 4u, b1, cu[1], d);
-    put(base + 5u, a1, cu[0], d);
+    put(base + 4u, b1, cu[1], db);
+    put(base + 5u, a1, cu[0], da);
     atomicMax(args.vertex_count, base + 6u);
 }

@@ -4,7 +4,8 @@
 //     range, so it grows linearly with f; Eq. 8/9 removes strokes beyond length l from the contour
 //   glow (paper 4.2): radius in pixels = R (d_ref / d)^3, larger for the nearer of two tubes
 //   chroma-depth (paper 4.4): the margin's hue orders by depth (red near, blue far)
-//   contour margin: the requested screen width (pixels) and world width, +-1 px
+//   contour margin: the requested screen width (pixels) and world width, +-1 px; both margins of
+//     the farther of two crossing tubes
 #include "engine/core/error.h"
 #include "tests/passes/composite_vk_test_frame.h"
 
@@ -338,4 +339,102 @@ TEST(CompositeVk, RejectsInvalidParameters) {
     p.hatching.frequency = std::nanf("");
     EXPECT_THROW(ramus::passes::validate_composite_params(p), ramus::engine::Error);
     EXPECT_NO_THROW(ramus::passes::validate_composite_params(CompositeParams{}));
+}
+
+namespace {
+
+/// Two crossing tubes of radius 1: the near one horizontal at distance 10, the far one vertical
+/// at distance 16 (behind it).
+CompositeScene crossing_tubes() {
+    CompositeScene s;
+    s.add_cylinder({-30.0f, 0.0f, 0.0f}, {30.0f, 0.0f, 0.0f}, 1.0f, 96, 24);
+    s.add_cylinder({0.0f, -30.0f, -6.0f}, {0.0f, 30.0f, -6.0f}, 1.0f, 96, 24);
+    return s;
+}
+
+} // namespace
+
+// Paper Fig. 6 scene with contour margins: the farther tube (depth 16) must keep its margin on
+// both sides, above, below and next to the nearer tube. With a world extrusion fixed for the camera
+// distance (min_extrusion_px = 0, the former behaviour) its contour quads were thinner than a pixel
+// and the margin was missing along whole silhouettes.
+TEST(CompositeVk, CrossingTubesKeepTheirMarginsOnBothSides) {
+    CompositeRunner runner;
+    CompositeView view = two_tube_view();
+    CompositeParams p = plain(ramus::passes::kStyleContour);
+    p.contour.chroma_depth = false;
+    p.contour.colour = {0.0f, 0.0f, 0.0f};
+    p.contour.width = 4.0f;
+    const CompositeResult r = runner.run(crossing_tubes(), p, view);
+    // Rows above and below the near tube: the far tube's left and right margins.
+    for (int y : {30, 60, 88, 152, 180, 210}) {
+        int left = 0, right = 0;
+        const int cx = view.width / 2;
+        int a = cx, b = cx;
+        while (a > 0 && r.mask[r.at(a - 1, y)] != 0) {
+            --a;
+        }
+        while (b + 1 < r.width && r.mask[r.at(b + 1, y)] != 0) {
+            ++b;
+        }
+        for (int x = a; x <= b; ++x) {
+            if (r.mask[r.at(x, y)] == 128 && luminance(r, r.at(x, y)) < 0.5f) {
+                (x < cx ? left : right) += 1;
+            }
+        }
+        if (std::getenv("RAMUS_CROSSING_DEBUG")) {
+            for (int x = a - 3; x <= b + 3; ++x) {
+                std::printf("%d:%d/%.2f ", x, r.mask[r.at(x, y)], r.depth[r.at(x, y)]);
+            }
+            std::printf("\n");
+        }
+        std::printf(
+            "[ crossing ] row %d: far tube columns %d..%d, margin %d px left, %d px right\n", y, a,
+            b, left, right);
+        EXPECT_NEAR(left, 4, 1) << "row " << y;
+        EXPECT_NEAR(right, 4, 1) << "row " << y;
+    }
+    EXPECT_EQ(runner.validation_messages(), 0u);
+}
+
+// The scalar legend's labels (the project's 3x5 font, shaders/common/style_font.glsl): max, mid
+// and min to the left of the bar; each label's ink spans exactly its text's width (4 px per
+// character less the last gap) and the font's 5 rows, so the three different strings are told
+// apart by their extents.
+TEST(CompositeVk, LegendLabelsShowMinMidMax) {
+    using ramus::passes::legend_label;
+    EXPECT_EQ(legend_label(-2.5f), "-2.5");
+    EXPECT_EQ(legend_label(1500.0f), "1.5E+03");
+    EXPECT_EQ(legend_label(748.75f), "749");
+    EXPECT_EQ(legend_label(0.001978f), "0.00198");
+    EXPECT_EQ(legend_label(-1.234e-5f), "-1.2E-05");
+    EXPECT_EQ(ramus::passes::legend_label_codes(-2.5f), 0xffff5a2bu); // '-' '2' '.' '5'
+    CompositeRunner runner;
+    CompositeView view; // 320x240: font pixels of 1 screen pixel
+    CompositeParams p = plain(ramus::passes::kStyleScalar);
+    p.scalar_min = -2.5f;
+    p.scalar_max = 1500.0f;
+    const CompositeResult r = runner.run(horizontal_tube(), p, view);
+    const int x0 = 320 - 12 - 8, right = x0 - 3, y0 = 48, y1 = 192;
+    const int centres[3] = {y0, (y0 + y1) / 2, y1 - 1};
+    const int chars[3] = {7, 3, 4};
+    for (int i = 0; i < 3; ++i) {
+        int xa = 1 << 20, xb = -1, ya = 1 << 20, yb = -1;
+        for (int y = centres[i] - 6; y <= centres[i] + 6; ++y) {
+            for (int x = right - 40; x < right + 2; ++x) {
+                const std::size_t k = 4 * r.at(x, y);
+                if (r.rgba[k] == 0 && r.rgba[k + 1] == 0 && r.rgba[k + 2] == 0) { // the ink
+                    xa = std::min(xa, x);
+                    xb = std::max(xb, x);
+                    ya = std::min(ya, y);
+                    yb = std::max(yb, y);
+                }
+            }
+        }
+        std::printf("[ legend ] label %d: ink x %d..%d, y %d..%d\n", i, xa, xb, ya, yb);
+        EXPECT_EQ(xb, right - 1) << "label " << i << " is right-aligned";
+        EXPECT_EQ(xb - xa + 1, 4 * chars[i] - 1) << "label " << i;
+        EXPECT_EQ(yb - ya + 1, 5) << "label " << i;
+    }
+    EXPECT_EQ(runner.validation_messages(), 0u);
 }

@@ -68,6 +68,7 @@ struct CompositeView {
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovy = 2.0f * std::atan(0.1206f); // a radius-1 tube at distance 10 is ~100 px tall
     float extrusion = 0.01f;                // contour geometry, world units
+    float min_extrusion_px = 1.2f;          // ... and at least this many pixels (as ramus render)
     float depth_ref = 10.0f;
 };
 
@@ -124,6 +125,11 @@ public:
         cp.eye = cam.eye;
         cp.extrusion = view.extrusion;
         cp.triangle_count = mesh.index_count() / 3;
+        const auto pixel =
+            passes::perspective_pixel_scale(2.0f * std::atan(cam.tan_half_fov_y), extent.height);
+        cp.min_extrusion_px = view.min_extrusion_px;
+        cp.pixel_scale = pixel.scale;
+        cp.pixel_offset = pixel.offset;
         const auto co = passes::add_contour_pass(
             g, contour_, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
         passes::JfaParams jp;

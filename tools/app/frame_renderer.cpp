@@ -438,6 +438,13 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
     cp.projection = camera.projection;
     cp.eye = camera.eye;
     cp.extrusion = extrusion;
+    // Auto: 1.2 px at every depth, not only at the camera distance (farther parts would get
+    // sub-pixel quads that cover no pixel centre and lose their contour).
+    const passes::PixelScale contour_scale =
+        passes::perspective_pixel_scale(2.0f * std::atan(camera.tan_half_fov_y), options.height);
+    cp.min_extrusion_px = style.contour_extrusion > 0.0f ? 0.0f : 1.2f;
+    cp.pixel_scale = contour_scale.scale;
+    cp.pixel_offset = contour_scale.offset;
     cp.triangle_count = mesh.index_count() / 3;
     const passes::ContourOutputs co = passes::add_contour_pass(
         graph, contour_, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
