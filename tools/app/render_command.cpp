@@ -1,17 +1,23 @@
 // `ramus render MESH --out FILE.png [--size WxH] [--camera az,el[,dist]] [--attribute NAME]
 //               [--verbose] [--validate] [--graph FILE.dot]
 //               [--style a,b,... --style-file F --shading blinn|none --texture FILE
-//                --scalar NAME|FILE --KEY VALUE ...]`
+//                --scalar NAME|FILE --KEY VALUE ...] [--features auto|FILE.ply --marker-size PX]`
 // Headless: reads the mesh, renders the frame on the Vulkan device and writes the PNG. With any
 // style option the full illustrative frame (tools/app/style_options.h) is rendered, else the
-// plain headlight-shaded frame.
+// plain headlight-shaded frame. --features marks end-points, branch points and the root over the
+// frame (tools/app/feature_overlay.h): `auto` runs the `ramus param` pipeline (root detection,
+// U, U features) on the mesh and renders the cleaned mesh it computed on; FILE.ply is a PLY with
+// `feature` flags (the --out of ramus param), whose marked vertices are drawn at their
+// positions.
 #include "tools/app/commands.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
 #include "geometry/io/read_mesh.h"
 #include "tools/app/cli_options.h"
+#include "tools/app/feature_overlay.h"
 #include "tools/app/frame_renderer.h"
+#include "tools/app/param_report.h"
 
 #include <cstdio>
 #include <fstream>
@@ -32,6 +38,8 @@ struct RenderArgs {
     std::string graph;
     std::string dump;
     std::string up = "y";
+    std::string features;
+    double marker_size = 0.0;
     int repeat = 1;
     bool verbose = false;
     bool validate = false;
@@ -62,7 +70,37 @@ int run_render(const RenderArgs& args) {
     options.camera.up = parse_up_axis(args.up);
     const bool styled = wants_style(args.style) || !args.dump.empty();
     const StyleOptions style = styled ? resolve_style_options(args.style) : StyleOptions{};
-    const geometry::Mesh mesh = geometry::read_mesh(args.mesh);
+    if (!(args.marker_size >= 0.0 && args.marker_size <= 200.0)) {
+        throw std::invalid_argument("--marker-size must be within 0..200 pixels");
+    }
+    geometry::Mesh mesh;
+    std::vector<FeatureMarker> markers;
+    if (args.features == "auto") {
+        // The param pipeline: cleaned mesh, roots, root-detection end-points, U features.
+        ParamRequest request;
+        request.mesh = args.mesh;
+        request.components = geometry::ComponentSelection::all;
+        ParamResult result = run_param(request);
+        markers = markers_from_param(result);
+        if (args.verbose) {
+            const ParamTimings& t = result.timings;
+            std::fprintf(stderr,
+                         "ramus: features: %zu root(s), %zu end-points (sphere test), %zu "
+                         "end-points and %zu branch points (U); ms: contraction %.1f sphere test "
+                         "%.1f root curvature %.1f features %.1f total %.1f\n",
+                         result.roots.size(), result.endpoints.size(),
+                         result.feature_endpoints.size(), result.branch_points.size(),
+                         t.contraction, t.sphere_test, t.root_curvature, t.features, t.total);
+        }
+        mesh = std::move(result.mesh);
+        mesh.vertex_fields["u"] = result.U;
+    } else {
+        mesh = geometry::read_mesh(args.mesh);
+        if (!args.features.empty()) {
+            markers = markers_from_feature_field(
+                args.features == args.mesh ? mesh : geometry::read_mesh(args.features));
+        }
+    }
     if (args.verbose) {
         std::fprintf(stderr, "ramus: %s: %lld vertices, %lld triangles\n", args.mesh.c_str(),
                      static_cast<long long>(mesh.vertex_count()),
@@ -97,6 +135,18 @@ int run_render(const RenderArgs& args) {
             print_repeat_timings(repeats);
         }
         frame = std::move(repeats.back());
+        if (!args.features.empty()) {
+            // The frame's camera: the same spec, bounds and aspect as the renderer used.
+            const engine::CameraMatrices camera = engine::orbit_camera(
+                options.camera, gpu_mesh.bounds(), float(options.width) / float(options.height));
+            OverlayOptions overlay;
+            overlay.radius_px = args.marker_size;
+            const OverlayStats st = draw_feature_overlay(frame, camera, mesh, markers, overlay);
+            if (args.verbose) {
+                std::fprintf(stderr, "ramus: markers: %d visible, %d hidden, %d off screen\n",
+                             st.visible, st.hidden, st.off_screen);
+            }
+        }
         write_frame_png(args.out, frame);
         if (!args.graph.empty()) {
             std::ofstream dot(args.graph);
@@ -143,6 +193,11 @@ void add_render_command(CLI::App& root, CommandRun& run) {
                   "enable the Khronos validation layer; any message is an error");
     sub->add_option("--dump", args->dump,
                     "with a style: write mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm into DIR");
+    sub->add_option("--features", args->features,
+                    "mark end-points, branch points and the root: 'auto' (run root detection, U "
+                    "and U features) or a PLY with feature flags (ramus param --out)");
+    sub->add_option("--marker-size", args->marker_size,
+                    "feature marker radius in pixels (default: height/80, at least 4)");
     add_style_flags(*sub, args->style);
     sub->callback([&run, args] {
         run = [args] {
