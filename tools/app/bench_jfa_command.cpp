@@ -7,7 +7,12 @@
 // GPU timestamps around the JFA step dispatches (gpu_ms) and around the whole V computation
 // (seed init + steps + V resolve: v_ms); median/min over --runs runs after warm-up. The project's
 // CPU exact EDT (Felzenszwalb-Huttenlocher) runs on the same seed image for the JFA/EDT ratio.
-// Scene: procedurally rasterised branching tubes (engine/image/tube_scene.h) with a crossing.
+// Scene: the built-in demo vessel tree (geometry::make_demo_vessel_tree) framed as `ramus demo`
+// frames it, rasterised by the frame's own mask/depth and contour passes at each size (the
+// contour quads at least 1.2 px wide, as `ramus render`); `--scene tubes` gives the former
+// synthetic tube scene (engine/image/tube_scene.h). The default mode's cap is the widest tube's
+// half-width on screen (largest radius over the pixel size at the nearest depth) and the glow
+// radius (`--glow`, default: the styles' automatic radius, 3.8 r̄ at the camera distance).
 #include "engine/graph/render_graph.h"
 #include "engine/image/exact_edt.h"
 #include "engine/image/tube_scene.h"
@@ -16,9 +21,14 @@
 #include "engine/vulkan/image.h"
 #include "engine/vulkan/timestamps.h"
 #include "engine/vulkan/transfer.h"
+#include "geometry/shapes/tube_tree.h"
+#include "passes/contour_pass.h"
 #include "passes/jfa_pass.h"
+#include "passes/mask_depth_pass.h"
 #include "passes/v_resolve_pass.h"
 #include "tools/app/commands.h"
+#include "tools/app/frame_renderer.h"
+#include "tools/app/style_options.h"
 #include "tools/app/svg_plot.h"
 
 #include <sys/resource.h>
@@ -27,6 +37,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -43,9 +54,93 @@ struct Options {
     std::string plot;
     int runs = 7;
     int warmup = 2;
-    float glow_px = 24.0f;
+    float glow_px = 0.0f; ///< 0: automatic (default_glow_radius_px)
     unsigned extra = 0;
+    std::string scene = "tree";
 };
+
+/// One frame's JFA input: mask bytes (0 background, 128 surface, 255 contour), linear depth
+/// (contour pixels at the contour's depth), the depth reference, the pixel scale and the default
+/// mode's cap inputs.
+struct BenchScene {
+    std::vector<std::uint8_t> mask;
+    std::vector<float> depth;
+    float depth_ref = 1.0f;
+    passes::PixelScale scale{};
+    float widest_px = 0.0f;
+    float glow_px = 0.0f;
+};
+
+/// The demo tree rendered by the frame's raster and contour passes, read back.
+BenchScene tree_scene(engine::Context& ctx, engine::VulkanGraphBackend& backend,
+                      const engine::GpuMesh& mesh, double max_radius, double vessel_radius,
+                      std::uint32_t w, std::uint32_t h) {
+    passes::MaskDepthKernels raster(ctx);
+    passes::ContourKernels contour(ctx);
+    const FrameOptions options = demo_frame_options(w, h);
+    const engine::CameraMatrices camera =
+        engine::orbit_camera(options.camera, mesh.bounds(), float(w) / float(h));
+    BenchScene scene;
+    scene.depth_ref = camera.distance;
+    scene.scale = passes::perspective_pixel_scale(2.0f * std::atan(camera.tan_half_fov_y), h);
+    const float pixel_world = scene.scale.scale * camera.distance;
+    const float nearest = std::max(camera.distance - mesh.bounds().radius(), 1e-3f);
+    scene.widest_px = float(max_radius) / (scene.scale.scale * nearest);
+    scene.glow_px = default_glow_radius_px(vessel_radius, pixel_world, h);
+    const VkExtent2D extent{w, h};
+    const std::size_t n = std::size_t(w) * h;
+    engine::Buffer mask_rb(ctx, n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::Readback);
+    engine::Buffer depth_rb(ctx, 4 * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            engine::MemoryUsage::Readback);
+    engine::RenderGraph graph(backend);
+    const passes::MaskDepthInputs mi = passes::import_mesh(graph, mesh);
+    const passes::MaskDepthOutputs md = passes::add_mask_depth_pass(graph, raster, {camera}, mi);
+    passes::ContourParams cp;
+    cp.extent = extent;
+    cp.view = camera.view;
+    cp.projection = camera.projection;
+    cp.eye = camera.eye;
+    cp.extrusion = 1.2f * pixel_world;
+    cp.min_extrusion_px = 1.2f;
+    cp.pixel_scale = scene.scale.scale;
+    cp.pixel_offset = scene.scale.offset;
+    cp.triangle_count = mesh.index_count() / 3;
+    const passes::ContourOutputs co = passes::add_contour_pass(
+        graph, contour, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
+    auto import = [&](const char* name, engine::Buffer& b) {
+        engine::ImportedBuffer ib{};
+        ib.buffer = b.handle();
+        ib.size = b.size();
+        ib.final.stages = VK_PIPELINE_STAGE_2_HOST_BIT;
+        ib.final.access = VK_ACCESS_2_HOST_READ_BIT;
+        return graph.import_buffer(name, ib);
+    };
+    engine::BufferHandle mh = import("rb.mask", mask_rb), dh = import("rb.depth", depth_rb);
+    graph.add_pass(
+        "readback", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) {
+            b.read(co.mask, engine::Access::TransferSrc);
+            b.read(co.v_depth, engine::Access::TransferSrc);
+            mh = b.write(mh, engine::Access::TransferDst);
+            dh = b.write(dh, engine::Access::TransferDst);
+        },
+        [&, mask = co.mask, depth = co.v_depth](engine::PassContext& c) {
+            engine::cmd_copy_image_to_buffer(c.command_buffer(), c.image(mask),
+                                             VK_IMAGE_ASPECT_COLOR_BIT, extent, c.buffer(mh));
+            engine::cmd_copy_image_to_buffer(c.command_buffer(), c.image(depth),
+                                             VK_IMAGE_ASPECT_COLOR_BIT, extent, c.buffer(dh));
+        });
+    graph.compile(extent);
+    ctx.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd); });
+    scene.mask.resize(n);
+    scene.depth.resize(n);
+    std::memcpy(scene.mask.data(), mask_rb.mapped(), n);
+    std::memcpy(scene.depth.data(), depth_rb.mapped(), 4 * n);
+    for (std::uint8_t& m : scene.mask) {
+        m = m >= 192 ? 255 : (m >= 64 ? 128 : 0);
+    }
+    return scene;
+}
 
 struct Size {
     std::uint32_t w = 0, h = 0;
@@ -151,7 +246,10 @@ int run_bench(const Options& opt) {
         throw std::invalid_argument("--extra must be 0, 1 or 2");
     }
     if (!(opt.glow_px >= 0.0f) || opt.glow_px > 4096.0f) {
-        throw std::invalid_argument("--glow must be in [0, 4096] pixels");
+        throw std::invalid_argument("--glow must be in [0, 4096] pixels (0: automatic)");
+    }
+    if (opt.scene != "tree" && opt.scene != "tubes") {
+        throw std::invalid_argument("--scene must be tree or tubes");
     }
     engine::Context ctx;
     engine::VulkanGraphBackend backend(ctx);
@@ -160,6 +258,18 @@ int run_bench(const Options& opt) {
     engine::TimestampQueries queries(ctx, 4);
     const std::string device = ctx.device_name();
     std::fprintf(stderr, "device: %s\n", device.c_str());
+    const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
+    double max_radius = 0.0;
+    for (const geometry::TubeSegment& seg : tree.segments) {
+        for (double r : seg.radii) {
+            max_radius = std::max(max_radius, r);
+        }
+    }
+    const double vessel_radius = measure_mesh(tree.mesh.V, tree.mesh.F).radius;
+    const engine::GpuMesh tree_mesh = upload_mesh(ctx, tree.mesh);
+    std::fprintf(stderr, "scene: %s\n",
+                 opt.scene == "tree" ? "built-in demo tree (ramus demo framing)"
+                                     : "synthetic tubes (engine/image/tube_scene.h)");
     std::printf("%-10s %-8s %6s %10s %10s %10s %10s %10s %9s %8s %10s\n", "size", "mode", "passes",
                 "jfa_med", "jfa_min", "v_med", "wall_med", "cpu_med", "edt_ms", "jfa/edt",
                 "transient");
@@ -169,10 +279,24 @@ int run_bench(const Options& opt) {
     const float scene_depth = 10.0f;
     for (const Size sz : sizes) {
         const int w = int(sz.w), h = int(sz.h);
-        const auto tubes = engine::image::demo_tubes(w, h);
-        const passes::PixelScale scale = passes::perspective_pixel_scale(fovy, sz.h);
-        const engine::image::TubeScene scene =
-            engine::image::rasterize_tubes(w, h, tubes, scale.scale * scene_depth);
+        BenchScene scene;
+        if (opt.scene == "tree") {
+            scene = tree_scene(ctx, backend, tree_mesh, max_radius, vessel_radius, sz.w, sz.h);
+        } else {
+            const auto tubes = engine::image::demo_tubes(w, h);
+            scene.scale = passes::perspective_pixel_scale(fovy, sz.h);
+            scene.depth_ref = scene_depth;
+            const engine::image::TubeScene ts =
+                engine::image::rasterize_tubes(w, h, tubes, scene.scale.scale * scene_depth);
+            scene.mask = ts.mask;
+            scene.depth = ts.depth;
+            for (const auto& t : tubes) {
+                scene.widest_px = std::max(scene.widest_px, t.radius_px);
+            }
+            scene.glow_px = 24.0f;
+        }
+        const passes::PixelScale scale = scene.scale;
+        const float glow_px = opt.glow_px > 0.0f ? opt.glow_px : scene.glow_px;
         // CPU exact EDT on the same seeds (contour pixels).
         std::vector<std::uint8_t> seeds(scene.mask.size());
         int x0 = w, y0 = h, x1 = -1, y1 = -1;
@@ -210,18 +334,14 @@ int run_bench(const Options& opt) {
         for (const std::string& mode : modes) {
             passes::JfaParams p;
             p.extent = extent;
-            p.depth_ref = scene_depth;
+            p.depth_ref = scene.depth_ref;
             p.extra_passes = opt.extra;
             if (mode == "full-b1") {
                 p.max_block = 1; // register blocking off, for comparison
             }
             if (mode == "default" && x1 >= 0) {
-                float widest = 0.0f;
-                for (const auto& t : tubes) {
-                    widest = std::max(widest, t.radius_px);
-                }
-                const int g = int(std::ceil(opt.glow_px));
-                p.max_distance_px = std::uint32_t(std::max(std::ceil(widest), float(g)));
+                const int g = int(std::ceil(glow_px));
+                p.max_distance_px = std::uint32_t(std::max(std::ceil(scene.widest_px), float(g)));
                 const int rx0 = std::max(0, x0 - g), ry0 = std::max(0, y0 - g);
                 const int rx1 = std::min(w - 1, x1 + g), ry1 = std::min(h - 1, y1 + g);
                 p.region = {rx0, ry0, std::uint32_t(rx1 - rx0 + 1), std::uint32_t(ry1 - ry0 + 1)};
@@ -362,7 +482,11 @@ void add_bench_jfa_command(CLI::App& bench, CommandRun& run) {
         ->capture_default_str();
     sub->add_option("--warmup", opt->warmup, "untimed runs first")->capture_default_str();
     sub->add_option("--glow", opt->glow_px,
-                    "glow radius in pixels (default mode's background range)")
+                    "glow radius in pixels (default mode's background range; 0: the styles' "
+                    "automatic radius)")
+        ->capture_default_str();
+    sub->add_option("--scene", opt->scene,
+                    "tree (the built-in demo tree, framed as ramus demo) or tubes (synthetic)")
         ->capture_default_str();
     sub->add_option("--extra", opt->extra, "JFA+k extra passes (0, 1, 2)")->capture_default_str();
     sub->callback([&run, opt] {
