@@ -92,7 +92,14 @@ bool StylePanel::draw(StyleState& state, float model_radius, std::string& messag
         }
     }
     for (const std::string& group : groups) {
-        const ImGuiTreeNodeFlags flags = group == "surface" ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+        // The groups of the styles shown start open.
+        std::uint32_t group_bit = 0;
+        try {
+            group_bit = group == "surface" || group == "uv / u / v" ? 0 : parse_style_list(group);
+        } catch (const std::invalid_argument&) {
+        }
+        const ImGuiTreeNodeFlags flags =
+            group == "surface" || (group_bit & bits) != 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0;
         if (!ImGui::TreeNodeEx(group.c_str(), flags)) {
             continue;
         }

@@ -267,6 +267,8 @@ private:
     std::unique_ptr<ParamWorker> worker_;
     std::shared_ptr<const geometry::Mesh> mesh_; // the mesh on screen
     std::unique_ptr<engine::GpuMesh> gpu_mesh_;
+    std::vector<engine::MeshVertex> vertices_; // of mesh_ (kept for attribute-only updates)
+    std::vector<std::uint32_t> indices_;
     bool mesh_parameterized_ = false; // mesh_ is the worker's (cleaned) mesh
     engine::CameraMatrices last_camera_;
     VkExtent2D last_extent_{0, 0};
@@ -320,7 +322,25 @@ void Viewer::load_mesh() {
 
 void Viewer::upload(std::shared_ptr<const geometry::Mesh> mesh) {
     const auto t0 = Clock::now();
-    auto gpu = std::make_unique<engine::GpuMesh>(upload_mesh(*context_, *mesh));
+    // A new source changes only U: keep the vertices (normals are the costly part) and the
+    // indices of the same geometry and replace the attribute (upload_mesh's: "u", else 0).
+    const bool same_geometry =
+        mesh_ && !vertices_.empty() && mesh_->V.rows() == mesh->V.rows() &&
+        mesh_->F.rows() == mesh->F.rows() && (mesh_->V.array() == mesh->V.array()).all() &&
+        (mesh_->F.array() == mesh->F.array()).all() &&
+        (!mesh->vertex_fields.count("u") || mesh->vertex_fields.at("u").size() == mesh->V.rows());
+    if (!same_geometry) {
+        vertices_ = mesh_vertices(*mesh);
+        indices_ = mesh_indices(*mesh);
+    } else {
+        const auto u = mesh->vertex_fields.find("u");
+        for (std::size_t v = 0; v < vertices_.size(); ++v) {
+            vertices_[v].attribute = u == mesh->vertex_fields.end()
+                                         ? 0.0f
+                                         : static_cast<float>(u->second(Eigen::Index(v)));
+        }
+    }
+    auto gpu = std::make_unique<engine::GpuMesh>(*context_, vertices_, indices_);
     context_->wait_idle(); // the previous mesh may still be read by a frame in flight
     gpu_mesh_ = std::move(gpu);
     mesh_ = std::move(mesh);
@@ -491,6 +511,9 @@ void Viewer::draw_glyphs() {
 void Viewer::build_ui() {
     ImGui::SetNextWindowPos({8, 8}, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.8f);
+    // Never taller than the window: the style controls scroll.
+    ImGui::SetNextWindowSizeConstraints(
+        {0.0f, 0.0f}, {1e6f, std::max(64.0f, static_cast<float>(last_extent_.height) - 16.0f)});
     ImGui::Begin("ramus view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("%ux%u  %.1f fps  frame %.1f ms", last_extent_.width, last_extent_.height,
                 stats_.cpu_ms > 0 ? 1000.0 / stats_.cpu_ms : 0.0, stats_.cpu_ms);
