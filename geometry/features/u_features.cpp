@@ -149,25 +149,42 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         std::vector<int> region;
         std::vector<double> values;
         std::vector<char> seen(static_cast<std::size_t>(n), 0);
-        const double hood = options.curvature_neighbourhood * edge;
+        // Planar vertices (a flat cap's disc, |k| below that of a tube a quarter of the mesh
+        // wide) say nothing about the tube: they are skipped, and the neighbourhood doubles
+        // (up to 16×) until enough wall vertices are in it — a wide flat cap's centre is many
+        // edges from its wall.
+        const double kappa_floor = 4.0 / diagonal;
         for (const int v : features) {
-            region.assign(1, v);
-            seen[static_cast<std::size_t>(v)] = 1;
-            for (std::size_t q = 0; q < region.size(); ++q) {
-                const int a = region[q];
-                for (const int u : topo.one_ring(a)) {
-                    if (seen[static_cast<std::size_t>(u)] == 0 &&
-                        (mesh.V.row(u) - mesh.V.row(v)).norm() <= hood) {
-                        seen[static_cast<std::size_t>(u)] = 1;
-                        region.push_back(u);
+            double hood = options.curvature_neighbourhood * edge;
+            for (int grow = 0;; ++grow, hood *= 2.0) {
+                region.assign(1, v);
+                seen[static_cast<std::size_t>(v)] = 1;
+                for (std::size_t q = 0; q < region.size(); ++q) {
+                    const int a = region[q];
+                    for (const int u : topo.one_ring(a)) {
+                        if (seen[static_cast<std::size_t>(u)] == 0 &&
+                            (mesh.V.row(u) - mesh.V.row(v)).norm() <= hood) {
+                            seen[static_cast<std::size_t>(u)] = 1;
+                            region.push_back(u);
+                        }
                     }
                 }
+                values.clear();
+                for (const int u : region) {
+                    seen[static_cast<std::size_t>(u)] = 0;
+                    const double k =
+                        std::max(std::abs(curvature.k_min[u]), std::abs(curvature.k_max[u]));
+                    if (k > kappa_floor) {
+                        values.push_back(k);
+                    }
+                }
+                if (values.size() >= std::max<std::size_t>(3, region.size() / 4) || grow == 4) {
+                    break;
+                }
             }
-            values.clear();
-            for (const int u : region) {
-                seen[static_cast<std::size_t>(u)] = 0;
-                values.push_back(
-                    std::max(std::abs(curvature.k_min[u]), std::abs(curvature.k_max[u])));
+            if (values.empty()) {
+                reach.push_back(0.25 * diagonal);
+                continue;
             }
             // A low percentile: at a junction the widest tube there (the parent) sets the size.
             const std::size_t q = values.size() / 10;
@@ -224,14 +241,27 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         }
         out.branch_points.push_back(best);
     }
+    // Maxima on one boundary loop are the same (open) end.
+    std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
+    {
+        const auto& loops = topo.boundary_loops();
+        for (std::size_t l = 0; l < loops.size(); ++l) {
+            for (const int v : loops[l]) {
+                loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
+            }
+        }
+    }
     // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
-    // a branch length from any junction): dropped.
+    // a branch length from any junction): dropped. Not a maximum on a boundary loop: the loop
+    // is a clipped end whatever U does next to it (an oblique clip bends the isolines into a
+    // spurious saddle there).
     {
         std::vector<int> kept;
         std::vector<double> reach;
         for (std::size_t i = 0; i < maxima.size(); ++i) {
             bool paired = false;
-            for (std::size_t j = 0; !paired && j < saddles.size(); ++j) {
+            const bool on_loop = loop_of[static_cast<std::size_t>(maxima[i])] >= 0;
+            for (std::size_t j = 0; !on_loop && !paired && j < saddles.size(); ++j) {
                 paired = (mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
                          std::max(maximum_reach[i], saddle_reach[j]);
             }
@@ -242,16 +272,6 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         }
         maxima = std::move(kept);
         maximum_reach_kept = std::move(reach);
-    }
-    // Maxima on one boundary loop are the same (open) end.
-    std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
-    {
-        const auto& loops = topo.boundary_loops();
-        for (std::size_t l = 0; l < loops.size(); ++l) {
-            for (const int v : loops[l]) {
-                loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
-            }
-        }
     }
     for (const auto& group : cluster(mesh, maxima, maximum_reach_kept, &loop_of)) {
         int best = group.front();

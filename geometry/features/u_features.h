@@ -15,7 +15,8 @@
 // tube size at a feature is 1/κ, κ the 10th percentile over its neighbourhood of the larger
 // absolute principal curvature (Rusinkiewicz 2004, geometry/curvature): around a tube of radius ρ,
 // and in a junction's crotch, that is 1/ρ; the low percentile lets the widest tube at a junction
-// (the parent) set the size.
+// (the parent) set the size. Planar vertices (|κ| < 4 / bounding-box diagonal: a flat cap's disc)
+// are skipped, and the neighbourhood is doubled (up to 16×) until a quarter of it is tube wall.
 //
 // Input: a manifold triangle mesh (#V×3, #F×3) and U (#V, finite where defined; +inf marks
 // vertices of other components and is ignored).

@@ -9,12 +9,16 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 namespace ramus::geometry {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Below this size a back-substitution takes less than starting a thread costs.
+constexpr Eigen::Index kParallelSolveVertices = 20000;
 
 double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -178,7 +182,23 @@ ContractionResult contract_mesh(const Mesh& mesh, const ContractionOptions& opti
                               std::to_string(iter + 1));
         }
         rhs = wh2.asDiagonal() * P;
-        Eigen::MatrixX3d next = ldlt.solve(rhs);
+        // The three coordinates are independent back-substitutions on the one (read-only)
+        // factor: x and y on threads of their own on large meshes.
+        Eigen::MatrixX3d next(n, 3);
+        auto solve_column = [&](int c) {
+            next.col(c) = ldlt.solve(rhs.col(c));
+        };
+        if (n >= kParallelSolveVertices) {
+            std::thread x_thread(solve_column, 0);
+            std::thread y_thread(solve_column, 1);
+            solve_column(2);
+            x_thread.join();
+            y_thread.join();
+        } else {
+            for (int c = 0; c < 3; ++c) {
+                solve_column(c);
+            }
+        }
         if (!next.allFinite()) {
             throw SolverError("contraction: non-finite positions at iteration " +
                               std::to_string(iter + 1));
