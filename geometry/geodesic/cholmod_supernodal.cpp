@@ -155,8 +155,9 @@ CholmodFactor::~CholmodFactor() {
     cholmod_finish(&state_->common);
 }
 
-void CholmodFactor::factorize(const Eigen::SparseMatrix<double>& upper) {
+void CholmodFactor::factorize(const Eigen::SparseMatrix<double>& upper, const double* values) {
     cholmod_sparse a = view(upper);
+    a.x = const_cast<double*>(values);
     const BlasGuard guard;
     const int ok = cholmod_factorize(&a, state_->L, &state_->common);
     if (!ok || state_->common.status == CHOLMOD_NOT_POSDEF || state_->L->minor < state_->L->n) {

@@ -42,9 +42,10 @@ public:
     CholmodFactor(const CholmodFactor&) = delete;
     CholmodFactor& operator=(const CholmodFactor&) = delete;
 
-    /// LLᵀ of the matrix whose upper triangle is `upper` (the pattern analyzed). Throws
-    /// SolverError when it is not numerically positive definite.
-    void factorize(const Eigen::SparseMatrix<double>& upper);
+    /// LLᵀ of the matrix whose upper triangle has the pattern of `upper` (the one analyzed; its
+    /// values are ignored) and the values `values` (one per stored entry). Throws SolverError
+    /// when it is not numerically positive definite.
+    void factorize(const Eigen::SparseMatrix<double>& upper, const double* values);
     /// Solves A x = b in place (x of the matrix's size). Not thread-safe (shared workspace).
     void solve_in_place(Eigen::VectorXd& x) const;
 

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <numeric>
@@ -150,7 +149,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     };
     std::exception_ptr poisson_error;
     std::thread poisson_thread;
-    if (options.parallel && !std::getenv("RAMUS_DEBUG_SERIAL")) {
+    if (options.parallel) {
         poisson_thread = std::thread([&] {
             try {
                 factor_poisson();

@@ -155,10 +155,12 @@ void SharedPatternOrdering::count_fill(double stop_nonzeros) {
 }
 
 SharedPatternLdlt::SharedPatternLdlt(std::shared_ptr<const SharedPatternOrdering> ordering)
-    : ordering_(std::move(ordering)), upper_(ordering_->permuted_upper()) {
+    : ordering_(std::move(ordering)) {
     if (ordering_->backend() == LdltBackend::supernodal) {
+        // CHOLMOD copies what it needs: the values live only during factorize().
         cholmod_ = std::make_unique<CholmodFactor>(ordering_->cholmod_symbolic());
     } else {
+        upper_ = ordering_->permuted_upper();
         ldlt_.analyzePattern(upper_);
     }
     scratch_.resize(ordering_->size());
@@ -168,13 +170,17 @@ SharedPatternLdlt::~SharedPatternLdlt() = default;
 
 void SharedPatternLdlt::factorize(const double* values) {
     const std::vector<int>& map = ordering_->value_map();
+    if (cholmod_) {
+        std::vector<double> permuted(map.size());
+        for (size_t k = 0; k < map.size(); ++k) {
+            permuted[k] = values[map[k]];
+        }
+        cholmod_->factorize(ordering_->permuted_upper(), permuted.data());
+        return;
+    }
     double* dst = upper_.valuePtr();
     for (size_t k = 0; k < map.size(); ++k) {
         dst[k] = values[map[k]];
-    }
-    if (cholmod_) {
-        cholmod_->factorize(upper_);
-        return;
     }
     ldlt_.factorize(upper_);
     if (ldlt_.info() != Eigen::Success || !(ldlt_.vectorD().minCoeff() > 0.0)) {

@@ -123,6 +123,8 @@ int run_child(const BenchArgs& args) {
     double cpu0 = process_cpu_ms();
     const geometry::UResult first = geometry::compute_u(mesh, source, options);
     const double first_cpu = process_cpu_ms() - cpu0;
+    rusage first_usage{};
+    getrusage(RUSAGE_SELF, &first_usage); // what `ramus param` peaks at: one pipeline
     std::vector<double> g, c, f, p, total, cpu;
     for (int i = 0; i < args.repeats; ++i) {
         cpu0 = process_cpu_ms();
@@ -150,33 +152,35 @@ int run_child(const BenchArgs& args) {
     const geometry::HeatGeodesicSetupTimings& setup = solver.geodesic().setup_timings();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    nlohmann::json out = {{"mesh", args.child},
-                          {"vertices", mesh.V.rows()},
-                          {"triangles", mesh.F.rows()},
-                          {"load_ms", load},
-                          {"first", stage_json(first.timings)},
-                          {"warm",
-                           {{"geodesic", median(g)},
-                            {"curvature", median(c)},
-                            {"field", median(f)},
-                            {"poisson", median(p)},
-                            {"total", median(total)}}},
-                          {"first_cpu_ms", first_cpu},
-                          {"warm_cpu_ms", median(cpu)},
-                          {"new_source_ms", median(again)},
-                          {"new_source",
-                           {{"heat", median(heat)},
-                            {"normalize", median(normalize)},
-                            {"phi", median(phi)},
-                            {"field", median(field)},
-                            {"poisson", median(poisson)}}},
-                          {"backend", geometry::to_string(setup.backend)},
-                          {"factor_nonzeros", setup.factor_nonzeros},
-                          {"setup",
-                           {{"operators", setup.operators},
-                            {"ordering", setup.ordering},
-                            {"factorize", setup.factorize}}},
-                          {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
+    nlohmann::json out = {
+        {"mesh", args.child},
+        {"vertices", mesh.V.rows()},
+        {"triangles", mesh.F.rows()},
+        {"load_ms", load},
+        {"first", stage_json(first.timings)},
+        {"warm",
+         {{"geodesic", median(g)},
+          {"curvature", median(c)},
+          {"field", median(f)},
+          {"poisson", median(p)},
+          {"total", median(total)}}},
+        {"first_cpu_ms", first_cpu},
+        {"warm_cpu_ms", median(cpu)},
+        {"new_source_ms", median(again)},
+        {"new_source",
+         {{"heat", median(heat)},
+          {"normalize", median(normalize)},
+          {"phi", median(phi)},
+          {"field", median(field)},
+          {"poisson", median(poisson)}}},
+        {"backend", geometry::to_string(setup.backend)},
+        {"factor_nonzeros", setup.factor_nonzeros},
+        {"setup",
+         {{"operators", setup.operators},
+          {"ordering", setup.ordering},
+          {"factorize", setup.factorize}}},
+        {"first_peak_rss_mib", static_cast<double>(first_usage.ru_maxrss) / 1024.0},
+        {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
     std::printf("%s\n", out.dump().c_str());
     return 0;
 }
@@ -253,9 +257,9 @@ int run_bench(const BenchArgs& args) {
     }
     std::printf("U pipeline, ms (first = fresh process, warm = median of %d); source vertex 0\n",
                 args.repeats);
-    std::printf("%-26s %8s | %7s %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s %7s | %6s %5s\n", "mesh",
-                "tris", "geo1", "curv1", "field1", "pois1", "total1", "cpu1", "geo", "curv",
-                "field", "pois", "total", "cpu", "newsrc", "MiB");
+    std::printf("%-26s %8s | %7s %7s %7s %7s %7s %7s | %7s %7s %7s %7s %7s %7s | %6s %5s %5s\n",
+                "mesh", "tris", "geo1", "curv1", "field1", "pois1", "total1", "cpu1", "geo", "curv",
+                "field", "pois", "total", "cpu", "newsrc", "MiB1", "MiB");
     std::vector<nlohmann::json> rows;
     int failures = 0;
     for (const std::string& spec : meshes) {
@@ -274,15 +278,16 @@ int run_bench(const BenchArgs& args) {
         if (name.empty() || spec.find(':') != std::string::npos) {
             name = spec;
         }
-        std::printf(
-            "%-26s %8ld | %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f "
-            "%7.1f %7.1f | %6.1f %5.0f\n",
-            name.substr(0, 26).c_str(), j["triangles"].get<long>(), a["geodesic"].get<double>(),
-            a["curvature"].get<double>(), a["field"].get<double>(), a["poisson"].get<double>(),
-            a["total"].get<double>(), j["first_cpu_ms"].get<double>(), w["geodesic"].get<double>(),
-            w["curvature"].get<double>(), w["field"].get<double>(), w["poisson"].get<double>(),
-            w["total"].get<double>(), j["warm_cpu_ms"].get<double>(),
-            j["new_source_ms"].get<double>(), j["peak_rss_mib"].get<double>());
+        std::printf("%-26s %8ld | %7.1f %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f "
+                    "%7.1f %7.1f | %6.1f %5.0f %5.0f\n",
+                    name.substr(0, 26).c_str(), j["triangles"].get<long>(),
+                    a["geodesic"].get<double>(), a["curvature"].get<double>(),
+                    a["field"].get<double>(), a["poisson"].get<double>(), a["total"].get<double>(),
+                    j["first_cpu_ms"].get<double>(), w["geodesic"].get<double>(),
+                    w["curvature"].get<double>(), w["field"].get<double>(),
+                    w["poisson"].get<double>(), w["total"].get<double>(),
+                    j["warm_cpu_ms"].get<double>(), j["new_source_ms"].get<double>(),
+                    j["first_peak_rss_mib"].get<double>(), j["peak_rss_mib"].get<double>());
         std::fflush(stdout);
         j["name"] = name.substr(0, 26);
         rows.push_back(j);
@@ -309,7 +314,9 @@ int run_bench(const BenchArgs& args) {
     std::printf("(ms wall; cpu = process CPU ms over all threads, comparable on a loaded machine; "
                 "curvature and the Poisson factorization run on second threads, so total < sum "
                 "of stages; newsrc = a new source on the factored mesh; nnzL/n = factor entries "
-                "per vertex)\n");
+                "per vertex; MiB1 = peak resident memory after the first run, as `ramus param` has "
+                "it; MiB = "
+                "after all runs)\n");
     return failures == 0 ? 0 : 1;
 }
 

@@ -1,0 +1,113 @@
+// `ramus param` end to end, as a user runs it (the built binary): the PLY and JSON outputs of
+// ../shared/DESIGN.md ("param outputs") on a generated bent tube with a user root.
+#include "geometry/io/read_mesh.h"
+#include "geometry/io/write_mesh.h"
+#include "geometry/shapes/primitives.h"
+#include "tests/support/shared_data.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace ramus {
+namespace {
+
+int run_ramus(const std::string& args) {
+    const std::string cmd =
+        (test::binary_dir() / "ramus").string() + " " + args + " >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class ParamCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("ramus_param_cli_" + std::to_string(getpid()));
+        std::filesystem::create_directories(dir_);
+        mesh_ = geometry::make_bent_tube(0.5, 3.0, 2.0, 1.5, 24, true);
+        geometry::write_mesh(dir_ / "tube.ply", mesh_);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        std::filesystem::remove_all(dir_, ec);
+    }
+    std::filesystem::path dir_;
+    geometry::Mesh mesh_;
+};
+
+TEST_F(ParamCli, WritesThePlyAndTheReportOfTheDesign) {
+    const auto out = dir_ / "out.ply", report = dir_ / "report.json";
+    ASSERT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 0 --out " +
+                        out.string() + " --report " + report.string()),
+              0);
+
+    // PLY: binary little endian, float x y z geodesic u, uchar feature, list uchar int faces.
+    std::ifstream ply(out, std::ios::binary);
+    std::string header, line;
+    while (std::getline(ply, line) && line != "end_header") {
+        header += line + "\n";
+    }
+    EXPECT_NE(header.find("format binary_little_endian 1.0"), std::string::npos) << header;
+    for (const char* p :
+         {"property float x", "property float y", "property float z", "property float geodesic",
+          "property float u", "property uchar feature", "property list uchar int vertex_indices"}) {
+        EXPECT_NE(header.find(p), std::string::npos) << p << "\n" << header;
+    }
+    const geometry::Mesh written = geometry::read_mesh(out);
+    ASSERT_EQ(written.V.rows(), mesh_.V.rows()); // a clean generated tube: nothing removed
+    ASSERT_EQ(written.F.rows(), mesh_.F.rows());
+    const Eigen::VectorXd& G = written.vertex_fields.at("geodesic");
+    const Eigen::VectorXd& U = written.vertex_fields.at("u");
+    const Eigen::VectorXd& feature = written.vertex_fields.at("feature");
+
+    // JSON report.
+    std::ifstream in(report);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["mesh"]["vertices"].get<long>(), written.V.rows());
+    EXPECT_EQ(j["mesh"]["triangles"].get<long>(), written.F.rows());
+    EXPECT_EQ(j["mesh"]["components"].get<int>(), 1);
+    EXPECT_EQ(j["mesh"]["boundary_loops"].get<int>(), 0);
+    const int root = j["root"]["vertex"].get<int>();
+    EXPECT_EQ(j["root"]["source"].get<std::string>(), "user");
+    ASSERT_GE(root, 0);
+    ASSERT_LT(root, written.V.rows());
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(j["root"]["position"][k].get<double>(), written.V(root, k), 1e-6);
+    }
+    EXPECT_TRUE(j["endpoints"].is_array());
+    EXPECT_TRUE(j["features"]["endpoints"].is_array());
+    EXPECT_TRUE(j["features"]["branch_points"].is_array());
+    for (const char* t : {"load", "geodesic", "curvature", "field", "poisson", "contraction",
+                          "sphere_test", "total"}) {
+        ASSERT_TRUE(j["timings_ms"].contains(t)) << t;
+        EXPECT_GE(j["timings_ms"][t].get<double>(), 0.0) << t;
+    }
+
+    // Fields: G(root) = U(root) = 0, max U = max G (float precision), root flagged 3, an
+    // end-point (1) at the far end of the tube.
+    EXPECT_EQ(G[root], 0.0);
+    EXPECT_EQ(U[root], 0.0);
+    EXPECT_GT(G.maxCoeff(), 3.0);
+    EXPECT_NEAR(U.maxCoeff(), G.maxCoeff(), 1e-5 * G.maxCoeff());
+    EXPECT_EQ(feature[root], 3.0);
+    EXPECT_GE((feature.array() == 1.0).count(), 1);
+    for (int v : j["features"]["endpoints"]) {
+        EXPECT_EQ(feature[v], 1.0);
+    }
+}
+
+TEST_F(ParamCli, BadRootIsOneErrorLine) {
+    EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
+    EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root abc"), 1);
+    EXPECT_EQ(run_ramus("param " + (dir_ / "missing.ply").string() + " --root 0"), 1);
+}
+
+} // namespace
+} // namespace ramus
