@@ -160,3 +160,29 @@ TEST(StyleOptions, FlagsRegisterOnTheCommand) {
     EXPECT_TRUE(o.is_set("scalar-min"));
     EXPECT_FALSE(o.is_set("scalar-max"));
 }
+
+TEST(StyleOptions, LengthDefaultsScaleWithTheVesselRadiusAndKeepSetKeys) {
+    StyleOptions o;
+    ramus::app::set_style_parameter(o, "u-spacing", "7");
+    ramus::app::apply_length_defaults(o, 2.0);
+    EXPECT_FLOAT_EQ(o.params.hatching.frequency, 5.3f / 2.0f);
+    EXPECT_FLOAT_EQ(o.params.hatching.length, 0.45f * 2.0f);
+    EXPECT_FLOAT_EQ(o.params.v_max, 1.5f * 2.0f);
+    EXPECT_FLOAT_EQ(o.params.stipple_spacing, 0.045f * 2.0f);
+    EXPECT_FLOAT_EQ(o.params.u_spacing, 7.0f); // given explicitly: kept
+    int scaled = 0;
+    for (const auto& p : ramus::app::style_parameters()) {
+        if (p.radius_factor != 0.0f) {
+            ++scaled;
+            EXPECT_EQ(p.default_value, "auto") << p.key;
+            EXPECT_NE(p.help.find("r̄"), std::string::npos) << p.key;
+        }
+    }
+    EXPECT_EQ(
+        scaled,
+        14); // periods, v-max, spacings, hatching f and l, dash, arrow, decal, texture, stipple
+    // The glow: 3.8 r̄ at the reference depth, clamped to 0.2 of the height.
+    EXPECT_FLOAT_EQ(ramus::app::default_glow_radius_px(1.0, 0.1, 1080), 38.0f);
+    EXPECT_FLOAT_EQ(ramus::app::default_glow_radius_px(1.0, 0.001, 1080), 216.0f);
+    EXPECT_THROW(ramus::app::apply_length_defaults(o, 0.0), std::invalid_argument);
+}
