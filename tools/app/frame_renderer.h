@@ -122,9 +122,11 @@ public:
     RenderedFrame render(const engine::GpuMesh& mesh, const FrameOptions& options);
     /// The illustrative frame (DESIGN.md steps 1-6): mask/depth -> contour geometry -> depth-aware
     /// JFA -> V -> composite attributes -> composite with the given styles; auto style keys
-    /// (u-max, v-max, contour-near/far, scalar-min/max, contour-extrusion) are filled from the
-    /// mesh, the scalar and the camera. scalar: one value per mesh vertex. dump: if not empty,
-    /// writes DESIGN.md's intermediate buffers there (mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm).
+    /// (u-max, contour-near/far, scalar-min/max, contour-extrusion: 1.2 px at every depth) are
+    /// filled from the mesh, the scalar and the camera, and every unset world length and the glow
+    /// radius from r̄ (options.vessel_radius, else measure(mesh); apply_length_defaults). scalar:
+    /// one value per mesh vertex. dump: if not empty, writes DESIGN.md's intermediate buffers there
+    /// (mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm).
     RenderedFrame render_styled(const engine::GpuMesh& mesh, std::span<const float> scalar,
                                 const FrameOptions& options, const StyleOptions& style,
                                 const std::filesystem::path& dump = {});
