@@ -68,9 +68,12 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         throw InvalidInput("heat time factor must be positive");
     }
     auto t0 = Clock::now();
-    CotanLaplacianAssembler assembler(F, n); // validates indices
-    assembler.assemble(V);
-    L_ = assembler.matrix();
+    // The assembler (pattern, slots: ~80 B per triangle) is freed before the factorizations,
+    // which set the peak memory.
+    auto assembler = std::make_unique<CotanLaplacianAssembler>(F, n); // validates indices
+    assembler->assemble(V);
+    L_ = assembler->matrix();
+    const std::vector<int> diag = assembler->diagonal_slots();
     basis_ = geometry::gradient_basis(V, F);
     areas_ = geometry::face_areas(V, F);
     mass_ = Eigen::VectorXd::Zero(n);
@@ -97,7 +100,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     // Boundary edges: undirected edges (canonical slot: row < column) used by one face only.
     {
         std::vector<unsigned char> uses(static_cast<size_t>(L_.nonZeros()), 0);
-        const std::vector<int>& slots = assembler.edge_slots();
+        const std::vector<int>& slots = assembler->edge_slots();
         auto canonical = [&](Eigen::Index f, int k) {
             const int i = F(f, (k + 1) % 3), j = F(f, (k + 2) % 3);
             return i < j ? slots[6 * f + 2 * k] : slots[6 * f + 2 * k + 1];
@@ -119,6 +122,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         }
         boundary_count_ = std::count(boundary_.begin(), boundary_.end(), 1);
     }
+    assembler.reset();
     components_ = vertex_components(F, n);
     timings_.operators = ms_since(t0);
 
@@ -131,7 +135,6 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     t0 = Clock::now();
     const Eigen::Index nnz = L_.nonZeros();
     const double* Lv = L_.valuePtr();
-    const std::vector<int>& diag = assembler.diagonal_slots();
     const bool want_neumann = options.boundary != HeatBoundary::dirichlet || !has_boundary();
     const bool want_dirichlet = options.boundary != HeatBoundary::neumann && has_boundary();
     // Poisson −L + εM: on its own thread (or first) while the heat matrices factorize here.

@@ -2,17 +2,19 @@
 // Several sparse LDLᵀ factorizations of symmetric matrices that share one sparsity pattern
 // (the heat step M − tL, its Dirichlet variant and the Poisson matrix −L + εM all have the
 // pattern of L). The fill-reducing AMD ordering and the permuted pattern are computed once
-// (SharedPatternOrdering); each SharedPatternLdlt then only runs Eigen's cheap symbolic pass on the
-// pre-permuted upper triangle and factorizes values scattered straight into it — no second
-// ordering, no per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial LDLᵀ + AMD).
+// (SharedPatternOrdering; SuiteSparse AMD); each SharedPatternLdlt then only runs Eigen's cheap
+// symbolic pass on the pre-permuted upper triangle and factorizes values scattered straight into it
+// — no second ordering, no per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial
+// LDLᵀ + AMD).
 //
 // Backend: Eigen's simplicial LDLᵀ is fastest while the factor stays sparse (vessel trees up to a
 // few 10^5 vertices); grid-like meshes fill in far more (a 500k-vertex torus grid: ~47 s
 // simplicial) and go to CHOLMOD's supernodal LLᵀ (geometry/geodesic/cholmod_supernodal.h). The
-// automatic choice counts the factor's entries per column from the elimination tree right after
-// the ordering (O(nnz(L)), stopped early once the choice is clear) and estimates the flops
-// Σ c_j²: supernodal when flops / nnz(L) ≥ kSupernodalFlopsPerEntry (CHOLMOD's own switch is the
-// same ratio at 40; ours is higher because Eigen's simplicial code is faster than CHOLMOD's).
+// automatic choice takes the factor's size and flops Σ (c_j + 1)² that SuiteSparse AMD reports
+// with the ordering: supernodal when nnz(L) > kSupernodalEntriesPerColumn · n or flops / nnz(L) ≥
+// kSupernodalFlopsPerEntry (CHOLMOD's own switch is the same ratio at 40; ours is higher because
+// Eigen's simplicial code beats CHOLMOD's supernodal one on vessel trees: ../shared/SOLVERS.md).
+// Pulmonary tree (110k vertices): 25 entries per column, simplicial; torus grids: supernodal.
 #include "geometry/geodesic/cholmod_supernodal.h"
 
 #include <Eigen/SparseCholesky>
@@ -52,25 +54,21 @@ public:
     [[nodiscard]] const std::vector<int>& perm() const { return perm_; }
     /// The backend chosen (never automatic).
     [[nodiscard]] LdltBackend backend() const { return backend_; }
-    /// Entries of L below the diagonal and factorization flops from the elimination tree (with
-    /// a forced supernodal backend: CHOLMOD's stored entries and flops).
+    /// Entries of L below the diagonal and Σ (c_j + 1)² over its column counts c_j, for this
+    /// ordering (from AMD's symbolic count).
     [[nodiscard]] double factor_nonzeros() const { return factor_nonzeros_; }
     [[nodiscard]] double factor_flops() const { return factor_flops_; }
-    [[nodiscard]] bool fill_counted() const { return fill_counted_; }
     /// The CHOLMOD analysis (supernodal backend only, else null).
     [[nodiscard]] const std::shared_ptr<const CholmodSymbolic>& cholmod_symbolic() const {
         return symbolic_;
     }
 
 private:
-    void count_fill(double stop_flops);
-
     Eigen::SparseMatrix<double> upper_;
     std::vector<int> map_;
     std::vector<int> perm_;
     LdltBackend backend_ = LdltBackend::simplicial;
     double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
-    bool fill_counted_ = false;
     std::shared_ptr<const CholmodSymbolic> symbolic_;
 };
 

@@ -1,6 +1,6 @@
 // The sparse factorization backends (geometry/geodesic/shared_pattern_ldlt.h) agree: Eigen's
 // simplicial LDLᵀ and CHOLMOD's supernodal LLᵀ give the same G and U on closed and open meshes;
-// the elimination-tree fill count equals the entries of Eigen's factor; threads change nothing.
+// AMD's fill count equals the entries of Eigen's factor; threads change nothing.
 #include "geometry/error.h"
 #include "geometry/geodesic/heat_geodesic.h"
 #include "geometry/geodesic/shared_pattern_ldlt.h"
@@ -62,7 +62,6 @@ TEST(SolverBackend, FillCountMatchesEigensFactor) {
     const Mesh m = make_torus(3.0, 1.0, 40, 16);
     const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
     const SharedPatternOrdering ordering(L, LdltBackend::automatic);
-    ASSERT_TRUE(ordering.fill_counted());
     // Eigen's simplicial factor of the same permuted pattern stores exactly these entries.
     // Diagonally dominant values on the permuted pattern: no entry of L cancels to zero.
     Eigen::SparseMatrix<double> A = ordering.permuted_upper();

@@ -29,7 +29,9 @@ void prepare_heap(std::size_t expected_bytes) {
     // instead) and no trimming: freed solver temporaries are reused in place instead of being
     // unmapped and faulted in again.
     mallopt(M_MMAP_MAX, 0);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // −1: never trim (a finite threshold below the reservation would hand the whole advised
+    // block back to the kernel at the free() below, and the huge pages with it).
+    mallopt(M_TRIM_THRESHOLD, -1);
     // One arena for every thread: the curvature and factorization workers then allocate from the
     // prepared (huge-page, never trimmed) main heap instead of fresh mmap'd arenas that fault in
     // 4 KiB at a time. The threads allocate rarely and in large blocks: no lock contention.
