@@ -1,7 +1,9 @@
 // `ramus bench geometry [MESH...] [--repeats N]`: per-stage times of the U pipeline (load,
 // geodesic, curvature, field, poisson) for each mesh, measured in a fresh child process per mesh
 // (the first run, page faults included) and as the median of warm repeats in that process; a new
-// source on an already factored mesh (UCoordinateSolver::solve); peak resident memory (getrusage).
+// source on an already factored mesh (UCoordinateSolver::solve); peak resident memory (getrusage);
+// then, once, root detection (contraction, sphere test, clustering, curvature) and the U features
+// (`--root-detection off` skips them).
 // Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles) or `tree:T` (the
 // generated Y tube tree with about T triangles). Without MESH: the real meshes in
 // ../shared/data/meshes.
@@ -13,6 +15,7 @@
 #include "geometry/param/u_coordinate.h"
 #include "geometry/shapes/primitives.h"
 #include "geometry/shapes/tube_tree.h"
+#include "tools/app/bench_root_detection.h"
 #include "tools/app/param_report.h"
 
 #include <algorithm>
@@ -42,6 +45,7 @@ struct BenchArgs {
     std::vector<std::string> meshes;
     int repeats = 5;
     std::string backend = "automatic";
+    bool root_detection = true;
     std::string child; // internal: run one mesh and print a JSON line
 };
 
@@ -150,6 +154,16 @@ int run_child(const BenchArgs& args) {
         poisson.push_back(r.timings.poisson);
     }
     const geometry::HeatGeodesicSetupTimings& setup = solver.geodesic().setup_timings();
+    // Root detection (paper Sec. 3) and U features (4.1) last, so the U figures above are those
+    // of a process that has run nothing else. Meshes without tips (a torus) report why.
+    nlohmann::json roots;
+    if (args.root_detection) {
+        try {
+            roots = time_root_detection(mesh);
+        } catch (const std::exception& e) {
+            roots = {{"error", e.what()}};
+        }
+    }
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     nlohmann::json out = {
@@ -179,6 +193,7 @@ int run_child(const BenchArgs& args) {
          {{"operators", setup.operators},
           {"ordering", setup.ordering},
           {"factorize", setup.factorize}}},
+        {"root_detection", roots},
         {"first_peak_rss_mib", static_cast<double>(first_usage.ru_maxrss) / 1024.0},
         {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
     std::printf("%s\n", out.dump().c_str());
@@ -186,7 +201,8 @@ int run_child(const BenchArgs& args) {
 }
 
 // Runs `self bench geometry --child SPEC --repeats N`, returns its stdout.
-std::string run_in_child(const std::string& spec, int repeats, const std::string& backend) {
+std::string run_in_child(const std::string& spec, int repeats, const std::string& backend,
+                         bool root_detection) {
     int fds[2];
     if (pipe(fds) != 0) {
         throw std::runtime_error("bench: cannot create a pipe");
@@ -201,7 +217,8 @@ std::string run_in_child(const std::string& spec, int repeats, const std::string
         close(fds[1]);
         const std::string reps = std::to_string(repeats);
         execl("/proc/self/exe", "ramus", "bench", "geometry", "--child", spec.c_str(), "--repeats",
-              reps.c_str(), "--backend", backend.c_str(), static_cast<char*>(nullptr));
+              reps.c_str(), "--backend", backend.c_str(), "--root-detection",
+              root_detection ? "on" : "off", static_cast<char*>(nullptr));
         _exit(127);
     }
     close(fds[1]);
@@ -263,7 +280,8 @@ int run_bench(const BenchArgs& args) {
     std::vector<nlohmann::json> rows;
     int failures = 0;
     for (const std::string& spec : meshes) {
-        const std::string text = run_in_child(spec, args.repeats, args.backend);
+        const std::string text =
+            run_in_child(spec, args.repeats, args.backend, args.root_detection);
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(text);
@@ -311,6 +329,31 @@ int run_bench(const BenchArgs& args) {
             n["heat"].get<double>(), n["normalize"].get<double>(), n["phi"].get<double>(),
             n["field"].get<double>(), n["poisson"].get<double>(), j["new_source_ms"].get<double>());
     }
+    if (args.root_detection) {
+        std::printf("\nroot detection and U features, ms (one run after the U runs; "
+                    "end-points+root = contraction + sphere test + clustering + curvature + "
+                    "setup)\n");
+        std::printf("%-26s %8s | %7s %7s %7s %7s %7s | %9s %7s %7s | %5s %5s\n", "mesh", "vertices",
+                    "setup", "contr", "sphere", "cluster", "curv", "ends+root", "ufeat", "total",
+                    "ends", "iters");
+        for (const nlohmann::json& j : rows) {
+            const nlohmann::json& r = j["root_detection"];
+            if (r.contains("error")) {
+                std::printf("%-26s %8ld | n/a: %s\n", j["name"].get<std::string>().c_str(),
+                            j["vertices"].get<long>(), r["error"].get<std::string>().c_str());
+                continue;
+            }
+            const nlohmann::json& t = r["timings_ms"];
+            std::printf("%-26s %8ld | %7.1f %7.1f %7.1f %7.1f %7.1f | %9.1f %7.1f %7.1f | %5ld "
+                        "%5ld\n",
+                        j["name"].get<std::string>().c_str(), j["vertices"].get<long>(),
+                        t["setup"].get<double>(), t["contraction"].get<double>(),
+                        t["sphere_test"].get<double>(), t["clustering"].get<double>(),
+                        t["curvature"].get<double>(), t["endpoints_and_root"].get<double>(),
+                        t["u_features"].get<double>(), t["total"].get<double>(),
+                        r["endpoints"].get<long>(), r["contraction_iterations"].get<long>());
+        }
+    }
     std::printf("(ms wall; cpu = process CPU ms over all threads, comparable on a loaded machine; "
                 "curvature and the Poisson factorization run on second threads, so total < sum "
                 "of stages; newsrc = a new source on the factored mesh; nnzL/n = factor entries "
@@ -334,6 +377,9 @@ void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
         ->check(CLI::Range(1, 1000));
     sub->add_option("--backend", args->backend,
                     "sparse factorization: automatic | simplicial (Eigen) | supernodal (CHOLMOD)")
+        ->capture_default_str();
+    sub->add_option("--root-detection", args->root_detection,
+                    "also time root detection (contraction, sphere test) and U features: on|off")
         ->capture_default_str();
     sub->add_option("--child", args->child, "internal: benchmark one mesh in this process")
         ->group("");

@@ -396,7 +396,7 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
         engine::orbit_camera(options.camera, mesh.bounds(), aspect);
     const float radius = mesh.bounds().radius();
     const float pixel_world =
-        2.0f * camera.tan_half_fov_y * camera.distance / float(options.height);
+        2.0f * camera.tan_half_fov_y * camera.center_depth / float(options.height);
 
     // Auto keys from the frame: world lengths from r̄, glow radius from r̄ at the reference depth.
     const double vessel_radius =
@@ -412,10 +412,10 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
         params.u_max = std::max(mesh.attribute_max(), 1e-6f);
     }
     if (!style.is_set("contour-near")) {
-        params.contour.near_depth = std::max(camera.distance - 0.6f * radius, 1e-3f);
+        params.contour.near_depth = std::max(camera.center_depth - 0.6f * radius, 1e-3f);
     }
     if (!style.is_set("contour-far")) {
-        params.contour.far_depth = camera.distance + 0.6f * radius;
+        params.contour.far_depth = camera.center_depth + 0.6f * radius;
     }
     if (!style.is_set("scalar-min")) {
         params.scalar_min = *smin;
@@ -450,7 +450,7 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
         graph, contour_, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
     passes::JfaParams jp;
     jp.extent = extent;
-    jp.depth_ref = camera.distance;
+    jp.depth_ref = camera.center_depth;
     const passes::JfaOutputs jo = passes::add_jfa_pass(graph, jfa_, jp, {co.mask, co.v_depth});
     const passes::PixelScale scale =
         passes::perspective_pixel_scale(2.0f * std::atan(camera.tan_half_fov_y), options.height);

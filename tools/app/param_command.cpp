@@ -56,7 +56,7 @@ int run_param_command(const ParamArgs& args) {
     const auto file_size = std::filesystem::exists(args.mesh)
                                ? std::filesystem::file_size(args.mesh)
                                : std::uintmax_t{0};
-    prepare_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(file_size * 16, 4ull << 30)));
+    prepare_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(file_size * 128, 4ull << 30)));
 
     const ParamResult result = run_param(request);
     if (args.verbose) {

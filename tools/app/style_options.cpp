@@ -511,9 +511,16 @@ float default_glow_radius_px(double vessel_radius, double pixel_world, std::uint
 void validate_style_options(const StyleOptions& options) {
     passes::CompositeParams p = options.params;
     // Auto keys are filled by the frame; validate them only when given.
-    if (!options.is_set("contour-near") && !options.is_set("contour-far")) {
+    // With one of the pair given, the other is auto: stand in a value that orders after
+    // (or before) the given one, so only the given key's own range is checked.
+    const bool near_set = options.is_set("contour-near"), far_set = options.is_set("contour-far");
+    if (!near_set && !far_set) {
         p.contour.near_depth = 0.0f;
         p.contour.far_depth = 1.0f;
+    } else if (near_set && !far_set) {
+        p.contour.far_depth = p.contour.near_depth + 1.0f;
+    } else if (far_set && !near_set) {
+        p.contour.near_depth = 0.5f * p.contour.far_depth;
     }
     try {
         passes::validate_composite_params(p);
