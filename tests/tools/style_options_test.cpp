@@ -186,3 +186,19 @@ TEST(StyleOptions, LengthDefaultsScaleWithTheVesselRadiusAndKeepSetKeys) {
     EXPECT_FLOAT_EQ(ramus::app::default_glow_radius_px(1.0, 0.001, 1080), 216.0f);
     EXPECT_THROW(ramus::app::apply_length_defaults(o, 0.0), std::invalid_argument);
 }
+
+// contour-near/far are auto keys: one given alone is checked on its own range, and the pair is
+// ordered only when both are given.
+TEST(StyleOptions, ContourDepthRangeIsOrderedOnlyWhenBothAreSet) {
+    ramus::app::StyleOptions near_only;
+    ramus::app::set_style_parameter(near_only, "contour-near", "2.5");
+    EXPECT_NO_THROW(ramus::app::validate_style_options(near_only));
+    ramus::app::StyleOptions far_only;
+    ramus::app::set_style_parameter(far_only, "contour-far", "0.5");
+    EXPECT_NO_THROW(ramus::app::validate_style_options(far_only));
+    ramus::app::StyleOptions both = near_only;
+    ramus::app::set_style_parameter(both, "contour-far", "1.5");
+    EXPECT_THROW(ramus::app::validate_style_options(both), std::invalid_argument);
+    ramus::app::set_style_parameter(both, "contour-far", "4");
+    EXPECT_NO_THROW(ramus::app::validate_style_options(both));
+}
