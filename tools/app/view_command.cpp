@@ -18,7 +18,9 @@
 #include "tools/app/viewer/viewer_app.h"
 #endif
 
+#include <algorithm>
 #include <cmath>
+#include <malloc.h>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -55,6 +57,11 @@ bool on_off(const std::string& value, const char* option) {
 }
 
 int run_view(const ViewArgs& args) {
+    // A fixed mmap threshold (no dynamic growth) and no trimming below 256 MiB: each new source
+    // reuses the pages of the last one instead of faulting fresh ones in, while the Vulkan
+    // driver's large zeroed allocations still come from mmap.
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
 #if !defined(RAMUS_HAVE_VIEWER)
     (void)args;
     (void)on_off;

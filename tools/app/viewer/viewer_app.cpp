@@ -28,6 +28,7 @@
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 namespace ramus::app::viewer {
 namespace {
@@ -282,6 +283,7 @@ private:
     std::size_t script_next_ = 0;
     Clock::time_point pick_time_{};
     bool pick_pending_ = false;
+    bool cpu_device_ = false; ///< lavapipe: rendering competes with the solver for the cores
     double last_solve_ms_ = -1.0, last_pick_latency_ms_ = -1.0, last_upload_ms_ = 0.0;
     FrameStats stats_;
     std::vector<double> frame_ms_, gpu_ms_; // per frame with --frames (the first 3 are warm-up)
@@ -644,6 +646,7 @@ int Viewer::run() {
     {
         load_mesh();
         renderer_ = std::make_unique<FrameRenderer>(*context_);
+        cpu_device_ = context_->properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
         presenter_ = std::make_unique<Presenter>(*context_, *window_, vsync_);
         gui_ = std::make_unique<Gui>(*context_, *window_, *presenter_);
 
@@ -663,6 +666,14 @@ int Viewer::run() {
                 std::fprintf(stderr, "ramus: parameterization %s\n", status_.c_str());
             }
             take_param_result();
+            // On a CPU device (lavapipe) a frame takes the cores the new-source solve runs on:
+            // hold the frame, still polling events, until U arrives (at most 1 s). A GPU keeps
+            // rendering.
+            if (pick_pending_ && cpu_device_ && worker_ && !worker_->failed() &&
+                ms_between(pick_time_, Clock::now()) < 1000.0) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                continue;
+            }
             if (vsync_ != presenter_->swapchain().vsync()) {
                 presenter_->set_vsync(vsync_);
             }
