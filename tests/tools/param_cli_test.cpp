@@ -3,6 +3,7 @@
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
 #include "geometry/shapes/primitives.h"
+#include "tests/support/run_ramus.h"
 #include "tests/support/shared_data.h"
 
 #include <array>
@@ -19,10 +20,7 @@ namespace ramus {
 namespace {
 
 int run_ramus(const std::string& args) {
-    const std::string cmd =
-        (test::binary_dir() / "ramus").string() + " " + args + " >/dev/null 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return test::run_ramus(args).exit_code;
 }
 
 class ParamCli : public ::testing::Test {

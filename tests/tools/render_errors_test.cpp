@@ -1,6 +1,6 @@
 // `ramus render` / `ramus demo` bad input: one `ramus: error:` line on stderr and exit code 1,
 // never a crash, hang or huge allocation. None of these cases needs a Vulkan device.
-#include "tests/support/shared_data.h"
+#include "tests/support/run_ramus.h"
 
 #include <array>
 #include <cstdio>
@@ -9,23 +9,8 @@
 #include <string>
 
 namespace {
-struct Outcome {
-    int exit_code;
-    std::string stderr_text;
-};
-
-Outcome run_ramus(const std::string& args, const std::string& env = {}) {
-    const std::string cmd = env + " " + (ramus::test::binary_dir() / "ramus").string() + " " +
-                            args + " 2>&1 1>/dev/null";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (pipe && fgets(buf.data(), buf.size(), pipe)) {
-        out += buf.data();
-    }
-    const int status = pipe ? pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Outcome = ramus::test::RamusOutcome;
+using ramus::test::run_ramus;
 
 void expect_one_error_line(const Outcome& o, const std::string& fragment) {
     EXPECT_EQ(o.exit_code, 1) << o.stderr_text;

@@ -1,0 +1,32 @@
+#pragma once
+// Runs the built `ramus` binary as a user would, for the command-line tests: stdout is
+// discarded, stderr captured.
+#include "tests/support/shared_data.h"
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace ramus::test {
+
+struct RamusOutcome {
+    int exit_code = -1; ///< -1 when the process did not exit normally
+    std::string stderr_text;
+};
+
+/// `env` is prefixed to the command line (e.g. "VK_DRIVER_FILES=/nonexistent").
+inline RamusOutcome run_ramus(const std::string& args, const std::string& env = {}) {
+    const std::string cmd =
+        env + " " + (binary_dir() / "ramus").string() + " " + args + " 2>&1 1>/dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (pipe && fgets(buf.data(), buf.size(), pipe)) {
+        out += buf.data();
+    }
+    const int status = pipe ? pclose(pipe) : -1;
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+} // namespace ramus::test
