@@ -304,18 +304,25 @@ RenderedFrame FrameRenderer::render(const engine::GpuMesh& mesh, const FrameOpti
         graph, shade_, shade, {targets.normal, targets.depth, targets.attribute});
 
     add_readback_pass(graph, shaded, readback_);
-    graph.compile({options.width, options.height});
+    return execute_frame(options, start);
+}
 
+RenderedFrame FrameRenderer::execute_frame(const FrameOptions& options,
+                                           std::chrono::steady_clock::time_point start) {
+    engine::RenderGraph& graph = *graph_;
+    graph.compile({options.width, options.height});
     timestamps_.reset();
     context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
 
     RenderedFrame frame;
     frame.width = options.width;
     frame.height = options.height;
+    const std::size_t bytes = std::size_t{options.width} * options.height * 4;
     frame.rgba.resize(bytes);
     std::memcpy(frame.rgba.data(), readback_.mapped(), bytes);
     frame.gpu_timings = timestamps_.results();
-    frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    frame.wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return frame;
 }
 
@@ -511,17 +518,7 @@ RenderedFrame FrameRenderer::render_styled(const engine::GpuMesh& mesh,
                 }
             });
     }
-    graph.compile(extent);
-    timestamps_.reset();
-    context_.submit_once([&](VkCommandBuffer cmd) { graph.execute(cmd, &timestamps_); });
-
-    RenderedFrame frame;
-    frame.width = options.width;
-    frame.height = options.height;
-    frame.rgba.resize(bytes);
-    std::memcpy(frame.rgba.data(), readback_.mapped(), bytes);
-    frame.gpu_timings = timestamps_.results();
-    frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    RenderedFrame frame = execute_frame(options, start);
     if (!dump.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(dump, ec);

@@ -18,6 +18,7 @@
 #include "passes/v_resolve_pass.h"
 #include "tools/app/style_options.h"
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -136,6 +137,11 @@ public:
     MeshScale measure(const engine::GpuMesh& mesh);
 
 private:
+    /// Compiles and runs the recorded graph (it ends in the readback pass), waits, and copies
+    /// the frame out of the readback buffer; wall time counted from `start`.
+    RenderedFrame execute_frame(const FrameOptions& options,
+                                std::chrono::steady_clock::time_point start);
+
     engine::Context& context_;
     engine::VulkanGraphBackend backend_;
     passes::MaskDepthKernels mask_depth_;
