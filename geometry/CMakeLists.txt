@@ -10,11 +10,12 @@ if(EXISTS /usr/include/nanoflann.hpp)
     target_compile_definitions(ramus_geometry PRIVATE RAMUS_HAVE_NANOFLANN=1)
 endif()
 
-# CHOLMOD (SuiteSparse) for the supernodal factorization of fill-heavy matrices, AMD for the
-# ordering. Debian 12 ships
-# neither a CMake config nor a pkg-config file for it.
+# CHOLMOD (SuiteSparse) for the supernodal factorization of fill-heavy matrices, AMD and CAMD for
+# the orderings. Debian 12 ships neither a CMake config nor a pkg-config file for them.
 find_path(RAMUS_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(RAMUS_CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(RAMUS_AMD_LIBRARY amd REQUIRED)
+find_library(RAMUS_CAMD_LIBRARY camd REQUIRED)
 target_include_directories(ramus_geometry SYSTEM PRIVATE ${RAMUS_CHOLMOD_INCLUDE_DIR})
-target_link_libraries(ramus_geometry PRIVATE ${RAMUS_CHOLMOD_LIBRARY} ${RAMUS_AMD_LIBRARY})
+target_link_libraries(ramus_geometry PRIVATE ${RAMUS_CHOLMOD_LIBRARY} ${RAMUS_AMD_LIBRARY}
+    ${RAMUS_CAMD_LIBRARY})

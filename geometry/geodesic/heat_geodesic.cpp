@@ -127,10 +127,11 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     timings_.operators = ms_since(t0);
 
     t0 = Clock::now();
-    auto ordering = std::make_shared<const SharedPatternOrdering>(L_, options.backend);
+    auto ordering = std::make_shared<const SharedPatternOrdering>(L_, options.backend, &V);
     timings_.ordering = ms_since(t0);
     timings_.backend = ordering->backend();
     timings_.factor_nonzeros = ordering->factor_nonzeros();
+    timings_.nested_dissection = ordering->nested_dissection();
 
     t0 = Clock::now();
     const Eigen::Index nnz = L_.nonZeros();

@@ -8,9 +8,10 @@
 // geometry/operators. Meshes with boundary: the heat step is solved with Neumann and with
 // zero-Dirichlet conditions and the two are averaged (the paper's recommendation, Sec. 3.2);
 // a source on the boundary uses the Neumann solution alone. All factorizations are computed once
-// in the constructor (one AMD ordering shared by every matrix; Eigen's simplicial LDLᵀ or, for
-// fill-heavy meshes, CHOLMOD's supernodal LLᵀ — shared_pattern_ldlt.h; the Poisson matrix
-// factorizes on a second thread): each new source costs back-substitutions and O(#F) work only.
+// in the constructor (one fill-reducing ordering shared by every matrix; Eigen's simplicial LDLᵀ
+// or, for fill-heavy meshes, nested dissection and CHOLMOD's supernodal LLᵀ —
+// shared_pattern_ldlt.h; the Poisson matrix factorizes on a second thread): each new source costs
+// back-substitutions and O(#F) work only.
 //
 // Preconditions: F indices in range; every vertex in some face (clean_mesh guarantees it).
 // Several connected components are allowed: vertices the heat never reaches (other components,
@@ -51,7 +52,8 @@ struct HeatGeodesicSetupTimings {
     double ordering = 0.0;  ///< AMD ordering + permuted pattern (once for all matrices)
     double factorize = 0.0; ///< symbolic + numeric factorization of every matrix
     LdltBackend backend = LdltBackend::simplicial; ///< the backend used
-    double factor_nonzeros = 0.0; ///< entries of L below the diagonal (elimination-tree count)
+    double factor_nonzeros = 0.0;   ///< entries of L below the diagonal (elimination-tree count)
+    bool nested_dissection = false; ///< the ordering is nested dissection (else AMD)
 };
 
 /// Milliseconds of the last distance() call, per step.

@@ -1,6 +1,7 @@
 #include "geometry/geodesic/shared_pattern_ldlt.h"
 
 #include "geometry/error.h"
+#include "geometry/geodesic/nested_dissection.h"
 
 #include <algorithm>
 #include <amd.h>
@@ -31,7 +32,8 @@ LdltBackend parse_ldlt_backend(const std::string& name) {
 }
 
 SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,
-                                             LdltBackend backend) {
+                                             LdltBackend backend,
+                                             const Eigen::MatrixX3d* positions) {
     const int n = static_cast<int>(pattern.rows());
     if (pattern.rows() != pattern.cols() || !pattern.isCompressed()) {
         throw SolverError("shared-pattern factorization needs a square compressed matrix");
@@ -46,13 +48,32 @@ SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& 
     if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) {
         throw SolverError("AMD ordering failed (status " + std::to_string(status) + ")");
     }
+    factor_nonzeros_ = info[AMD_LNZ];
+    // Σ (c_j + 1)² over the columns of L = 2·(LDLᵀ multiply-subtract pairs) + nnz(L) + n.
+    factor_flops_ = 2.0 * info[AMD_NMULTSUBS_LDL] + info[AMD_LNZ] + n;
+    if (backend == LdltBackend::automatic) {
+        const bool dense = factor_nonzeros_ > kSupernodalEntriesPerColumn * n;
+        backend_ =
+            dense || factor_flops_ >= kSupernodalFlopsPerEntry * std::max(factor_nonzeros_, 1.0)
+                ? LdltBackend::supernodal
+                : LdltBackend::simplicial;
+    } else {
+        backend_ = backend;
+    }
+    // A fill-heavy factor: nested dissection may need far fewer flops and entries (grids).
+    if (backend_ == LdltBackend::supernodal && positions != nullptr) {
+        FillReducingOrdering nd = nested_dissection_ordering(pattern, *positions);
+        if (nd.factor_flops < factor_flops_) {
+            order = std::move(nd.order);
+            factor_nonzeros_ = nd.factor_nonzeros;
+            factor_flops_ = nd.factor_flops;
+            nested_dissection_ = true;
+        }
+    }
     perm_.resize(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k) {
         perm_[order[k]] = k; // order[k] = the original row eliminated k-th
     }
-    factor_nonzeros_ = info[AMD_LNZ];
-    // Σ (c_j + 1)² over the columns of L = 2·(LDLᵀ multiply-subtract pairs) + nnz(L) + n.
-    factor_flops_ = 2.0 * info[AMD_NMULTSUBS_LDL] + info[AMD_LNZ] + n;
     // Entry (i, j) of A goes to (perm[i], perm[j]); keep the upper one of each symmetric pair.
     const int* outer = pattern.outerIndexPtr();
     const int* inner = pattern.innerIndexPtr();
@@ -101,15 +122,6 @@ SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& 
     std::copy(rows.begin(), rows.end(), upper_.innerIndexPtr());
     std::fill(upper_.valuePtr(), upper_.valuePtr() + nnz, 0.0);
 
-    if (backend == LdltBackend::automatic) {
-        const bool dense = factor_nonzeros_ > kSupernodalEntriesPerColumn * n;
-        backend_ =
-            dense || factor_flops_ >= kSupernodalFlopsPerEntry * std::max(factor_nonzeros_, 1.0)
-                ? LdltBackend::supernodal
-                : LdltBackend::simplicial;
-    } else {
-        backend_ = backend;
-    }
     if (backend_ == LdltBackend::supernodal) {
         symbolic_ = std::make_shared<const CholmodSymbolic>(upper_);
     }

@@ -2,10 +2,10 @@
 // Several sparse LDLᵀ factorizations of symmetric matrices that share one sparsity pattern
 // (the heat step M − tL, its Dirichlet variant and the Poisson matrix −L + εM all have the
 // pattern of L). The fill-reducing AMD ordering and the permuted pattern are computed once
-// (SharedPatternOrdering; SuiteSparse AMD); each SharedPatternLdlt then only runs Eigen's cheap
-// symbolic pass on the pre-permuted upper triangle and factorizes values scattered straight into it
-// — no second ordering, no per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial
-// LDLᵀ + AMD).
+// (SharedPatternOrdering; SuiteSparse AMD, or geometric nested dissection where that fills in
+// less); each SharedPatternLdlt then only runs Eigen's cheap symbolic pass on the pre-permuted
+// upper triangle and factorizes values scattered straight into it — no second ordering, no
+// per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial LDLᵀ + AMD).
 //
 // Backend: Eigen's simplicial LDLᵀ is fastest while the factor stays sparse (vessel trees up to a
 // few 10^5 vertices); grid-like meshes fill in far more (a 500k-vertex torus grid: ~47 s
@@ -42,8 +42,12 @@ class SharedPatternOrdering {
 public:
     /// `pattern`: a square, compressed, structurally symmetric matrix with every diagonal entry
     /// stored (values ignored). Runs the CHOLMOD analysis too when the backend is supernodal.
+    /// `positions` (one point per row, e.g. the mesh vertices): when given and the factor is
+    /// fill-heavy (supernodal), geometric nested dissection (nested_dissection.h) is tried too
+    /// and kept when it needs fewer flops than AMD.
     explicit SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,
-                                   LdltBackend backend = LdltBackend::automatic);
+                                   LdltBackend backend = LdltBackend::automatic,
+                                   const Eigen::MatrixX3d* positions = nullptr);
 
     [[nodiscard]] Eigen::Index size() const { return upper_.rows(); }
     /// Upper triangle of P·A·Pᵀ (pattern only; values are scratch).
@@ -58,6 +62,8 @@ public:
     /// ordering (from AMD's symbolic count).
     [[nodiscard]] double factor_nonzeros() const { return factor_nonzeros_; }
     [[nodiscard]] double factor_flops() const { return factor_flops_; }
+    /// Whether the ordering in use is the nested dissection one (else AMD).
+    [[nodiscard]] bool nested_dissection() const { return nested_dissection_; }
     /// The CHOLMOD analysis (supernodal backend only, else null).
     [[nodiscard]] const std::shared_ptr<const CholmodSymbolic>& cholmod_symbolic() const {
         return symbolic_;
@@ -69,6 +75,7 @@ private:
     std::vector<int> perm_;
     LdltBackend backend_ = LdltBackend::simplicial;
     double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
+    bool nested_dissection_ = false;
     std::shared_ptr<const CholmodSymbolic> symbolic_;
 };
 

@@ -1,0 +1,123 @@
+// Geometric nested dissection (geometry/geodesic/nested_dissection.h): a valid permutation on
+// every input, its reported fill is the fill of the factor it produces, it beats minimum degree
+// on grids (the reason it exists), and the geodesic solver uses it there with unchanged results.
+#include "geometry/geodesic/heat_geodesic.h"
+#include "geometry/geodesic/nested_dissection.h"
+#include "geometry/geodesic/shared_pattern_ldlt.h"
+#include "geometry/operators/cotan_laplacian.h"
+#include "geometry/shapes/primitives.h"
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <gtest/gtest.h>
+#include <numeric>
+
+namespace ramus::geometry {
+namespace {
+
+bool is_permutation_of_n(const std::vector<int>& order, int n) {
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<int> expected(static_cast<size_t>(n));
+    std::iota(expected.begin(), expected.end(), 0);
+    return sorted == expected;
+}
+
+// Entries below the diagonal of the Cholesky factor of A (pattern) eliminated in `order`,
+// counted by Eigen's own symbolic factorization.
+double eigen_factor_nonzeros(const Eigen::SparseMatrix<double>& pattern,
+                             const std::vector<int>& order) {
+    const int n = static_cast<int>(pattern.rows());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n);
+    for (int k = 0; k < n; ++k) {
+        P.indices()[order[k]] = k; // row order[k] goes to k
+    }
+    Eigen::SparseMatrix<double> A(n, n);
+    A = pattern.twistedBy(P);
+    // Diagonally dominant values: no entry of the factor cancels to zero.
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
+            it.valueRef() = it.row() == it.col() ? 100.0 : -1.0;
+        }
+    }
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+        ldlt(A);
+    EXPECT_EQ(ldlt.info(), Eigen::Success);
+    const Eigen::SparseMatrix<double> L = ldlt.matrixL();
+    return static_cast<double>(L.nonZeros() - n); // Eigen stores the unit diagonal
+}
+
+TEST(NestedDissection, ReportsTheFillOfTheFactorItProduces) {
+    const Mesh m = make_torus(3.0, 1.0, 90, 40);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    const FillReducingOrdering nd = nested_dissection_ordering(L, m.V, 64);
+    ASSERT_TRUE(is_permutation_of_n(nd.order, static_cast<int>(L.rows())));
+    EXPECT_EQ(nd.factor_nonzeros, eigen_factor_nonzeros(L, nd.order));
+    EXPECT_GT(nd.factor_flops, nd.factor_nonzeros);
+}
+
+TEST(NestedDissection, FillsInLessThanMinimumDegreeOnAGrid) {
+    // A 200×200 torus grid (40k vertices): AMD 52 entries per column and 6.4e8 flops,
+    // dissection 49 and 4.0e8 (at 500k vertices: 85 vs 64, 4.5e10 vs 1.8e10).
+    const Mesh m = make_torus(3.0, 1.0, 200, 200);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    const SharedPatternOrdering amd(L, LdltBackend::supernodal);
+    const FillReducingOrdering nd = nested_dissection_ordering(L, m.V);
+    EXPECT_FALSE(amd.nested_dissection());
+    EXPECT_LT(nd.factor_nonzeros, 0.96 * amd.factor_nonzeros());
+    EXPECT_LT(nd.factor_flops, 0.7 * amd.factor_flops());
+    // Given the positions, the supernodal ordering takes the dissection.
+    const SharedPatternOrdering chosen(L, LdltBackend::supernodal, &m.V);
+    EXPECT_TRUE(chosen.nested_dissection());
+    EXPECT_EQ(chosen.factor_nonzeros(), nd.factor_nonzeros);
+}
+
+TEST(NestedDissection, KeepsMinimumDegreeWhereItIsBetter) {
+    // A thin open tube (a path-like graph): AMD's banded order is hard to beat.
+    const Mesh m = make_cylinder(0.1, 40.0, 12, 400, false);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    const SharedPatternOrdering amd(L, LdltBackend::supernodal);
+    const SharedPatternOrdering chosen(L, LdltBackend::supernodal, &m.V);
+    EXPECT_LE(chosen.factor_flops(), amd.factor_flops());
+    if (!chosen.nested_dissection()) {
+        EXPECT_EQ(chosen.factor_nonzeros(), amd.factor_nonzeros());
+    }
+}
+
+TEST(NestedDissection, HandlesCoincidentPointsAndSeveralComponents) {
+    // Two tori side by side, then every position collapsed to one point (no axis can cut).
+    Mesh a = make_torus(3.0, 1.0, 40, 20);
+    const Mesh b = make_torus(3.0, 1.0, 30, 12);
+    const Eigen::Index na = a.V.rows();
+    Mesh both;
+    both.V.resize(na + b.V.rows(), 3);
+    both.V << a.V, (b.V.rowwise() + Eigen::RowVector3d(10.0, 0.0, 0.0));
+    both.F.resize(a.F.rows() + b.F.rows(), 3);
+    both.F << a.F, (b.F.array() + static_cast<int>(na)).matrix();
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(both.V, both.F);
+    const int n = static_cast<int>(L.rows());
+    const FillReducingOrdering apart = nested_dissection_ordering(L, both.V, 32);
+    EXPECT_TRUE(is_permutation_of_n(apart.order, n));
+    EXPECT_EQ(apart.factor_nonzeros, eigen_factor_nonzeros(L, apart.order));
+    const Eigen::MatrixX3d collapsed = Eigen::MatrixX3d::Zero(n, 3);
+    const FillReducingOrdering flat = nested_dissection_ordering(L, collapsed, 32);
+    EXPECT_TRUE(is_permutation_of_n(flat.order, n));
+    EXPECT_EQ(flat.factor_nonzeros, eigen_factor_nonzeros(L, flat.order));
+}
+
+TEST(NestedDissection, GeodesicsAreUnchangedByTheOrdering) {
+    // Same matrices, another elimination order: G agrees with the simplicial AMD solve.
+    const Mesh m = make_torus(3.0, 1.0, 100, 100); // dissection: 0.63× AMD's flops
+    HeatGeodesicOptions simplicial, supernodal;
+    simplicial.backend = LdltBackend::simplicial;
+    supernodal.backend = LdltBackend::supernodal;
+    const HeatGeodesicSolver a(m.V, m.F, simplicial);
+    const HeatGeodesicSolver b(m.V, m.F, supernodal);
+    EXPECT_FALSE(a.setup_timings().nested_dissection);
+    EXPECT_TRUE(b.setup_timings().nested_dissection);
+    const Eigen::VectorXd ga = a.distance(17), gb = b.distance(17);
+    EXPECT_LT((ga - gb).cwiseAbs().maxCoeff(), 1e-8 * ga.maxCoeff());
+}
+
+} // namespace
+} // namespace ramus::geometry
