@@ -172,23 +172,36 @@ void CholmodFactor::factorize(const Eigen::SparseMatrix<double>& upper, const do
 }
 
 void CholmodFactor::solve_in_place(Eigen::VectorXd& x) const {
+    solve_columns_in_place(x.data(), x.size(), 1);
+}
+
+void CholmodFactor::solve_in_place(Eigen::MatrixXd& X) const {
+    solve_columns_in_place(X.data(), X.rows(), X.cols());
+}
+
+void CholmodFactor::solve_columns_in_place(double* x, Eigen::Index rows,
+                                           Eigen::Index columns) const {
     State& s = *state_;
     const auto n = static_cast<size_t>(s.L->n);
-    if (static_cast<size_t>(x.size()) != n) {
+    const auto k = static_cast<size_t>(columns);
+    if (static_cast<size_t>(rows) != n) {
         throw SolverError("CHOLMOD solve: right-hand side has the wrong length");
     }
+    if (s.b != nullptr && s.b->ncol != k) {
+        cholmod_free_dense(&s.b, &s.common);
+    }
     if (s.b == nullptr) {
-        s.b = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, &s.common);
+        s.b = cholmod_allocate_dense(n, k, n, CHOLMOD_REAL, &s.common);
         if (s.b == nullptr) {
             throw SolverError("CHOLMOD: out of memory allocating the solve workspace");
         }
     }
-    std::memcpy(s.b->x, x.data(), n * sizeof(double));
+    std::memcpy(s.b->x, x, n * k * sizeof(double));
     const BlasGuard guard;
     if (!cholmod_solve2(CHOLMOD_A, s.L, s.b, nullptr, &s.x, nullptr, &s.y, &s.e, &s.common)) {
         throw SolverError("CHOLMOD solve failed (status " + std::to_string(s.common.status) + ")");
     }
-    std::memcpy(x.data(), s.x->x, n * sizeof(double));
+    std::memcpy(x, s.x->x, n * k * sizeof(double));
 }
 
 } // namespace ramus::geometry

@@ -48,8 +48,13 @@ public:
     void factorize(const Eigen::SparseMatrix<double>& upper, const double* values);
     /// Solves A x = b in place (x of the matrix's size). Not thread-safe (shared workspace).
     void solve_in_place(Eigen::VectorXd& x) const;
+    /// Solves A X = B in place for the columns of X (#rows = the matrix's size; one supernodal
+    /// sweep for all columns). Not thread-safe (shared workspace).
+    void solve_in_place(Eigen::MatrixXd& X) const;
 
 private:
+    void solve_columns_in_place(double* x, Eigen::Index rows, Eigen::Index columns) const;
+
     struct State;
     std::shared_ptr<const CholmodSymbolic> symbolic_;
     std::unique_ptr<State> state_;

@@ -5,8 +5,15 @@
 
 #include <algorithm>
 #include <amd.h>
+#include <thread>
 
 namespace ramus::geometry {
+namespace {
+
+// Below this size a simplicial back-substitution takes less than starting a thread costs.
+constexpr Eigen::Index kParallelSolveRows = 20000;
+
+} // namespace
 
 const char* to_string(LdltBackend backend) {
     switch (backend) {
@@ -184,6 +191,45 @@ Eigen::VectorXd SharedPatternLdlt::solve(const Eigen::VectorXd& b) const {
     Eigen::VectorXd x;
     solve(b, x);
     return x;
+}
+
+void SharedPatternLdlt::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X) const {
+    const std::vector<int>& p = ordering_->perm();
+    const Eigen::Index n = ordering_->size();
+    Eigen::MatrixXd& Y = columns_scratch_;
+    Y.resize(n, 3);
+    for (int c = 0; c < 3; ++c) {
+        for (Eigen::Index i = 0; i < n; ++i) {
+            Y(p[i], c) = B(i, c);
+        }
+    }
+    if (cholmod_) {
+        cholmod_->solve_in_place(Y);
+    } else {
+        auto solve_column = [&](int c) {
+            auto y = Y.col(c);
+            ldlt_.matrixL().solveInPlace(y);
+            y.array() /= ldlt_.vectorD().array();
+            ldlt_.matrixU().solveInPlace(y);
+        };
+        if (n >= kParallelSolveRows) {
+            std::thread first(solve_column, 0);
+            std::thread second(solve_column, 1);
+            solve_column(2);
+            first.join();
+            second.join();
+        } else {
+            for (int c = 0; c < 3; ++c) {
+                solve_column(c);
+            }
+        }
+    }
+    X.resize(n, 3);
+    for (int c = 0; c < 3; ++c) {
+        for (Eigen::Index i = 0; i < n; ++i) {
+            X(i, c) = Y(p[i], c);
+        }
+    }
 }
 
 } // namespace ramus::geometry

@@ -90,6 +90,9 @@ public:
     /// Solves A x = b (b and x of length size(); may not alias).
     void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+    /// Solves A X = B for three right-hand sides at once (one supernodal sweep, or the three
+    /// simplicial back-substitutions on threads of their own on large systems).
+    void solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X) const;
 
 private:
     std::shared_ptr<const SharedPatternOrdering> ordering_;
@@ -98,6 +101,7 @@ private:
         ldlt_;
     std::unique_ptr<CholmodFactor> cholmod_; // supernodal backend
     mutable Eigen::VectorXd scratch_;
+    mutable Eigen::MatrixXd columns_scratch_;
 };
 
 } // namespace ramus::geometry

@@ -1,24 +1,22 @@
 #include "geometry/skeleton/mesh_contraction.h"
 
 #include "geometry/error.h"
+#include "geometry/geodesic/shared_pattern_ldlt.h"
 #include "geometry/operators/cotan_laplacian.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
-#include <thread>
+#include <vector>
 
 namespace ramus::geometry {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Below this size a back-substitution takes less than starting a thread costs.
-constexpr Eigen::Index kParallelSolveVertices = 20000;
 
 double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -73,29 +71,35 @@ ContractionResult contract_mesh(const Mesh& mesh, const ContractionOptions& opti
     const int* L_outer = L.outerIndexPtr();
     const int* L_inner = L.innerIndexPtr();
 
-    // Pattern of N = LᵀL = L² (L symmetric), lower triangle, compressed; the diagonal is always
-    // stored because L's is.
+    // Pattern of N: that of L (implicit flow) or of LᵀL = L² (L symmetric), both triangles
+    // stored, compressed; the diagonal is always stored because L's is.
     const bool least_squares = options.system == ContractionSystem::least_squares;
     Eigen::SparseMatrix<double> N;
     if (!least_squares) {
-        N = L.triangularView<Eigen::Lower>();
-        N.makeCompressed();
+        N = L;
     } else {
         Eigen::SparseMatrix<double> ones = L;
         std::fill(ones.valuePtr(), ones.valuePtr() + ones.nonZeros(), 1.0);
-        const Eigen::SparseMatrix<double> full = ones * ones;
-        N = full.triangularView<Eigen::Lower>();
-        N.makeCompressed();
+        N = ones * ones;
     }
+    N.makeCompressed();
     const int* N_outer = N.outerIndexPtr();
     const int* N_inner = N.innerIndexPtr();
-    double* N_values = N.valuePtr();
-
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-    ldlt.analyzePattern(N);
-    if (ldlt.info() != Eigen::Success) {
-        throw SolverError("contraction: symbolic analysis failed");
+    std::vector<int> N_diagonal(static_cast<size_t>(n));
+    for (Eigen::Index k = 0; k < n; ++k) {
+        for (int s = N_outer[k]; s < N_outer[k + 1]; ++s) {
+            if (N_inner[s] == k) {
+                N_diagonal[k] = s;
+            }
+        }
     }
+    std::vector<double> N_values(static_cast<size_t>(N.nonZeros()));
+    // One ordering for every iteration (the pattern never changes): AMD, or nested dissection
+    // with CHOLMOD's supernodal factorization on fill-heavy (grid-like) meshes, where Eigen's
+    // simplicial factor of a 500k-vertex grid took ~25 s per iteration.
+    const auto ordering =
+        std::make_shared<const SharedPatternOrdering>(N, LdltBackend::automatic, &mesh.V);
+    SharedPatternLdlt ldlt(ordering);
 
     Eigen::VectorXd ring0;
     const double area0 = one_ring_areas(mesh.V, F, ring0);
@@ -146,59 +150,42 @@ ContractionResult contract_mesh(const Mesh& mesh, const ContractionOptions& opti
             w = std::min(w, options.max_attraction_weight);
             wh2[i] = w * w;
         }
-        // N = W_L²·L² + W_H², column by column: N(:,k) = Σ_{j ∈ col k} L(j,k)·L(:,j).
+        // N = W_L²·L² + W_H² (least squares) or W_H² − W_L·L (implicit flow), column by column;
+        // for L²: N(:,k) = Σ_{j ∈ col k} L(j,k)·L(:,j).
         const double wl2 = wl * wl;
-        for (Eigen::Index k = 0; !least_squares && k < n; ++k) {
-            // Lower part of column k of L: same order as N's (both sorted, diagonal first).
-            int t = N_outer[k];
-            for (int s = L_outer[k]; s < L_outer[k + 1]; ++s) {
-                if (L_inner[s] >= k) {
-                    N_values[t++] = -wl * Lv[s];
-                }
+        if (!least_squares) {
+            for (Eigen::Index s = 0; s < L.nonZeros(); ++s) {
+                N_values[s] = -wl * Lv[s]; // N has L's pattern, slot for slot
             }
-            N_values[N_outer[k]] += wh2[k];
         }
         for (Eigen::Index k = 0; least_squares && k < n; ++k) {
             for (int s = L_outer[k]; s < L_outer[k + 1]; ++s) {
                 const int j = L_inner[s];
                 const double ljk = Lv[s];
                 for (int t = L_outer[j]; t < L_outer[j + 1]; ++t) {
-                    if (L_inner[t] >= k) {
-                        acc[L_inner[t]] += ljk * Lv[t];
-                    }
+                    acc[L_inner[t]] += ljk * Lv[t];
                 }
             }
             for (int s = N_outer[k]; s < N_outer[k + 1]; ++s) {
                 N_values[s] = wl2 * acc[N_inner[s]];
                 acc[N_inner[s]] = 0.0;
             }
-            N_values[N_outer[k]] += wh2[k]; // first stored lower entry is the diagonal
+        }
+        for (Eigen::Index k = 0; k < n; ++k) {
+            N_values[N_diagonal[k]] += wh2[k];
         }
         const auto t_fact = Clock::now();
-        ldlt.factorize(N);
-        result.factorize_ms += ms_since(t_fact);
-        if (ldlt.info() != Eigen::Success) {
+        try {
+            ldlt.factorize(N_values.data());
+        } catch (const SolverError& e) {
             throw SolverError("contraction: factorization failed at iteration " +
-                              std::to_string(iter + 1));
+                              std::to_string(iter + 1) + " (" + e.what() + ")");
         }
+        result.factorize_ms += ms_since(t_fact);
         rhs = wh2.asDiagonal() * P;
-        // The three coordinates are independent back-substitutions on the one (read-only)
-        // factor: x and y on threads of their own on large meshes.
-        Eigen::MatrixX3d next(n, 3);
-        auto solve_column = [&](int c) {
-            next.col(c) = ldlt.solve(rhs.col(c));
-        };
-        if (n >= kParallelSolveVertices) {
-            std::thread x_thread(solve_column, 0);
-            std::thread y_thread(solve_column, 1);
-            solve_column(2);
-            x_thread.join();
-            y_thread.join();
-        } else {
-            for (int c = 0; c < 3; ++c) {
-                solve_column(c);
-            }
-        }
+        // The three coordinates share the one factor.
+        Eigen::MatrixX3d next;
+        ldlt.solve(rhs, next);
         if (!next.allFinite()) {
             throw SolverError("contraction: non-finite positions at iteration " +
                               std::to_string(iter + 1));

@@ -7,9 +7,10 @@
 // `laplace_weight_growth` per iteration; W_H,i = W_H,0·sqrt(A_i⁰ / A_iᵗ) with A_i the one-ring area
 // of vertex i. Iteration stops at an area-ratio threshold, an iteration cap, or when a step would
 // blow the bounding box up by more than 20% (kept: the step before). The sparsity pattern of LᵀL is
-// built and analysed (AMD) once; every iteration refills it and factorizes numerically (Eigen
-// SimplicialLDLT). Connectivity never changes: the result is the contracted position of every input
-// vertex.
+// built and ordered once (SharedPatternOrdering: AMD, or nested dissection on fill-heavy meshes);
+// every iteration refills it and factorizes numerically (Eigen's simplicial LDLᵀ, or CHOLMOD's
+// supernodal LLᵀ where the factor fills in). Connectivity never changes: the result is the
+// contracted position of every input vertex.
 //
 // Input: any triangle mesh (open boundaries and several components are fine; boundaries use the
 // natural Neumann Laplacian). Vertices in no face stay where they are.

@@ -4,8 +4,9 @@
 // source on an already factored mesh (UCoordinateSolver::solve); peak resident memory (getrusage);
 // then, once, root detection (contraction, sphere test, clustering, curvature) and the U features
 // (`--root-detection off` skips them).
-// Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles) or `tree:T` (the
-// generated Y tube tree with about T triangles). Without MESH: the real meshes in
+// Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles), `cylinder:NUxNV`
+// (an open cylinder grid with square cells and two boundary loops, 2·NU·NV triangles) or `tree:T`
+// (the generated Y tube tree with about T triangles). Without MESH: the real meshes in
 // ../shared/data/meshes.
 #include "tools/app/commands.h"
 
@@ -75,6 +76,16 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
         }
         return geometry::make_torus(3.0, 1.0, nu, nv);
     }
+    if (spec.rfind("cylinder:", 0) == 0) {
+        int nu = 0, nv = 0;
+        if (std::sscanf(spec.c_str() + 9, "%dx%d", &nu, &nv) != 2 || nu < 3 || nv < 1 ||
+            nu > 20000 || nv > 20000) {
+            throw std::invalid_argument(
+                "cylinder bench mesh must be cylinder:NUxNV with NU in 3..20000, NV in 1..20000");
+        }
+        const double pi = 3.14159265358979323846;
+        return geometry::make_cylinder(1.0, 2.0 * pi * nv / nu, nu, nv, false);
+    }
     if (spec.rfind("tree:", 0) == 0) {
         geometry::TubeTreeOptions opt;
         opt.target_triangles = std::stoi(spec.substr(5));
@@ -93,9 +104,9 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
 // Files count as the binary PLY they hold (~13 B per triangle and 6 B of vertex).
 std::size_t bench_heap_bytes(const std::string& spec) {
     std::uintmax_t triangles = 0;
-    if (spec.rfind("torus:", 0) == 0) {
+    if (spec.rfind("torus:", 0) == 0 || spec.rfind("cylinder:", 0) == 0) {
         int nu = 0, nv = 0;
-        std::sscanf(spec.c_str() + 6, "%dx%d", &nu, &nv);
+        std::sscanf(spec.c_str() + spec.find(':') + 1, "%dx%d", &nu, &nv);
         triangles = 2ull * static_cast<std::uintmax_t>(std::max(nu, 0)) * std::max(nv, 0);
     } else if (spec.rfind("tree:", 0) == 0) {
         triangles = std::strtoull(spec.c_str() + 5, nullptr, 10);
@@ -370,8 +381,9 @@ void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
     CLI::App* sub = bench.add_subcommand(
         "geometry", "time the U pipeline per stage (fresh process and warm), new-source cost, "
                     "peak memory");
-    sub->add_option("meshes", args->meshes,
-                    "mesh files, torus:NUxNV or tree:T (default: ../shared/data/meshes/*.ply)");
+    sub->add_option(
+        "meshes", args->meshes,
+        "mesh files, torus:NUxNV, cylinder:NUxNV or tree:T (default: ../shared/data/meshes/*.ply)");
     sub->add_option("--repeats", args->repeats, "warm repeats per mesh")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
