@@ -80,6 +80,29 @@ TEST(SolverBackend, FillCountMatchesEigensFactor) {
     EXPECT_GT(ordering.factor_flops(), ordering.factor_nonzeros());
 }
 
+TEST(SolverBackend, ThreeColumnSolveMatchesSingleSolves) {
+    // Large enough (> 20k rows) for the simplicial path's threads.
+    const Mesh m = make_torus(3.0, 1.0, 200, 110);
+    Eigen::SparseMatrix<double> A = cotan_laplacian(m.V, m.F);
+    A *= -1.0;
+    for (Eigen::Index i = 0; i < A.rows(); ++i) {
+        A.coeffRef(i, i) += 0.01; // −L + εI: positive definite, L's pattern
+    }
+    const Eigen::MatrixX3d B = Eigen::MatrixX3d::Random(A.rows(), 3);
+    for (LdltBackend backend : {LdltBackend::simplicial, LdltBackend::supernodal}) {
+        const auto ordering = std::make_shared<const SharedPatternOrdering>(A, backend, &m.V);
+        SharedPatternLdlt ldlt(ordering);
+        ldlt.factorize(A.valuePtr());
+        Eigen::MatrixX3d X;
+        ldlt.solve(B, X);
+        for (int c = 0; c < 3; ++c) {
+            const Eigen::VectorXd x = ldlt.solve(Eigen::VectorXd(B.col(c)));
+            EXPECT_LT((X.col(c) - x).cwiseAbs().maxCoeff(), 1e-12 * x.cwiseAbs().maxCoeff());
+        }
+        EXPECT_LT((A * X - B).cwiseAbs().maxCoeff(), 1e-9);
+    }
+}
+
 TEST(SolverBackend, ParseAndName) {
     for (LdltBackend b :
          {LdltBackend::automatic, LdltBackend::simplicial, LdltBackend::supernodal}) {
