@@ -127,7 +127,8 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     timings_.operators = ms_since(t0);
 
     t0 = Clock::now();
-    auto ordering = std::make_shared<const SharedPatternOrdering>(L_, options.backend, &V);
+    auto ordering =
+        std::make_shared<const SharedPatternOrdering>(L_, options.backend, &V, options.ordering);
     timings_.ordering = ms_since(t0);
     timings_.backend = ordering->backend();
     timings_.factor_nonzeros = ordering->factor_nonzeros();

@@ -41,6 +41,9 @@ struct HeatGeodesicOptions {
     HeatBoundary boundary = HeatBoundary::average;
     /// Sparse factorization backend (shared_pattern_ldlt.h); automatic picks from the fill.
     LdltBackend backend = LdltBackend::automatic;
+    /// Fill-reducing ordering (shared_pattern_ldlt.h); automatic tries nested dissection on
+    /// fill-heavy meshes.
+    FillOrdering ordering = FillOrdering::automatic;
     /// Factorize the Poisson matrix on a second thread while this one factorizes the heat step
     /// (the factorizations are independent; results are identical either way).
     bool parallel = true;

@@ -38,9 +38,32 @@ LdltBackend parse_ldlt_backend(const std::string& name) {
                        "'");
 }
 
+const char* to_string(FillOrdering ordering) {
+    switch (ordering) {
+    case FillOrdering::amd:
+        return "amd";
+    case FillOrdering::nested_dissection:
+        return "nested-dissection";
+    case FillOrdering::automatic:
+        break;
+    }
+    return "automatic";
+}
+
+FillOrdering parse_fill_ordering(const std::string& name) {
+    for (FillOrdering o :
+         {FillOrdering::automatic, FillOrdering::amd, FillOrdering::nested_dissection}) {
+        if (name == to_string(o)) {
+            return o;
+        }
+    }
+    throw InvalidInput("fill-reducing ordering must be automatic, amd or nested-dissection, not '" +
+                       name + "'");
+}
+
 SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,
-                                             LdltBackend backend,
-                                             const Eigen::MatrixX3d* positions) {
+                                             LdltBackend backend, const Eigen::MatrixX3d* positions,
+                                             FillOrdering ordering) {
     const int n = static_cast<int>(pattern.rows());
     if (pattern.rows() != pattern.cols() || !pattern.isCompressed()) {
         throw SolverError("shared-pattern factorization needs a square compressed matrix");
@@ -67,10 +90,20 @@ SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& 
     } else {
         backend_ = backend;
     }
+    if (ordering == FillOrdering::nested_dissection && positions == nullptr) {
+        throw InvalidInput("nested dissection ordering needs vertex positions");
+    }
     // A fill-heavy factor: nested dissection may need far fewer flops and entries (grids).
-    if (backend_ == LdltBackend::supernodal && positions != nullptr) {
+    const bool try_dissection =
+        ordering == FillOrdering::nested_dissection ||
+        (ordering == FillOrdering::automatic && positions != nullptr &&
+         backend_ == LdltBackend::supernodal &&
+         factor_flops_ >= kDissectionFlopsPerEntry * static_cast<double>(pattern.nonZeros()));
+    if (try_dissection) {
         FillReducingOrdering nd = nested_dissection_ordering(pattern, *positions);
-        if (nd.factor_flops < factor_flops_) {
+        const bool better =
+            nd.factor_flops < factor_flops_ && nd.factor_nonzeros < factor_nonzeros_;
+        if (ordering == FillOrdering::nested_dissection || better) {
             order = std::move(nd.order);
             factor_nonzeros_ = nd.factor_nonzeros;
             factor_flops_ = nd.factor_flops;

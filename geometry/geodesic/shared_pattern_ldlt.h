@@ -35,19 +35,38 @@ enum class LdltBackend {
 const char* to_string(LdltBackend backend);
 LdltBackend parse_ldlt_backend(const std::string& name);
 
+enum class FillOrdering {
+    /// AMD; on fill-heavy (supernodal) factors whose AMD flops reach kDissectionFlopsPerEntry
+    /// per stored entry of A, nested dissection is tried too and kept when it needs fewer flops
+    /// and fewer entries.
+    automatic,
+    amd,               ///< SuiteSparse AMD only
+    nested_dissection, ///< geometric nested dissection + CAMD (needs positions)
+};
+
+/// "automatic" | "amd" | "nested-dissection"; parse throws InvalidInput on anything else.
+const char* to_string(FillOrdering ordering);
+FillOrdering parse_fill_ordering(const std::string& name);
+
 inline constexpr double kSupernodalFlopsPerEntry = 200.0;
 inline constexpr double kSupernodalEntriesPerColumn = 60.0;
+/// Dissection costs ~130 ns per stored entry of A here and saves ~40–60% of a grid's flops
+/// (≈ 2.5e10 per second and factorization); below this many AMD flops per entry it cannot pay
+/// back (100k-triangle torus grid: ~1700, not tried; 1M-triangle grids: 6000–13000, tried;
+/// 1M-triangle tube tree: ~2000, not tried).
+inline constexpr double kDissectionFlopsPerEntry = 3000.0;
 
 class SharedPatternOrdering {
 public:
     /// `pattern`: a square, compressed, structurally symmetric matrix with every diagonal entry
     /// stored (values ignored). Runs the CHOLMOD analysis too when the backend is supernodal.
-    /// `positions` (one point per row, e.g. the mesh vertices): when given and the factor is
-    /// fill-heavy (supernodal), geometric nested dissection (nested_dissection.h) is tried too
-    /// and kept when it needs fewer flops than AMD.
+    /// `positions` (one point per row, e.g. the mesh vertices) enable geometric nested
+    /// dissection (nested_dissection.h), chosen as FillOrdering says; without them the ordering
+    /// is AMD (InvalidInput if nested_dissection is asked for).
     explicit SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,
                                    LdltBackend backend = LdltBackend::automatic,
-                                   const Eigen::MatrixX3d* positions = nullptr);
+                                   const Eigen::MatrixX3d* positions = nullptr,
+                                   FillOrdering ordering = FillOrdering::automatic);
 
     [[nodiscard]] Eigen::Index size() const { return upper_.rows(); }
     /// Upper triangle of P·A·Pᵀ (pattern only; values are scratch).

@@ -1,6 +1,7 @@
 // Geometric nested dissection (geometry/geodesic/nested_dissection.h): a valid permutation on
 // every input, its reported fill is the fill of the factor it produces, it beats minimum degree
 // on grids (the reason it exists), and the geodesic solver uses it there with unchanged results.
+#include "geometry/error.h"
 #include "geometry/geodesic/heat_geodesic.h"
 #include "geometry/geodesic/nested_dissection.h"
 #include "geometry/geodesic/shared_pattern_ldlt.h"
@@ -57,31 +58,41 @@ TEST(NestedDissection, ReportsTheFillOfTheFactorItProduces) {
 }
 
 TEST(NestedDissection, FillsInLessThanMinimumDegreeOnAGrid) {
-    // A 200×200 torus grid (40k vertices): AMD 52 entries per column and 6.4e8 flops,
-    // dissection 49 and 4.0e8 (at 500k vertices: 85 vs 64, 4.5e10 vs 1.8e10).
-    const Mesh m = make_torus(3.0, 1.0, 200, 200);
+    // A 300×300 torus grid (90k vertices): AMD 60 entries per column and 2.1e9 flops (3400 per
+    // entry of A: dissection is tried), dissection 53 and 1.4e9 (at 500k vertices: 85 vs 64,
+    // 4.5e10 vs 1.8e10).
+    const Mesh m = make_torus(3.0, 1.0, 300, 300);
     const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
     const SharedPatternOrdering amd(L, LdltBackend::supernodal);
     const FillReducingOrdering nd = nested_dissection_ordering(L, m.V);
     EXPECT_FALSE(amd.nested_dissection());
     EXPECT_LT(nd.factor_nonzeros, 0.96 * amd.factor_nonzeros());
     EXPECT_LT(nd.factor_flops, 0.7 * amd.factor_flops());
-    // Given the positions, the supernodal ordering takes the dissection.
+    // Given the positions, the automatic choice takes the dissection.
     const SharedPatternOrdering chosen(L, LdltBackend::supernodal, &m.V);
     EXPECT_TRUE(chosen.nested_dissection());
     EXPECT_EQ(chosen.factor_nonzeros(), nd.factor_nonzeros);
 }
 
-TEST(NestedDissection, KeepsMinimumDegreeWhereItIsBetter) {
-    // A thin open tube (a path-like graph): AMD's banded order is hard to beat.
-    const Mesh m = make_cylinder(0.1, 40.0, 12, 400, false);
+TEST(NestedDissection, IsNotTriedWhereItCannotPayBack) {
+    // 10k-vertex torus grid: AMD needs ~1000 flops per entry of A, dissection is not worth its
+    // own cost there; asked for explicitly, it is used.
+    const Mesh m = make_torus(3.0, 1.0, 100, 100);
     const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
-    const SharedPatternOrdering amd(L, LdltBackend::supernodal);
-    const SharedPatternOrdering chosen(L, LdltBackend::supernodal, &m.V);
-    EXPECT_LE(chosen.factor_flops(), amd.factor_flops());
-    if (!chosen.nested_dissection()) {
-        EXPECT_EQ(chosen.factor_nonzeros(), amd.factor_nonzeros());
+    const SharedPatternOrdering automatic(L, LdltBackend::supernodal, &m.V);
+    EXPECT_FALSE(automatic.nested_dissection());
+    EXPECT_LT(automatic.factor_flops(), kDissectionFlopsPerEntry * L.nonZeros());
+    const SharedPatternOrdering forced(L, LdltBackend::supernodal, &m.V,
+                                       FillOrdering::nested_dissection);
+    EXPECT_TRUE(forced.nested_dissection());
+    EXPECT_THROW(
+        SharedPatternOrdering(L, LdltBackend::supernodal, nullptr, FillOrdering::nested_dissection),
+        InvalidInput);
+    for (FillOrdering o :
+         {FillOrdering::automatic, FillOrdering::amd, FillOrdering::nested_dissection}) {
+        EXPECT_EQ(parse_fill_ordering(to_string(o)), o);
     }
+    EXPECT_THROW((void)parse_fill_ordering("metis"), InvalidInput);
 }
 
 TEST(NestedDissection, HandlesCoincidentPointsAndSeveralComponents) {
@@ -107,10 +118,11 @@ TEST(NestedDissection, HandlesCoincidentPointsAndSeveralComponents) {
 
 TEST(NestedDissection, GeodesicsAreUnchangedByTheOrdering) {
     // Same matrices, another elimination order: G agrees with the simplicial AMD solve.
-    const Mesh m = make_torus(3.0, 1.0, 100, 100); // dissection: 0.63× AMD's flops
+    const Mesh m = make_torus(3.0, 1.0, 100, 100);
     HeatGeodesicOptions simplicial, supernodal;
     simplicial.backend = LdltBackend::simplicial;
     supernodal.backend = LdltBackend::supernodal;
+    supernodal.ordering = FillOrdering::nested_dissection;
     const HeatGeodesicSolver a(m.V, m.F, simplicial);
     const HeatGeodesicSolver b(m.V, m.F, supernodal);
     EXPECT_FALSE(a.setup_timings().nested_dissection);

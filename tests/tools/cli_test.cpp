@@ -2,6 +2,7 @@
 // line.
 #include "tests/support/run_ramus.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -21,4 +22,24 @@ TEST(Cli, UnknownSubcommandIsUsageError) {
 
 TEST(Cli, HelpExitsZero) {
     EXPECT_EQ(run_ramus("--help").exit_code, 0);
+}
+
+TEST(Cli, BenchGeometryRejectsUnknownSolverNames) {
+    for (const char* args : {"bench geometry torus:20x10 --ordering metis",
+                             "bench geometry torus:20x10 --backend dense"}) {
+        const auto r = run_ramus(args);
+        EXPECT_EQ(r.exit_code, 1) << args;
+        EXPECT_EQ(r.stderr_text.rfind("ramus: error: ", 0), 0u) << r.stderr_text;
+        EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1);
+    }
+}
+
+TEST(Cli, BenchGeometryRunsEveryOrderingOnGeneratedMeshes) {
+    for (const char* ordering : {"automatic", "amd", "nested-dissection"}) {
+        const auto r = run_ramus(std::string("bench geometry torus:40x16 cylinder:40x10 "
+                                             "--repeats 1 --root-detection off --backend "
+                                             "supernodal --ordering ") +
+                                 ordering);
+        EXPECT_EQ(r.exit_code, 0) << ordering << ": " << r.stderr_text;
+    }
 }

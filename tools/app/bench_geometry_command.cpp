@@ -1,8 +1,9 @@
-// `ramus bench geometry [MESH...] [--repeats N]`: per-stage times of the U pipeline (load,
-// geodesic, curvature, field, poisson) for each mesh, measured in a fresh child process per mesh
-// (the first run, page faults included) and as the median of warm repeats in that process; a new
-// source on an already factored mesh (UCoordinateSolver::solve); peak resident memory (getrusage);
-// then, once, root detection (contraction, sphere test, clustering, curvature) and the U features
+// `ramus bench geometry [MESH...] [--repeats N] [--backend B] [--ordering O]`: per-stage times of
+// the U pipeline (load, geodesic, curvature, field, poisson) for each mesh, measured in a fresh
+// child process per mesh (the first run, page faults included) and as the median of warm repeats in
+// that process; a new source on an already factored mesh (UCoordinateSolver::solve); peak resident
+// memory (getrusage); then, once, root detection (contraction, sphere test, clustering, curvature)
+// and the U features
 // (`--root-detection off` skips them).
 // Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles), `cylinder:NUxNV`
 // (an open cylinder grid with square cells and two boundary loops, 2·NU·NV triangles) or `tree:T`
@@ -46,6 +47,7 @@ struct BenchArgs {
     std::vector<std::string> meshes;
     int repeats = 5;
     std::string backend = "automatic";
+    std::string ordering = "automatic";
     bool root_detection = true;
     std::string child; // internal: run one mesh and print a JSON line
 };
@@ -135,6 +137,7 @@ int run_child(const BenchArgs& args) {
     const int source = 0;
     geometry::UOptions options;
     options.heat.backend = geometry::parse_ldlt_backend(args.backend);
+    options.heat.ordering = geometry::parse_fill_ordering(args.ordering);
     double cpu0 = process_cpu_ms();
     const geometry::UResult first = geometry::compute_u(mesh, source, options);
     const double first_cpu = process_cpu_ms() - cpu0;
@@ -199,6 +202,7 @@ int run_child(const BenchArgs& args) {
           {"field", median(field)},
           {"poisson", median(poisson)}}},
         {"backend", geometry::to_string(setup.backend)},
+        {"ordering", setup.nested_dissection ? "nd" : "amd"},
         {"factor_nonzeros", setup.factor_nonzeros},
         {"setup",
          {{"operators", setup.operators},
@@ -212,8 +216,7 @@ int run_child(const BenchArgs& args) {
 }
 
 // Runs `self bench geometry --child SPEC --repeats N`, returns its stdout.
-std::string run_in_child(const std::string& spec, int repeats, const std::string& backend,
-                         bool root_detection) {
+std::string run_in_child(const std::string& spec, const BenchArgs& args) {
     int fds[2];
     if (pipe(fds) != 0) {
         throw std::runtime_error("bench: cannot create a pipe");
@@ -226,10 +229,10 @@ std::string run_in_child(const std::string& spec, int repeats, const std::string
         dup2(fds[1], STDOUT_FILENO);
         close(fds[0]);
         close(fds[1]);
-        const std::string reps = std::to_string(repeats);
+        const std::string reps = std::to_string(args.repeats);
         execl("/proc/self/exe", "ramus", "bench", "geometry", "--child", spec.c_str(), "--repeats",
-              reps.c_str(), "--backend", backend.c_str(), "--root-detection",
-              root_detection ? "on" : "off", static_cast<char*>(nullptr));
+              reps.c_str(), "--backend", args.backend.c_str(), "--ordering", args.ordering.c_str(),
+              "--root-detection", args.root_detection ? "on" : "off", static_cast<char*>(nullptr));
         _exit(127);
     }
     close(fds[1]);
@@ -278,7 +281,9 @@ int run_bench(const BenchArgs& args) {
     if (!args.child.empty()) {
         return run_child(args);
     }
-    (void)geometry::parse_ldlt_backend(args.backend); // a bad name fails before any child runs
+    // A bad name fails before any child runs.
+    (void)geometry::parse_ldlt_backend(args.backend);
+    (void)geometry::parse_fill_ordering(args.ordering);
     std::vector<std::string> meshes = args.meshes.empty() ? default_meshes() : args.meshes;
     if (meshes.empty()) {
         throw std::invalid_argument("no meshes given and none found in ../shared/data/meshes");
@@ -291,8 +296,7 @@ int run_bench(const BenchArgs& args) {
     std::vector<nlohmann::json> rows;
     int failures = 0;
     for (const std::string& spec : meshes) {
-        const std::string text =
-            run_in_child(spec, args.repeats, args.backend, args.root_detection);
+        const std::string text = run_in_child(spec, args);
         nlohmann::json j;
         try {
             j = nlohmann::json::parse(text);
@@ -324,21 +328,22 @@ int run_bench(const BenchArgs& args) {
     std::printf(
         "\nsetup and new source, ms (warm medians; newsrc = heat + normalize + phi + field + "
         "poisson)\n");
-    std::printf("%-26s %8s | %-10s %7s | %7s %7s %7s | %7s %7s %7s %7s %7s | %7s\n", "mesh",
-                "vertices", "backend", "nnzL/n", "ops", "order", "factor", "heat", "norm", "phi",
-                "field", "pois", "newsrc");
+    std::printf("%-26s %8s | %-10s %-5s %7s | %7s %7s %7s | %7s %7s %7s %7s %7s | %7s\n", "mesh",
+                "vertices", "backend", "order", "nnzL/n", "ops", "order", "factor", "heat", "norm",
+                "phi", "field", "pois", "newsrc");
     for (const nlohmann::json& j : rows) {
         const auto& s = j["setup"];
         const auto& n = j["new_source"];
         const double verts = std::max(1.0, j["vertices"].get<double>());
         std::printf(
-            "%-26s %8ld | %-10s %7.1f | %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f "
+            "%-26s %8ld | %-10s %-5s %7.1f | %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f "
             "| %7.1f\n",
             j["name"].get<std::string>().c_str(), j["vertices"].get<long>(),
-            j["backend"].get<std::string>().c_str(), j["factor_nonzeros"].get<double>() / verts,
-            s["operators"].get<double>(), s["ordering"].get<double>(), s["factorize"].get<double>(),
-            n["heat"].get<double>(), n["normalize"].get<double>(), n["phi"].get<double>(),
-            n["field"].get<double>(), n["poisson"].get<double>(), j["new_source_ms"].get<double>());
+            j["backend"].get<std::string>().c_str(), j["ordering"].get<std::string>().c_str(),
+            j["factor_nonzeros"].get<double>() / verts, s["operators"].get<double>(),
+            s["ordering"].get<double>(), s["factorize"].get<double>(), n["heat"].get<double>(),
+            n["normalize"].get<double>(), n["phi"].get<double>(), n["field"].get<double>(),
+            n["poisson"].get<double>(), j["new_source_ms"].get<double>());
     }
     if (args.root_detection) {
         std::printf("\nroot detection and U features, ms (one run after the U runs; "
@@ -367,8 +372,9 @@ int run_bench(const BenchArgs& args) {
     }
     std::printf("(ms wall; cpu = process CPU ms over all threads, comparable on a loaded machine; "
                 "curvature and the Poisson factorization run on second threads, so total < sum "
-                "of stages; newsrc = a new source on the factored mesh; nnzL/n = factor entries "
-                "per vertex; MiB1 = peak resident memory after the first run, as `ramus param` has "
+                "of stages; newsrc = a new source on the factored mesh; order = fill-reducing "
+                "ordering (amd, or nd = nested dissection); nnzL/n = factor entries per vertex; "
+                "MiB1 = peak resident memory after the first run, as `ramus param` has "
                 "it; MiB = "
                 "after all runs)\n");
     return failures == 0 ? 0 : 1;
@@ -389,6 +395,9 @@ void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
         ->check(CLI::Range(1, 1000));
     sub->add_option("--backend", args->backend,
                     "sparse factorization: automatic | simplicial (Eigen) | supernodal (CHOLMOD)")
+        ->capture_default_str();
+    sub->add_option("--ordering", args->ordering,
+                    "fill-reducing ordering: automatic | amd | nested-dissection")
         ->capture_default_str();
     sub->add_option("--root-detection", args->root_detection,
                     "also time root detection (contraction, sphere test) and U features: on|off")
