@@ -23,8 +23,11 @@ int find(std::vector<int>& parent, int x) {
     return x;
 }
 
-// Clusters of features closer than max(R_a, R_b); a sweep over x keeps it near-linear.
-// `same_group` (optional, per vertex, −1 = none): features with the same id always merge.
+// Clusters of features closer than max(R_a, R_b); a sweep over x keeps the pair search
+// near-linear. `same_group` (optional, per vertex, −1 = none): features with the same id always
+// merge, features with different ids never end up in one cluster (two boundary loops are two
+// ends, however close: vessels clipped side by side). Pairs are joined nearest first, so a
+// feature between two groups joins the nearer one.
 std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& features,
                                       const std::vector<double>& reach,
                                       const std::vector<int>* same_group = nullptr) {
@@ -37,10 +40,24 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
     const double max_reach = k > 0 ? *std::max_element(reach.begin(), reach.end()) : 0.0;
     std::vector<int> parent(k);
     std::iota(parent.begin(), parent.end(), 0);
+    // Group id of each union-find root (−1: none yet).
+    std::vector<int> group(k, -1);
+    if (same_group != nullptr) {
+        for (std::size_t i = 0; i < k; ++i) {
+            group[i] = (*same_group)[static_cast<std::size_t>(features[i])];
+        }
+    }
     auto unite = [&](std::size_t a, std::size_t b) {
         const int ra = find(parent, static_cast<int>(a));
         const int rb = find(parent, static_cast<int>(b));
-        parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+        const int ga = group[static_cast<std::size_t>(ra)];
+        const int gb = group[static_cast<std::size_t>(rb)];
+        if (ra == rb || (ga >= 0 && gb >= 0 && ga != gb)) {
+            return;
+        }
+        const int keep = std::min(ra, rb);
+        parent[static_cast<std::size_t>(std::max(ra, rb))] = keep;
+        group[static_cast<std::size_t>(keep)] = std::max(ga, gb);
     };
     if (same_group != nullptr) {
         std::vector<int> first(features.empty() ? 0 : mesh.V.rows(), -1);
@@ -56,6 +73,11 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
             }
         }
     }
+    struct Pair {
+        double d;
+        std::size_t a, b;
+    };
+    std::vector<Pair> pairs;
     for (std::size_t i = 0; i < k; ++i) {
         const std::size_t a = order[i];
         for (std::size_t j = i + 1; j < k; ++j) {
@@ -65,9 +87,15 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
             }
             const double d = (mesh.V.row(features[a]) - mesh.V.row(features[b])).norm();
             if (d <= std::max(reach[a], reach[b])) {
-                unite(a, b);
+                pairs.push_back({d, std::min(a, b), std::max(a, b)});
             }
         }
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+        return x.d < y.d || (x.d == y.d && (x.a < y.a || (x.a == y.a && x.b < y.b)));
+    });
+    for (const Pair& p : pairs) {
+        unite(p.a, p.b);
     }
     std::vector<std::vector<int>> groups;
     std::vector<int> group_of(k, -1);
@@ -95,7 +123,8 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         throw InvalidInput("u features: U has " + std::to_string(U.size()) + " values for " +
                            std::to_string(n) + " vertices");
     }
-    if (!(options.cluster_radius >= 0.0) || !(options.curvature_neighbourhood > 0.0)) {
+    if (!(options.cluster_radius >= 0.0) || !(options.curvature_neighbourhood > 0.0) ||
+        !(options.source_exclusion >= 0.0) || !(options.rim_exclusion >= 0.0)) {
         throw InvalidInput("u features: invalid options");
     }
     const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
@@ -208,7 +237,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         }
         return m;
     }();
-    auto keep_far = [&](std::vector<int>& features) {
+    auto keep_far = [&](std::vector<int>& features, std::vector<double>* radii = nullptr) {
         std::vector<double> radius = reach_of(features);
         std::vector<int> kept;
         std::vector<double> reach;
@@ -216,6 +245,9 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
             if (U[features[i]] - u_min >= options.source_exclusion * radius[i]) {
                 kept.push_back(features[i]);
                 reach.push_back(options.cluster_radius * radius[i]);
+                if (radii != nullptr) {
+                    radii->push_back(radius[i]);
+                }
             }
         }
         features = std::move(kept);
@@ -223,9 +255,57 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     };
     std::vector<int> saddles = out.saddles;
     std::vector<int> maxima = out.maxima;
-    const std::vector<double> saddle_reach = keep_far(saddles);
+    std::vector<double> saddle_radius;
+    const std::vector<double> saddle_reach = keep_far(saddles, &saddle_radius);
     const std::vector<double> maximum_reach = keep_far(maxima);
+    // A saddle right at an open rim is the rim's doing, not a junction's: an oblique clip bends
+    // the isolines into one next to the rim's highest point, and noise on the rim makes more (a
+    // real junction lies a tube radius or more from any clip). A saddle is at a rim when nearer
+    // to a boundary vertex than rim_exclusion × the local tube radius; a cluster whose
+    // representative is at a rim is no branch point. (Rim saddles still cluster: dropping them
+    // first would split a junction's cluster where one of them bridges it.)
+    std::vector<char> at_rim(static_cast<std::size_t>(n), 0); // per vertex
+    if (options.rim_exclusion > 0.0 && topo.boundary_edge_count() > 0) {
+        std::vector<int> rim;
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (topo.is_boundary_vertex(static_cast<int>(v))) {
+                rim.push_back(static_cast<int>(v));
+            }
+        }
+        for (std::size_t j = 0; j < saddles.size(); ++j) {
+            const double limit = options.rim_exclusion * saddle_radius[j];
+            char& flag = at_rim[static_cast<std::size_t>(saddles[j])];
+            for (std::size_t b = 0; flag == 0 && b < rim.size(); ++b) {
+                flag = (mesh.V.row(rim[b]) - mesh.V.row(saddles[j])).norm() < limit ? 1 : 0;
+            }
+        }
+    }
     std::vector<double> maximum_reach_kept;
+    // Maxima on one boundary loop are the same (open) end.
+    std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
+    {
+        const auto& loops = topo.boundary_loops();
+        for (std::size_t l = 0; l < loops.size(); ++l) {
+            for (const int v : loops[l]) {
+                loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
+            }
+        }
+    }
+    // The loop through the source (where U is lowest: U(source) = 0, and the least-squares U dips
+    // a little below it nearby) is the root's open end, where U starts: U grows along its rim
+    // away from the source, and noise makes local maxima on the far side of the rim, farther
+    // from the source than source_exclusion reaches on a wide inlet. None of them is an end.
+    const int source_loop = [&] {
+        int best = -1;
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (loop_of[static_cast<std::size_t>(v)] >= 0 && std::isfinite(U[v]) &&
+                (best < 0 || U[v] < U[best])) {
+                best = static_cast<int>(v);
+            }
+        }
+        return best >= 0 && U[best] - u_min <= 2.0 * edge ? loop_of[static_cast<std::size_t>(best)]
+                                                          : -1;
+    }();
     for (const auto& group : cluster(mesh, saddles, saddle_reach)) {
         Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
         for (const int v : group) {
@@ -239,16 +319,8 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                 best = v;
             }
         }
-        out.branch_points.push_back(best);
-    }
-    // Maxima on one boundary loop are the same (open) end.
-    std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
-    {
-        const auto& loops = topo.boundary_loops();
-        for (std::size_t l = 0; l < loops.size(); ++l) {
-            for (const int v : loops[l]) {
-                loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
-            }
+        if (at_rim[static_cast<std::size_t>(best)] == 0) {
+            out.branch_points.push_back(best);
         }
     }
     // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
@@ -259,8 +331,12 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         std::vector<int> kept;
         std::vector<double> reach;
         for (std::size_t i = 0; i < maxima.size(); ++i) {
+            const int loop = loop_of[static_cast<std::size_t>(maxima[i])];
+            if (loop >= 0 && loop == source_loop) {
+                continue;
+            }
             bool paired = false;
-            const bool on_loop = loop_of[static_cast<std::size_t>(maxima[i])] >= 0;
+            const bool on_loop = loop >= 0;
             for (std::size_t j = 0; !on_loop && !paired && j < saddles.size(); ++j) {
                 paired = (mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
                          std::max(maximum_reach[i], saddle_reach[j]);

@@ -8,15 +8,24 @@
 // (open fans, e.g. on a clipped vessel end) can be maxima, never saddles.
 //
 // Real meshes give several saddles (and, with noise, several maxima) per junction or tip, so
-// both kinds are clustered (maxima on one boundary loop always merge; a maximum within reach of
-// a saddle is dropped as one of a cancelling pair that U's noise creates): features closer than a
-// radius scaled by the local tube size are merged, and one vertex represents each cluster (for
-// branch points the saddle nearest the cluster centroid, for end-points the highest U). The local
-// tube size at a feature is 1/κ, κ the 10th percentile over its neighbourhood of the larger
-// absolute principal curvature (Rusinkiewicz 2004, geometry/curvature): around a tube of radius ρ,
-// and in a junction's crotch, that is 1/ρ; the low percentile lets the widest tube at a junction
-// (the parent) set the size. Planar vertices (|κ| < 4 / bounding-box diagonal: a flat cap's disc)
-// are skipped, and the neighbourhood is doubled (up to 16×) until a quarter of it is tube wall.
+// both kinds are clustered: features closer than a radius scaled by the local tube size are
+// merged, and one vertex represents each cluster (for branch points the saddle nearest the
+// cluster centroid, for end-points the highest U). The local tube size at a feature is 1/κ, κ the
+// 10th percentile over its neighbourhood of the larger absolute principal curvature
+// (Rusinkiewicz 2004, geometry/curvature): around a tube of radius ρ, and in a junction's crotch,
+// that is 1/ρ; the low percentile lets the widest tube at a junction (the parent) set the size.
+// Planar vertices (|κ| < 4 / bounding-box diagonal: a flat cap's disc) are skipped, and the
+// neighbourhood is doubled (up to 16×) until a quarter of it is tube wall.
+//
+// Filters before and after clustering:
+//  - next to the source (U below source_exclusion radii) nothing is a feature;
+//  - open boundaries (clipped vessel ends): the maxima on one boundary loop are one end-point,
+//    maxima on two different loops never merge (branches clipped side by side are two ends);
+//    the loop through the source (U's minimum) is the root's end and gives no end-point; a
+//    saddle cluster represented by a saddle within rim_exclusion radii of a boundary vertex is
+//    the rim's (an oblique clip, noise along the rim), not a branch point;
+//  - a maximum off the boundary within reach of a saddle is one of a cancelling pair U's noise
+//    creates, and is dropped.
 //
 // Input: a manifold triangle mesh (#V×3, #F×3) and U (#V, finite where defined; +inf marks
 // vertices of other components and is ignored).
@@ -36,6 +45,9 @@ struct UFeatureOptions {
     /// source U cannot have passed a junction or tip (an open root loop makes a spurious
     /// maximum/saddle pair on its far side).
     double source_exclusion = 2.0;
+    /// Saddles nearer to a boundary vertex than this × local tube radius are dropped: an open
+    /// rim (oblique clip, noise along it) makes saddles next to it, a junction lies farther.
+    double rim_exclusion = 0.5;
 };
 
 struct UFeatures {
