@@ -247,27 +247,109 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
                                std::to_string(n) + " vertices)");
         }
     }
+    solve_timings_ = {};
+    std::vector<char> reliable;
+    Eigen::VectorXd G = distance_pass(sources, reliable);
+    if (std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
+        return G;
+    }
+    // The heat did not reach every vertex of the sources' components with usable precision
+    // (it decays like exp(−d/√t): at t = h² it underflows ~700 edges from the source; a 1M-
+    // triangle tube tree or a long clipped vessel is deeper). Continue from an isoline inside
+    // the reached region: distances beyond it are its level plus the distance to the isoline
+    // (every path out crosses it), so each pass extends G by most of one pass's reach.
+    const int* outer = L_.outerIndexPtr();
+    const int* inner = L_.innerIndexPtr();
+    const double inf = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd result = Eigen::VectorXd::Constant(n, inf);
+    std::vector<char> done(static_cast<size_t>(n), 0);
+    double offset = 0.0;
+    for (int pass = 1;; ++pass) {
+        double reach = 0.0;
+        bool all_reached = true;
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (!done[v]) {
+                all_reached = all_reached && reliable[v];
+                reach = reliable[v] ? std::max(reach, G[v]) : reach;
+            }
+        }
+        // The last pass takes every remaining vertex (also when a pass reaches no further than a
+        // couple of edges: a pocket the heat cannot enter keeps its smooth Poisson value).
+        const bool last = all_reached || pass == kMaxDistancePasses || !(reach > 2.0 * h_);
+        const double level = last ? inf : kPassAdvance * reach;
+        // This pass fixes G inside the isoline G = level (everything, in the last pass). An
+        // unreached vertex inside it is a pocket the heat could not enter, not a far one (far
+        // ones sit on the plateau beyond the reached distance): it keeps this pass's value.
+        std::vector<char> inside(static_cast<size_t>(n), 0);
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (!done[v] && std::isfinite(G[v]) && G[v] <= level) {
+                result[v] = offset + G[v];
+                inside[v] = 1;
+            }
+        }
+        // The next pass starts just outside the isoline: vertices next to one fixed now.
+        std::vector<int> front;
+        for (Eigen::Index v = 0; v < n && !last; ++v) {
+            if (done[v] || inside[v] || !reliable[v] || !std::isfinite(G[v])) {
+                continue;
+            }
+            for (int k = outer[v]; k < outer[v + 1]; ++k) {
+                if (inside[inner[k]]) {
+                    front.push_back(static_cast<int>(v));
+                    break;
+                }
+            }
+        }
+        for (Eigen::Index v = 0; v < n; ++v) {
+            done[v] = done[v] || inside[v];
+        }
+        if (last || front.empty()) {
+            break;
+        }
+        offset += level;
+        G = distance_pass(front, reliable);
+        solve_timings_.passes = pass + 1;
+    }
+    return result;
+}
+
+Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& sources,
+                                                  std::vector<char>& reliable) const {
+    const Eigen::Index n = vertex_count();
     auto t0 = Clock::now();
     const Eigen::VectorXd u = heat(sources);
-    solve_timings_.heat = ms_since(t0);
+    solve_timings_.heat += ms_since(t0);
     t0 = Clock::now();
+    // Heat values this far below the peak carry no usable direction (near double underflow).
+    // Negative values (the cotan Laplacian of obtuse triangles is no M-matrix) still point the
+    // way out on the meshes measured; only magnitudes near underflow are cut.
+    const double floor = kReliableHeat * u.cwiseAbs().maxCoeff();
+    reliable.assign(static_cast<size_t>(n), 0);
+    for (Eigen::Index v = 0; v < n; ++v) {
+        reliable[v] = std::abs(u[v]) > floor ? 1 : 0;
+    }
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces.
     Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
         const int a = F_(f, 0), b = F_(f, 1), c = F_(f, 2);
+        if (!reliable[a] && !reliable[b] && !reliable[c]) {
+            continue; // underflowed (or noise): no direction to normalize
+        }
         const Eigen::RowVector3d g0 = basis_.row(3 * f), g1 = basis_.row(3 * f + 1),
                                  g2 = basis_.row(3 * f + 2);
-        const Eigen::RowVector3d g = u[a] * g0 + u[b] * g1 + u[c] * g2;
-        const double len = g.norm();
-        if (!(len > 0.0) || !std::isfinite(len)) {
+        Eigen::RowVector3d g = u[a] * g0 + u[b] * g1 + u[c] * g2;
+        // Scaled first: |g|² of a far face (u ~ 1e-160) would underflow to 0.
+        const double scale = g.cwiseAbs().maxCoeff();
+        if (!(scale > 0.0) || !std::isfinite(scale)) {
             continue;
         }
-        const Eigen::RowVector3d x = (-areas_[f] / len) * g;
+        g /= scale;
+        const Eigen::RowVector3d x = (-areas_[f] / g.norm()) * g;
         div[a] -= g0.dot(x);
         div[b] -= g1.dot(x);
         div[c] -= g2.dot(x);
     }
-    solve_timings_.normalize = ms_since(t0);
+    solve_timings_.normalize += ms_since(t0);
     t0 = Clock::now();
     Eigen::VectorXd phi = solve_poisson(div);
     // Other components get +inf; the shift uses the sources' own components.
@@ -285,6 +367,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
     for (Eigen::Index v = 0; v < n; ++v) {
         if (!reached_comp[comp[v]]) {
             phi[v] = std::numeric_limits<double>::infinity();
+            reliable[v] = 1; // nothing to reach there
             continue;
         }
         phi[v] -= comp_shift[comp[v]];
@@ -292,7 +375,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
             throw SolverError("heat geodesic produced non-finite distances");
         }
     }
-    solve_timings_.poisson = ms_since(t0);
+    solve_timings_.poisson += ms_since(t0);
     return phi;
 }
 

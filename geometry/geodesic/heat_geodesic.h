@@ -64,7 +64,15 @@ struct HeatGeodesicSolveTimings {
     double heat = 0.0;      ///< heat step back-substitution(s)
     double normalize = 0.0; ///< X = −∇u/|∇u| and ∇·X
     double poisson = 0.0;   ///< Poisson back-substitution and shift
+    int passes = 1;         ///< heat passes (more where the heat underflowed; see distance())
 };
+
+/// Heat values below this fraction of the peak count as unreached (double precision ends near
+/// 1e-308; the margin keeps the gradient's direction exact).
+inline constexpr double kReliableHeat = 1e-280;
+/// Each continuation pass restarts from the isoline at this fraction of the reached distance.
+inline constexpr double kPassAdvance = 0.8;
+inline constexpr int kMaxDistancePasses = 64;
 
 class HeatGeodesicSolver {
 public:
@@ -79,6 +87,10 @@ public:
 
     /// Geodesic distance (#V, length units) from vertex `source`; G(source) = 0.
     /// Throws InvalidInput when source is out of range. Not thread-safe (shared scratch).
+    /// Where the heat step underflows (beyond ~700 mean edges from the source at t = h²), the
+    /// distance continues in further passes from an isoline of the reached region (multi-source
+    /// heat from its vertices, plus the isoline's value): each costs one more heat, normalize
+    /// and Poisson step on the same factorizations.
     [[nodiscard]] Eigen::VectorXd distance(int source) const;
     /// Distance to the nearest of several sources (min over sources is 0).
     [[nodiscard]] Eigen::VectorXd distance(const std::vector<int>& sources) const;
@@ -109,6 +121,9 @@ public:
 
 private:
     Eigen::VectorXd heat(const std::vector<int>& sources) const;
+    /// One heat-method pass; `reliable` marks vertices whose heat was above kReliableHeat.
+    Eigen::VectorXd distance_pass(const std::vector<int>& sources,
+                                  std::vector<char>& reliable) const;
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;

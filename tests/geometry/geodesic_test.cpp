@@ -120,6 +120,35 @@ TEST(HeatGeodesic, OpenAndCappedCylinderUnrolledDistanceAndConverges) {
     EXPECT_LT(c64, c32);
 }
 
+TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
+    // An open tube 2,000 edges long, source on the bottom rim: one heat pass (t = h²) underflows
+    // some 700 edges out; the continuation passes must keep G = the unrolled distance to the far
+    // end (without them G went flat there).
+    const double r = 0.05;
+    const int segments = 12, stacks = 2000;
+    const double height = stacks * (2.0 * M_PI * r / segments);
+    const Mesh m = make_cylinder(r, height, segments, stacks, false);
+    const HeatGeodesicSolver solver(m.V, m.F);
+    const Eigen::VectorXd G = solver.distance(0);
+    EXPECT_GE(solver.last_solve_timings().passes, 3);
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+        const double dth = std::abs(std::atan2(m.V(i, 1), m.V(i, 0)));
+        const double exact = std::hypot(r * dth, m.V(i, 2) - m.V(0, 2));
+        if (exact > 0.1 * height) {
+            worst = std::max(worst, std::abs(G[i] - exact) / exact);
+        }
+    }
+    std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f\n", stacks,
+                solver.last_solve_timings().passes, worst);
+    EXPECT_LT(worst, 0.02);
+    // A short tube needs one pass, and the continuation changes nothing there.
+    const HeatGeodesicSolver short_solver(make_cylinder(r, 1.0, segments, 50, false).V,
+                                          make_cylinder(r, 1.0, segments, 50, false).F);
+    (void)short_solver.distance(0);
+    EXPECT_EQ(short_solver.last_solve_timings().passes, 1);
+}
+
 TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
     const Mesh m = make_torus(3.0, 1.0, 48, 16);
     const HeatGeodesicSolver solver(m.V, m.F);

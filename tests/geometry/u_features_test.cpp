@@ -273,19 +273,18 @@ TEST_P(UFeaturesReal, OneEndPointPerNonRootBoundaryLoop) {
                 EXPECT_EQ(per_loop[l], 0) << c.file << ": an end-point on the root's loop";
                 continue;
             }
+            // G must grow up to every loop (cerebral's far tips lie ~500 edges from the
+            // inlet, where one heat pass underflowed before heat_geodesic continued it).
             const bool ok = grad_sum[l] >= 0.5 * grad_count[l];
             reached += ok ? 1 : 0;
             with_one += per_loop[l] == 1 ? 1 : 0;
-            EXPECT_LE(per_loop[l], 1) << c.file << ": loop " << l << " has several end-points";
-            if (ok || time_factor > 1.0) {
-                EXPECT_EQ(per_loop[l], 1) << c.file << ": loop " << l << " (r " << loop_radius[l]
-                                          << ", t = " << time_factor << " h²) has no end-point";
-            }
+            EXPECT_TRUE(ok) << c.file << ": G is flat at loop " << l;
+            EXPECT_EQ(per_loop[l], 1)
+                << c.file << ": loop " << l << " (r " << loop_radius[l] << ", t = " << time_factor
+                << " h²) has " << per_loop[l] << " end-points";
         }
         EXPECT_EQ(off_loop, 0) << c.file << ": end-points off the boundary loops";
-        if (time_factor > 1.0) {
-            EXPECT_EQ(static_cast<int>(f.endpoints.size()), c.loops - 1) << c.file;
-        }
+        EXPECT_EQ(static_cast<int>(f.endpoints.size()), c.loops - 1) << c.file;
         std::printf(
             "[u_features] %s t = %.0f h², source %d: loops %zu, non-root loops with G reached %d, "
             "with one end-point %d | end-points %zu (off loops %d), branch points %zu, "
