@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <amd.h>
+#include <array>
 #include <thread>
+#include <utility>
 
 namespace ramus::geometry {
 namespace {
@@ -13,52 +15,58 @@ namespace {
 // Below this size a simplicial back-substitution takes less than starting a thread costs.
 constexpr Eigen::Index kParallelSolveRows = 20000;
 
+// Each option enum with its names, in the order they are listed in messages.
+constexpr std::array<std::pair<LdltBackend, const char*>, 3> kBackendNames{{
+    {LdltBackend::automatic, "automatic"},
+    {LdltBackend::simplicial, "simplicial"},
+    {LdltBackend::supernodal, "supernodal"},
+}};
+constexpr std::array<std::pair<FillOrdering, const char*>, 3> kOrderingNames{{
+    {FillOrdering::automatic, "automatic"},
+    {FillOrdering::amd, "amd"},
+    {FillOrdering::nested_dissection, "nested-dissection"},
+}};
+
+template <class Enum, std::size_t N>
+const char* name_of(Enum value, const std::array<std::pair<Enum, const char*>, N>& names) {
+    for (const auto& [e, name] : names) {
+        if (e == value) {
+            return name;
+        }
+    }
+    return names.front().second;
+}
+
+// "what must be a, b or c, not 'x'" for an unknown name.
+template <class Enum, std::size_t N>
+Enum parse_name(const std::string& text, const std::array<std::pair<Enum, const char*>, N>& names,
+                const char* what) {
+    std::string list;
+    for (std::size_t k = 0; k < N; ++k) {
+        if (text == names[k].second) {
+            return names[k].first;
+        }
+        list += (k == 0 ? "" : k + 1 == N ? " or " : ", ") + std::string(names[k].second);
+    }
+    throw InvalidInput(std::string(what) + " must be " + list + ", not '" + text + "'");
+}
+
 } // namespace
 
 const char* to_string(LdltBackend backend) {
-    switch (backend) {
-    case LdltBackend::simplicial:
-        return "simplicial";
-    case LdltBackend::supernodal:
-        return "supernodal";
-    case LdltBackend::automatic:
-        break;
-    }
-    return "automatic";
+    return name_of(backend, kBackendNames);
 }
 
 LdltBackend parse_ldlt_backend(const std::string& name) {
-    for (LdltBackend b :
-         {LdltBackend::automatic, LdltBackend::simplicial, LdltBackend::supernodal}) {
-        if (name == to_string(b)) {
-            return b;
-        }
-    }
-    throw InvalidInput("solver backend must be automatic, simplicial or supernodal, not '" + name +
-                       "'");
+    return parse_name(name, kBackendNames, "solver backend");
 }
 
 const char* to_string(FillOrdering ordering) {
-    switch (ordering) {
-    case FillOrdering::amd:
-        return "amd";
-    case FillOrdering::nested_dissection:
-        return "nested-dissection";
-    case FillOrdering::automatic:
-        break;
-    }
-    return "automatic";
+    return name_of(ordering, kOrderingNames);
 }
 
 FillOrdering parse_fill_ordering(const std::string& name) {
-    for (FillOrdering o :
-         {FillOrdering::automatic, FillOrdering::amd, FillOrdering::nested_dissection}) {
-        if (name == to_string(o)) {
-            return o;
-        }
-    }
-    throw InvalidInput("fill-reducing ordering must be automatic, amd or nested-dissection, not '" +
-                       name + "'");
+    return parse_name(name, kOrderingNames, "fill-reducing ordering");
 }
 
 SharedPatternOrdering::SharedPatternOrdering(const Eigen::SparseMatrix<double>& pattern,

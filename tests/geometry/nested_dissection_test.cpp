@@ -7,8 +7,8 @@
 #include "geometry/geodesic/shared_pattern_ldlt.h"
 #include "geometry/operators/cotan_laplacian.h"
 #include "geometry/shapes/primitives.h"
+#include "tests/support/factor_count.h"
 
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <numeric>
@@ -24,8 +24,7 @@ bool is_permutation_of_n(const std::vector<int>& order, int n) {
     return sorted == expected;
 }
 
-// Entries below the diagonal of the Cholesky factor of A (pattern) eliminated in `order`,
-// counted by Eigen's own symbolic factorization.
+// Eigen's count of the factor's entries when A (pattern) is eliminated in `order`.
 double eigen_factor_nonzeros(const Eigen::SparseMatrix<double>& pattern,
                              const std::vector<int>& order) {
     const int n = static_cast<int>(pattern.rows());
@@ -35,17 +34,7 @@ double eigen_factor_nonzeros(const Eigen::SparseMatrix<double>& pattern,
     }
     Eigen::SparseMatrix<double> A(n, n);
     A = pattern.twistedBy(P);
-    // Diagonally dominant values: no entry of the factor cancels to zero.
-    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
-        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
-            it.valueRef() = it.row() == it.col() ? 100.0 : -1.0;
-        }
-    }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
-        ldlt(A);
-    EXPECT_EQ(ldlt.info(), Eigen::Success);
-    const Eigen::SparseMatrix<double> L = ldlt.matrixL();
-    return static_cast<double>(L.nonZeros() - n); // Eigen stores the unit diagonal
+    return test::simplicial_factor_nonzeros(A);
 }
 
 TEST(NestedDissection, ReportsTheFillOfTheFactorItProduces) {

@@ -7,6 +7,7 @@
 #include "geometry/operators/cotan_laplacian.h"
 #include "geometry/param/u_coordinate.h"
 #include "geometry/shapes/primitives.h"
+#include "tests/support/factor_count.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -63,20 +64,8 @@ TEST(SolverBackend, FillCountMatchesEigensFactor) {
     const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
     const SharedPatternOrdering ordering(L, LdltBackend::automatic);
     // Eigen's simplicial factor of the same permuted pattern stores exactly these entries.
-    // Diagonally dominant values on the permuted pattern: no entry of L cancels to zero.
-    Eigen::SparseMatrix<double> A = ordering.permuted_upper();
-    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
-        for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) {
-            it.valueRef() = it.row() == it.col() ? 100.0 : -1.0;
-        }
-    }
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
-        ldlt(A);
-    ASSERT_EQ(ldlt.info(), Eigen::Success);
-    const Eigen::SparseMatrix<double> factor = ldlt.matrixL();
-    // Eigen stores L's unit diagonal too.
-    EXPECT_EQ(ordering.factor_nonzeros() + static_cast<double>(A.rows()),
-              static_cast<double>(factor.nonZeros()));
+    EXPECT_EQ(ordering.factor_nonzeros(),
+              test::simplicial_factor_nonzeros(ordering.permuted_upper()));
     EXPECT_GT(ordering.factor_flops(), ordering.factor_nonzeros());
 }
 
