@@ -293,6 +293,9 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
             if (done[v] || inside[v] || !reliable[v] || !std::isfinite(G[v])) {
                 continue;
             }
+            if (!heat_neumann_ && boundary_[v]) {
+                continue; // Dirichlet-only heat cannot start on the boundary
+            }
             for (int k = outer[v]; k < outer[v + 1]; ++k) {
                 if (inside[inner[k]]) {
                     front.push_back(static_cast<int>(v));

@@ -142,6 +142,11 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
     std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f\n", stacks,
                 solver.last_solve_timings().passes, worst);
     EXPECT_LT(worst, 0.02);
+    // Dirichlet-only heat continues from interior vertices only (it cannot start on the rim).
+    HeatGeodesicOptions dirichlet;
+    dirichlet.boundary = HeatBoundary::dirichlet;
+    const Eigen::VectorXd Gd = HeatGeodesicSolver(m.V, m.F, dirichlet).distance(segments * 5);
+    EXPECT_GT(Gd.maxCoeff(), 0.9 * height);
     // A short tube needs one pass, and the continuation changes nothing there.
     const HeatGeodesicSolver short_solver(make_cylinder(r, 1.0, segments, 50, false).V,
                                           make_cylinder(r, 1.0, segments, 50, false).F);
