@@ -209,6 +209,12 @@ void SharedPatternLdlt::factorize(const double* values) {
     }
 }
 
+void SharedPatternLdlt::simplicial_solve_in_place(Eigen::Ref<Eigen::VectorXd> y) const {
+    ldlt_.matrixL().solveInPlace(y);
+    y.array() /= ldlt_.vectorD().array();
+    ldlt_.matrixU().solveInPlace(y);
+}
+
 void SharedPatternLdlt::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
     const std::vector<int>& p = ordering_->perm();
     const Eigen::Index n = ordering_->size();
@@ -218,9 +224,7 @@ void SharedPatternLdlt::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) cons
     if (cholmod_) {
         cholmod_->solve_in_place(scratch_);
     } else {
-        ldlt_.matrixL().solveInPlace(scratch_);
-        scratch_.array() /= ldlt_.vectorD().array();
-        ldlt_.matrixU().solveInPlace(scratch_);
+        simplicial_solve_in_place(scratch_);
     }
     x.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -248,10 +252,7 @@ void SharedPatternLdlt::solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X) co
         cholmod_->solve_in_place(Y);
     } else {
         auto solve_column = [&](int c) {
-            auto y = Y.col(c);
-            ldlt_.matrixL().solveInPlace(y);
-            y.array() /= ldlt_.vectorD().array();
-            ldlt_.matrixU().solveInPlace(y);
+            simplicial_solve_in_place(Y.col(c));
         };
         if (n >= kParallelSolveRows) {
             std::thread first(solve_column, 0);

@@ -114,6 +114,9 @@ public:
     void solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X) const;
 
 private:
+    /// L·D·Lᵀ y = b in place on a right-hand side already in the factor's order (simplicial).
+    void simplicial_solve_in_place(Eigen::Ref<Eigen::VectorXd> y) const;
+
     std::shared_ptr<const SharedPatternOrdering> ordering_;
     Eigen::SparseMatrix<double> upper_;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>>
