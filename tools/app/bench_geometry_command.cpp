@@ -3,8 +3,7 @@
 // child process per mesh (the first run, page faults included) and as the median of warm repeats in
 // that process; a new source on an already factored mesh (UCoordinateSolver::solve); peak resident
 // memory (getrusage); then, once, root detection (contraction, sphere test, clustering, curvature)
-// and the U features
-// (`--root-detection off` skips them).
+// and the U features (`--root-detection off` skips them).
 // Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles), `cylinder:NUxNV`
 // (an open cylinder grid with square cells and two boundary loops, 2·NU·NV triangles) or `tree:T`
 // (the generated Y tube tree with about T triangles). Without MESH: the real meshes in
@@ -24,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <memory>
@@ -69,19 +69,29 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// NU and NV of a grid spec `PREFIX:NUxNV` ({0, 0} when they do not parse); false when `spec`
+// does not start with `prefix`.
+bool grid_size(const std::string& spec, const char* prefix, int& nu, int& nv) {
+    const std::size_t length = std::strlen(prefix);
+    if (spec.compare(0, length, prefix) != 0) {
+        return false;
+    }
+    if (std::sscanf(spec.c_str() + length, "%dx%d", &nu, &nv) != 2) {
+        nu = nv = 0;
+    }
+    return true;
+}
+
 geometry::Mesh load_bench_mesh(const std::string& spec) {
-    if (spec.rfind("torus:", 0) == 0) {
-        int nu = 0, nv = 0;
-        if (std::sscanf(spec.c_str() + 6, "%dx%d", &nu, &nv) != 2 || nu < 3 || nv < 3 ||
-            nu > 20000 || nv > 20000) {
+    int nu = 0, nv = 0;
+    if (grid_size(spec, "torus:", nu, nv)) {
+        if (nu < 3 || nv < 3 || nu > 20000 || nv > 20000) {
             throw std::invalid_argument("torus bench mesh must be torus:NUxNV with 3..20000 each");
         }
         return geometry::make_torus(3.0, 1.0, nu, nv);
     }
-    if (spec.rfind("cylinder:", 0) == 0) {
-        int nu = 0, nv = 0;
-        if (std::sscanf(spec.c_str() + 9, "%dx%d", &nu, &nv) != 2 || nu < 3 || nv < 1 ||
-            nu > 20000 || nv > 20000) {
+    if (grid_size(spec, "cylinder:", nu, nv)) {
+        if (nu < 3 || nv < 1 || nu > 20000 || nv > 20000) {
             throw std::invalid_argument(
                 "cylinder bench mesh must be cylinder:NUxNV with NU in 3..20000, NV in 1..20000");
         }
@@ -106,9 +116,8 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
 // Files count as the binary PLY they hold (~13 B per triangle and 6 B of vertex).
 std::size_t bench_heap_bytes(const std::string& spec) {
     std::uintmax_t triangles = 0;
-    if (spec.rfind("torus:", 0) == 0 || spec.rfind("cylinder:", 0) == 0) {
-        int nu = 0, nv = 0;
-        std::sscanf(spec.c_str() + spec.find(':') + 1, "%dx%d", &nu, &nv);
+    int nu = 0, nv = 0;
+    if (grid_size(spec, "torus:", nu, nv) || grid_size(spec, "cylinder:", nu, nv)) {
         triangles = 2ull * static_cast<std::uintmax_t>(std::max(nu, 0)) * std::max(nv, 0);
     } else if (spec.rfind("tree:", 0) == 0) {
         triangles = std::strtoull(spec.c_str() + 5, nullptr, 10);
