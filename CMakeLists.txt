@@ -35,8 +35,12 @@ endif()
 add_subdirectory(geometry)
 add_subdirectory(engine)
 add_subdirectory(shaders)
+add_subdirectory(assets)
 add_subdirectory(passes)
 add_subdirectory(tools)
+
+include(RamusModuleCheck)
+ramus_check_module_links()
 
 if(RAMUS_BUILD_TESTS)
     enable_testing()

@@ -14,7 +14,6 @@ namespace ramus::passes {
 namespace {
 
 using engine::Access;
-using engine::BufferHandle;
 using engine::ImageHandle;
 
 // Mirrors the Params block of shaders/composite.comp (std140: vec4 slots only).
@@ -26,11 +25,6 @@ struct CompositeUniforms {
     std::uint32_t legend_text[4]; // max, mid, min labels (legend_label_codes)
 };
 static_assert(sizeof(CompositeUniforms) == 21 * 16);
-
-struct DrawPush {
-    glm::mat4 view;
-    glm::mat4 projection;
-};
 
 constexpr std::uint32_t kContourChroma = 1, kContourDashes = 2, kContourArrows = 4,
                         kContourWorld = 8, kContourDashScalar = 16;
@@ -89,17 +83,6 @@ CompositeUniforms pack(const CompositeParams& p) {
     u.legend_text[2] = legend_label_codes(p.scalar_min);
     u.legend_text[3] = 0xffffffffu;
     return u;
-}
-
-VkRenderingAttachmentInfo cleared(VkImageView view, VkImageLayout layout, VkClearValue value) {
-    VkRenderingAttachmentInfo a{};
-    a.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
-    a.imageView = view;
-    a.imageLayout = layout;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    a.clearValue = value;
-    return a;
 }
 
 } // namespace
@@ -197,26 +180,6 @@ CompositeKernels::CompositeKernels(engine::Context& context) : context_(&context
                      .shader("composite.comp")
                      .set_layout(layout_.get())
                      .build(context);
-    attributes_ = engine::GraphicsPipelineBuilder()
-                      .shaders("composite_attributes.vert", "composite_attributes.frag")
-                      .vertex_binding(0, sizeof(float) * 7)
-                      .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
-                      .vertex_attribute(2, 0, VK_FORMAT_R32_SFLOAT, 6 * sizeof(float))
-                      .vertex_binding(1, sizeof(float))
-                      .vertex_attribute(3, 1, VK_FORMAT_R32_SFLOAT, 0)
-                      .color_formats({kCompositeScalarFormat, kCompositeContourUvFormat})
-                      .depth(VK_FORMAT_D32_SFLOAT, true, true, VK_COMPARE_OP_LESS)
-                      .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
-                      .build(context);
-    contour_ = engine::GraphicsPipelineBuilder()
-                   .shaders("composite_contour.vert", "composite_contour.frag")
-                   .vertex_binding(0, 5 * sizeof(float))
-                   .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
-                   .vertex_attribute(1, 0, VK_FORMAT_R32G32_SFLOAT, 3 * sizeof(float))
-                   .color_formats({kCompositeScalarFormat, kCompositeContourUvFormat})
-                   .depth(VK_FORMAT_D32_SFLOAT, true, false, VK_COMPARE_OP_LESS_OR_EQUAL)
-                   .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
-                   .build(context);
     for (std::uint32_t i = 0; i < kFramesInFlight; ++i) {
         pools_[i] = engine::DescriptorPool(context, 2,
                                            {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 20},
@@ -266,91 +229,6 @@ VkDescriptorSet CompositeKernels::composite_set(const std::array<VkImageView, 10
     w.uniform_buffer(11, ub.handle());
     w.update(*context_, set);
     return set;
-}
-
-engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values) {
-    require(!values.empty(), "the scalar needs one value per vertex");
-    return engine::create_device_buffer(context, std::as_bytes(values),
-                                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-}
-
-CompositeAttributesOutputs add_composite_attributes_pass(engine::RenderGraph& graph,
-                                                         CompositeKernels& kernels,
-                                                         const CompositeAttributesParams& params,
-                                                         const CompositeAttributesInputs& inputs) {
-    require(params.index_count > 0 && params.index_count % 3 == 0,
-            "index count must be a positive multiple of 3");
-    CompositeAttributesOutputs out;
-    out.scalar = graph.create_image("composite.scalar",
-                                    engine::ImageDesc::frame_relative(kCompositeScalarFormat));
-    out.contour_uv = graph.create_image(
-        "composite.contour_uv", engine::ImageDesc::frame_relative(kCompositeContourUvFormat));
-    ImageHandle depth = graph.create_image("composite.depth_buffer",
-                                           engine::ImageDesc::frame_relative(VK_FORMAT_D32_SFLOAT));
-    const DrawPush push{params.view, params.projection};
-    const std::uint32_t index_count = params.index_count;
-    struct Data {
-        BufferHandle vertices, indices, scalar, quads, args;
-        ImageHandle scalar_image, contour_uv, depth;
-    };
-    const Data& data = graph.add_pass<Data>(
-        "composite.attributes", engine::PassKind::Graphics,
-        [&](engine::PassBuilder& b, Data& d) {
-            d.vertices = b.read(inputs.vertices, Access::Vertex);
-            d.indices = b.read(inputs.indices, Access::Index);
-            d.scalar = b.read(inputs.scalar, Access::Vertex);
-            d.quads = b.read(inputs.quads, Access::Vertex);
-            d.args = b.read(inputs.args, Access::Indirect);
-            d.scalar_image = b.write(out.scalar, Access::ColorAttachment);
-            d.contour_uv = b.write(out.contour_uv, Access::ColorAttachment);
-            d.depth = b.write(depth, Access::DepthAttachment);
-        },
-        [push, index_count, &kernels](engine::PassContext& ctx, const Data& d) {
-            VkCommandBuffer cmd = ctx.command_buffer();
-            const VkExtent2D extent = ctx.image_extent(d.scalar_image);
-            VkClearValue zero{};
-            VkClearValue none{};
-            none.color.float32[1] = -1.0f;
-            VkClearValue far{};
-            far.depthStencil.depth = 1.0f;
-            const VkRenderingAttachmentInfo colours[2] = {
-                cleared(ctx.image_view(d.scalar_image), ctx.image_layout(d.scalar_image), zero),
-                cleared(ctx.image_view(d.contour_uv), ctx.image_layout(d.contour_uv), none)};
-            VkRenderingAttachmentInfo depth_info =
-                cleared(ctx.image_view(d.depth), ctx.image_layout(d.depth), far);
-            depth_info.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-            VkRenderingInfo rendering{};
-            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
-            rendering.renderArea = {{0, 0}, extent};
-            rendering.layerCount = 1;
-            rendering.colorAttachmentCount = 2;
-            rendering.pColorAttachments = colours;
-            rendering.pDepthAttachment = &depth_info;
-            vkCmdBeginRendering(cmd, &rendering);
-            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                      0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, extent};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
-            const auto& a = kernels.attributes();
-            a.bind(cmd);
-            vkCmdPushConstants(cmd, a.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            const VkBuffer vbs[2] = {ctx.buffer(d.vertices), ctx.buffer(d.scalar)};
-            const VkDeviceSize offsets[2] = {0, 0};
-            vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offsets);
-            vkCmdBindIndexBuffer(cmd, ctx.buffer(d.indices), 0, VK_INDEX_TYPE_UINT32);
-            vkCmdDrawIndexed(cmd, index_count, 1, 0, 0, 0);
-            const auto& c = kernels.contour();
-            c.bind(cmd);
-            vkCmdPushConstants(cmd, c.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
-            const VkBuffer qb = ctx.buffer(d.quads);
-            vkCmdBindVertexBuffers(cmd, 0, 1, &qb, offsets);
-            vkCmdDrawIndirect(cmd, ctx.buffer(d.args), 0, 1, sizeof(VkDrawIndirectCommand));
-            vkCmdEndRendering(cmd);
-        });
-    out.scalar = data.scalar_image;
-    out.contour_uv = data.contour_uv;
-    return out;
 }
 
 engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKernels& kernels,

@@ -4,16 +4,9 @@
 // decals), surface decals, textures and stipple by (U, V), scalar colour maps, headlight shading;
 // any combination per render.
 //
-// add_composite_attributes_pass ("composite.attributes", graphics, composite_attributes.{vert,frag}
-// and composite_contour.{vert,frag}):
-//   Reads:  mesh vertices (vertex, engine::MeshVertex; attribute = U), scalar (vertex, one float
-//           per vertex), contour quads + args (vertex, indirect; passes/contour_pass.h)
-//   Writes: "composite.scalar" (R32_SFLOAT, the interpolated scalar, 0 background),
-//           "composite.contour_uv" (R32G32_SFLOAT: (U, V) of the contour margin geometry where it
-//           is visible, V = -1 elsewhere), "composite.depth_buffer" (D32, transient)
 // add_composite_pass ("composite", compute, composite.comp, 64x1 workgroups):
-//   Reads:  normal, depth, U attribute (mask_depth_pass), v_depth (contour_pass), v
-//           (v_resolve_pass), seeds + keys (jfa_pass), scalar + contour_uv (above); all storage
+//   Reads:  normal, depth, U attribute, scalar (mask_depth_pass), v_depth, contour_uv
+//           (contour_pass), v (v_resolve_pass), seeds + keys (jfa_pass); all storage
 //   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
 //           on the structure, the background alpha elsewhere, raised by the glow)
 // The texture (RGBA8, sampled with repeat) is owned by CompositeKernels, not by the graph.
@@ -38,8 +31,6 @@ class Context;
 namespace ramus::passes {
 
 inline constexpr VkFormat kCompositeFormat = VK_FORMAT_R8G8B8A8_UNORM;
-inline constexpr VkFormat kCompositeScalarFormat = VK_FORMAT_R32_SFLOAT;
-inline constexpr VkFormat kCompositeContourUvFormat = VK_FORMAT_R32G32_SFLOAT;
 
 /// Style bits (combine with |).
 enum StyleBits : std::uint32_t {
@@ -159,54 +150,25 @@ public:
     VkDescriptorSet composite_set(const std::array<VkImageView, 10>& views, const void* uniforms,
                                   std::size_t bytes);
     const engine::Pipeline& composite() const { return composite_; }
-    const engine::Pipeline& attributes() const { return attributes_; }
-    const engine::Pipeline& contour() const { return contour_; }
 
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
     engine::UniqueDescriptorSetLayout layout_;
-    engine::Pipeline composite_, attributes_, contour_;
+    engine::Pipeline composite_;
     engine::Image texture_;
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::array<engine::Buffer, kFramesInFlight> uniforms_;
     std::uint32_t frame_ = 0;
 };
 
-/// A vertex buffer of one float per vertex (the scalar input of the attributes pass).
-engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values);
-
-struct CompositeAttributesParams {
-    glm::mat4 view{1.0f};
-    glm::mat4 projection{1.0f};
-    std::uint32_t index_count = 0;
-};
-
-struct CompositeAttributesInputs {
-    engine::BufferHandle vertices; ///< MeshVertex (attribute = U)
-    engine::BufferHandle indices;
-    engine::BufferHandle scalar; ///< one float per vertex
-    engine::BufferHandle quads;  ///< ContourOutputs::quads
-    engine::BufferHandle args;   ///< ContourOutputs::args
-};
-
-struct CompositeAttributesOutputs {
-    engine::ImageHandle scalar;
-    engine::ImageHandle contour_uv;
-};
-
-/// Throws engine::Error when index_count is 0 or not a multiple of 3.
-CompositeAttributesOutputs add_composite_attributes_pass(engine::RenderGraph& graph,
-                                                         CompositeKernels& kernels,
-                                                         const CompositeAttributesParams& params,
-                                                         const CompositeAttributesInputs& inputs);
-
 struct CompositeInputs {
-    engine::ImageHandle normal, depth, u;   ///< MaskDepthOutputs normal, depth, attribute
-    engine::ImageHandle v_depth;            ///< ContourOutputs::v_depth
-    engine::ImageHandle v;                  ///< VResolveOutputs::v
-    engine::ImageHandle seeds, keys;        ///< JfaOutputs
-    engine::ImageHandle scalar, contour_uv; ///< CompositeAttributesOutputs
+    engine::ImageHandle normal, depth, u; ///< MaskDepthOutputs normal, depth, attribute
+    engine::ImageHandle v_depth;          ///< ContourOutputs::v_depth
+    engine::ImageHandle v;                ///< VResolveOutputs::v
+    engine::ImageHandle seeds, keys;      ///< JfaOutputs
+    engine::ImageHandle scalar;           ///< MaskDepthOutputs::scalar (required: raster with one)
+    engine::ImageHandle contour_uv;       ///< ContourOutputs::contour_uv
 };
 
 /// Declares "composite" writing the new image "composite". Validates params (see above) and

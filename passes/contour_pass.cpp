@@ -66,7 +66,7 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
                    .build(context);
     fullscreen_ = engine::GraphicsPipelineBuilder()
                       .shaders("contour_fullscreen.vert", "contour_fullscreen.frag")
-                      .color_formats({kMaskFormat, kVDepthFormat})
+                      .color_formats({kMaskFormat, kVDepthFormat, kContourUvFormat})
                       .depth(depth_buffer_format, false, false)
                       .set_layout(fullscreen_layout_.get())
                       .build(context);
@@ -75,7 +75,7 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
                  .vertex_binding(0, std::uint32_t(kQuadVertexBytes))
                  .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
                  .vertex_attribute(1, 0, VK_FORMAT_R32G32_SFLOAT, 3 * sizeof(float))
-                 .color_formats({kMaskFormat, kVDepthFormat})
+                 .color_formats({kMaskFormat, kVDepthFormat, kContourUvFormat})
                  .depth(depth_buffer_format, true, false, VK_COMPARE_OP_LESS_OR_EQUAL)
                  .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
                  .build(context);
@@ -134,6 +134,8 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     out.args = graph.create_buffer("contour.args", {kArgsBytes, 0, 0});
     out.mask = graph.create_image("mask", engine::ImageDesc::frame_relative(kMaskFormat));
     out.v_depth = graph.create_image("v_depth", engine::ImageDesc::frame_relative(kVDepthFormat));
+    out.contour_uv =
+        graph.create_image("contour_uv", engine::ImageDesc::frame_relative(kContourUvFormat));
 
     graph.add_pass(
         "contour.reset", engine::PassKind::Transfer,
@@ -191,7 +193,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     const DrawPush dp{params.view, params.projection};
     struct DrawData {
         BufferHandle quads, args;
-        ImageHandle depth, depth_buffer, mask, v_depth;
+        ImageHandle depth, depth_buffer, mask, v_depth, contour_uv;
     };
     const DrawData& dd = graph.add_pass<DrawData>(
         "contour.draw", engine::PassKind::Graphics,
@@ -202,13 +204,15 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             d.depth_buffer = b.read(inputs.depth_buffer, Access::DepthAttachmentReadOnly);
             d.mask = b.write(out.mask, Access::ColorAttachment);
             d.v_depth = b.write(out.v_depth, Access::ColorAttachment);
+            d.contour_uv = b.write(out.contour_uv, Access::ColorAttachment);
         },
         [dp, &kernels](engine::PassContext& ctx, const DrawData& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkExtent2D extent = ctx.image_extent(d.mask);
-            const VkRenderingAttachmentInfo colours[2] = {
+            const VkRenderingAttachmentInfo colours[3] = {
                 colour(ctx.image_view(d.mask), ctx.image_layout(d.mask)),
-                colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth))};
+                colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth)),
+                colour(ctx.image_view(d.contour_uv), ctx.image_layout(d.contour_uv))};
             VkRenderingAttachmentInfo depth{};
             depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
             depth.imageView = ctx.image_view(d.depth_buffer);
@@ -219,7 +223,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
             rendering.renderArea = {{0, 0}, extent};
             rendering.layerCount = 1;
-            rendering.colorAttachmentCount = 2;
+            rendering.colorAttachmentCount = 3;
             rendering.pColorAttachments = colours;
             rendering.pDepthAttachment = &depth;
             const VkDescriptorSet set = kernels.fullscreen_set(ctx.image_view(d.depth));
@@ -245,6 +249,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
         });
     out.mask = dd.mask;
     out.v_depth = dd.v_depth;
+    out.contour_uv = dd.contour_uv;
     return out;
 }
 

@@ -3,15 +3,17 @@
 // DESIGN.md frame step 2): a compute pass finds the zero crossings of s = <n, v_cam> on triangle
 // edges and writes extruded quads to a vertex buffer plus the indirect draw arguments; a graphics
 // pass then writes the mask (background 0, surface 0.5 from the raster's depth, contour 1 where
-// the quads are visible: depth-tested against the raster's depth buffer) and the depth the JFA
-// reads (the raster's linear depth, and the quads' own depth on contour pixels).
+// the quads are visible: depth-tested against the raster's depth buffer), the depth the JFA
+// reads (the raster's linear depth, and the quads' own depth on contour pixels) and the margin's
+// own (U, V) where the quads are visible, which the composite reads for dashes and arrows.
 //
 // Reads:  mesh vertices (storage: engine::MeshVertex, 7 floats), indices (storage, uint32),
 //         depth (sampled, R32_SFLOAT linear view depth, 0 background), depth_buffer (depth
 //         attachment, read-only)
 // Writes: "contour.quads" (storage then vertex: 6 vertices of vec3 position + vec2 (U, V) per
 //         quad), "contour.args" (VkDrawIndirectCommand + a counter), "mask" (R8_UNORM colour),
-//         "v_depth" (R32_SFLOAT colour)
+//         "v_depth" (R32_SFLOAT colour), "contour_uv" (R32G32_SFLOAT colour: (U, max(V, 0)) of
+//         the visible quads, (0, -1) elsewhere)
 // Queues: transfer (argument reset), compute (contour_extract.comp), graphics
 //         (contour_fullscreen.{vert,frag}, contour.{vert,frag}).
 #include "engine/graph/render_graph.h"
@@ -32,6 +34,7 @@ namespace ramus::passes {
 
 inline constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
 inline constexpr VkFormat kVDepthFormat = VK_FORMAT_R32_SFLOAT;
+inline constexpr VkFormat kContourUvFormat = VK_FORMAT_R32G32_SFLOAT;
 
 struct ContourParams {
     VkExtent2D extent{0, 0};
@@ -66,6 +69,8 @@ struct ContourInputs {
 struct ContourOutputs {
     engine::ImageHandle mask;    ///< 0 background, 0.5 surface, 1 contour (mask.png / 255)
     engine::ImageHandle v_depth; ///< linear depth with contour pixels at the contour's depth
+    /// (U, V >= 0) of the margin geometry on contour-quad pixels, (0, -1) elsewhere.
+    engine::ImageHandle contour_uv;
     engine::BufferHandle quads;
     engine::BufferHandle args;
 };

@@ -1,18 +1,27 @@
 #pragma once
 // Mask/depth raster pass: DESIGN.md frame step 1.
 //
-// Reads:  mesh vertices (vertex: MeshVertex, engine/scene/gpu_mesh.h), indices (index, uint32)
+// Reads:  mesh vertices (vertex binding 0: MeshVertex, engine/scene/gpu_mesh.h), indices (index,
+//         uint32), optionally scalar (vertex binding 1: one float per vertex,
+//         upload_vertex_scalar)
 // Writes: normal     (colour attachment, RGBA16F: view-space unit normal facing the camera,
 //                     alpha 1 on the surface, 0 background)
 //         depth      (colour attachment, R32_SFLOAT: linear view depth > 0; 0 background)
 //         attribute  (colour attachment, R32_SFLOAT: interpolated per-vertex attribute; 0
 //                     background)
+//         scalar     (colour attachment, R32_SFLOAT: interpolated per-vertex scalar; 0
+//                     background; only when a scalar is given)
 //         depth_buffer (depth attachment, D32_SFLOAT, cleared to 1; LESS test)
-// All frame-relative transients of the graph. Queue: graphics. Shaders: mesh.vert, mesh.frag.
+// All frame-relative transients of the graph. Queue: graphics. Shaders: mesh.{vert,frag}, with a
+// scalar mesh_scalar.{vert,frag} (one raster feeds the composite's scalar: no second pass).
 // No culling (open tubes show their inside); no multisampling, so the result is deterministic.
 #include "engine/graph/render_graph.h"
 #include "engine/scene/orbit_camera.h"
+#include "engine/vulkan/buffer.h"
 #include "engine/vulkan/pipeline.h"
+
+#include <span>
+#include <string>
 
 namespace ramus::engine {
 class Context;
@@ -24,22 +33,28 @@ namespace ramus::passes {
 inline constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 inline constexpr VkFormat kLinearDepthFormat = VK_FORMAT_R32_SFLOAT;
 inline constexpr VkFormat kAttributeFormat = VK_FORMAT_R32_SFLOAT;
+inline constexpr VkFormat kScalarFormat = VK_FORMAT_R32_SFLOAT;
 inline constexpr VkFormat kDepthBufferFormat = VK_FORMAT_D32_SFLOAT;
 
-/// The pipeline, created once per Context; must outlive the graphs that use it.
+/// The pipelines (without and with the scalar), created once per Context; must outlive the
+/// graphs that use them.
 class MaskDepthKernels {
 public:
     explicit MaskDepthKernels(engine::Context& context);
     const engine::Pipeline& pipeline() const noexcept { return pipeline_; }
+    const engine::Pipeline& scalar_pipeline() const noexcept { return scalar_pipeline_; }
 
 private:
-    engine::Pipeline pipeline_;
+    engine::Pipeline pipeline_, scalar_pipeline_;
 };
 
 struct MaskDepthInputs {
     const engine::GpuMesh* mesh = nullptr; ///< must outlive the graph's executions
     engine::BufferHandle vertices;         ///< the mesh's vertex buffer imported into the graph
     engine::BufferHandle indices;          ///< the mesh's index buffer imported into the graph
+    /// Optional: one float per vertex (upload_vertex_scalar) imported into the graph; when valid
+    /// the pass also writes the "scalar" target.
+    engine::BufferHandle scalar;
 };
 
 struct MaskDepthParams {
@@ -50,16 +65,27 @@ struct MaskDepthOutputs {
     engine::ImageHandle normal;
     engine::ImageHandle depth;
     engine::ImageHandle attribute;
+    engine::ImageHandle scalar; ///< invalid when MaskDepthInputs::scalar was not given
     engine::ImageHandle depth_buffer;
 };
+
+/// A vertex buffer of one float per vertex (MaskDepthInputs::scalar). Throws engine::Error when
+/// values is empty.
+engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values);
+
+/// Imports a scalar buffer (upload_vertex_scalar) as `name` (read-only, uploaded before the
+/// frame). Not "scalar": graph names are shared by images and buffers, and that is the target's.
+engine::BufferHandle import_vertex_scalar(engine::RenderGraph& graph, const engine::Buffer& scalar,
+                                          const std::string& name = "mesh.scalar");
 
 /// Imports a GpuMesh's buffers as "<name>.vertices" / "<name>.indices" (read-only, uploaded
 /// before the frame).
 MaskDepthInputs import_mesh(engine::RenderGraph& graph, const engine::GpuMesh& mesh,
                             const std::string& name = "mesh");
 
-/// Declares the raster pass "mask_depth" and its four targets ("normal", "depth", "attribute",
-/// "depth_buffer"). Throws engine::Error when inputs.mesh is null.
+/// Declares the raster pass "mask_depth" and its targets ("normal", "depth", "attribute", with a
+/// scalar "scalar", and "depth_buffer"). Throws engine::Error when inputs.mesh is null; recording
+/// throws when the scalar buffer holds fewer floats than the mesh has vertices.
 MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepthKernels& kernels,
                                      const MaskDepthParams& params, const MaskDepthInputs& inputs);
 

@@ -15,13 +15,7 @@ layout(location = 1) out float out_depth;
 layout(location = 2) out float out_attribute;
 
 void main() {
-    const float len = length(v_normal);
-    vec3 n = len > 1e-20 ? v_normal / len : vec3(0.0, 0.0, 1.0);
-    // Back faces (seen inside open tubes) are lit from the viewer's side.
-    if (!gl_FrontFacing) {
-        n = -n;
-    }
-    out_normal = vec4(n, 1.0);
+    out_normal = mesh_raster_normal(v_normal, gl_FrontFacing);
     out_depth = v_depth;
     out_attribute = v_attribute;
 }

@@ -13,10 +13,6 @@ layout(location = 1) out float v_depth;
 layout(location = 2) out float v_attribute;
 
 void main() {
-    const vec4 p = pc.view * vec4(in_position, 1.0);
-    // The view matrix is a rigid motion, so its rotation part maps normals.
-    v_normal = mat3(pc.view) * in_normal;
-    v_depth = -p.z;
     v_attribute = in_attribute;
-    gl_Position = pc.projection * p;
+    gl_Position = mesh_raster_vertex(in_position, in_normal, v_normal, v_depth);
 }

@@ -39,5 +39,21 @@ ramus_add_test_executable(geometry unit unit ramus::geometry)
 ramus_add_test_executable(engine unit unit ramus::engine)
 ramus_add_test_executable(engine vk vulkan ramus::engine)
 ramus_add_test_executable(passes vk vulkan ramus::passes)
+ramus_add_test_executable(frame unit unit ramus::frame)
+ramus_add_test_executable(frame vk vulkan ramus::frame)
 ramus_add_test_executable(tools unit unit ramus_app)
 ramus_add_test_executable(tools vk vulkan ramus_app)
+
+# Module direction (tools/check-module-direction.py) and the checker's own test.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME module_direction
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check-module-direction.py)
+add_test(NAME check_module_direction_test
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/check_module_direction_test.py)
+set_tests_properties(module_direction check_module_direction_test PROPERTIES LABELS unit)
+
+# An embedding program: links only ramus::geometry and ramus::frame (the library API).
+add_executable(ramus_frame_consumer consumer/frame_consumer.cpp)
+target_link_libraries(ramus_frame_consumer PRIVATE ramus::geometry ramus::frame)
+add_test(NAME frame_consumer COMMAND ramus_frame_consumer)
+set_tests_properties(frame_consumer PROPERTIES LABELS vulkan SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -6,7 +6,7 @@ if(NOT RAMUS_BUILD_VIEWER)
     list(FILTER RAMUS_APP_SOURCES EXCLUDE REGEX "/app/viewer/")
 endif()
 add_library(ramus_app STATIC ${RAMUS_APP_SOURCES})
-target_link_libraries(ramus_app PUBLIC ramus::geometry ramus::passes ramus::engine
+target_link_libraries(ramus_app PUBLIC ramus::frame ramus::geometry ramus::passes ramus::engine
     CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::STB Threads::Threads)
 if(RAMUS_BUILD_VIEWER)
     target_link_libraries(ramus_app PUBLIC glfw)

@@ -1233,11 +1233,14 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassTimer* timer) {
     s.require_compiled();
     for (std::size_t i = 0; i < s.plan.size(); ++i) {
         PlannedPass& planned = s.plan[i];
-        record_batch(s, cmd, planned.barriers, s.plan_resources[i]);
         const auto order = static_cast<std::uint32_t>(i);
+        // The scope opens before the pass's barriers: a pass's time includes waiting for its
+        // inputs, so consecutive scopes tile the frame (on lavapipe a dispatch may still run
+        // until the next barrier waits for it).
         if (timer != nullptr) {
             timer->begin_pass(cmd, order, planned.name);
         }
+        record_batch(s, cmd, planned.barriers, s.plan_resources[i]);
         detail::PassDecl& pass = s.passes[planned.id.index];
         if (pass.execute) {
             PassContext ctx(s, planned.id.index, cmd);

@@ -123,7 +123,7 @@ private:
     VkCommandBuffer cmd_;
 };
 
-/// Per-pass hooks around each executed pass's callback (after its barriers), e.g. timestamp
+/// Per-pass hooks around each executed pass (its barriers and its callback), e.g. timestamp
 /// queries. order is the pass's position in the execution order (0 .. plan().size() - 1).
 class PassTimer {
 public:

@@ -22,6 +22,8 @@ public:
     void end_pass(VkCommandBuffer cmd, std::uint32_t order, std::string_view name) override;
     /// GPU ms per executed pass, in execution order (waits for the results).
     std::vector<ScopeTiming> results() const { return queries_.results(); }
+    /// GPU ms from the first pass's start to the last pass's end (the frame's GPU time).
+    double span_ms() const { return queries_.span_ms(); }
 
 private:
     TimestampQueries queries_;

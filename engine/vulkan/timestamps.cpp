@@ -34,7 +34,11 @@ std::uint32_t TimestampQueries::begin(VkCommandBuffer cmd, std::string name) {
     }
     const auto scope = static_cast<std::uint32_t>(names_.size());
     names_.push_back(std::move(name));
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, pool_.get(), 2 * scope);
+    // ALL_COMMANDS, not TOP_OF_PIPE: the scope starts once the work recorded before it (the
+    // previous pass and the barriers in between) has finished. With TOP_OF_PIPE, lavapipe stamps
+    // the start as soon as the command is reached, while earlier dispatches still run, and the
+    // time lands in whichever later scope waits for them (JFA steps read 0.03 ms, then one 5 ms).
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, pool_.get(), 2 * scope);
     return scope;
 }
 
@@ -57,6 +61,21 @@ std::vector<ScopeTiming> TimestampQueries::results() const {
         out.push_back({names_[i], static_cast<double>(delta) * period_ns_ * 1e-6});
     }
     return out;
+}
+
+double TimestampQueries::span_ms() const {
+    if (names_.empty()) {
+        return 0.0;
+    }
+    const auto last = static_cast<std::uint32_t>(2 * names_.size() - 1);
+    std::uint64_t first_tick = 0, last_tick = 0;
+    RAMUS_VK_CHECK(vkGetQueryPoolResults(device_, pool_.get(), 0, 1, sizeof(first_tick),
+                                         &first_tick, sizeof(std::uint64_t),
+                                         VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    RAMUS_VK_CHECK(vkGetQueryPoolResults(device_, pool_.get(), last, 1, sizeof(last_tick),
+                                         &last_tick, sizeof(std::uint64_t),
+                                         VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    return static_cast<double>((last_tick - first_tick) & mask_) * period_ns_ * 1e-6;
 }
 
 } // namespace ramus::engine

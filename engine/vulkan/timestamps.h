@@ -1,7 +1,8 @@
 #pragma once
-// Per-pass GPU timing with timestamp queries. Each scope writes a begin timestamp at
-// TOP_OF_PIPE and an end timestamp at ALL_COMMANDS (a stage later than TOP_OF_PIPE, so the end
-// waits for the scope's work: ../shared/LAVAPIPE.md). Queries are reset from the host
+// Per-pass GPU timing with timestamp queries. Each scope writes its begin and end timestamps at
+// ALL_COMMANDS: the begin waits for the work recorded before the scope, the end for the scope's
+// own work (../shared/LAVAPIPE.md), so consecutive scopes tile the command buffer and their sum
+// is the frame's GPU time less the barriers between them. Queries are reset from the host
 // (hostQueryReset) before recording.
 #include "engine/vulkan/handle.h"
 
@@ -32,6 +33,9 @@ public:
     std::uint32_t begin(VkCommandBuffer cmd, std::string name);
     /// Writes the end timestamp of scope `scope`.
     void end(VkCommandBuffer cmd, std::uint32_t scope);
+    /// GPU milliseconds from the first scope's begin to the last scope's end (0 without
+    /// scopes); waits for the results.
+    double span_ms() const;
     /// GPU milliseconds of every scope in begin() order; waits for the results.
     std::vector<ScopeTiming> results() const;
 

@@ -1,9 +1,11 @@
 // passes/mask_depth_pass + passes/shade_pass on lavapipe against analytic answers: a square
 // z = 0 plane [-1,1]^2 seen head-on from distance 4 (Y up, azimuth 0 puts the eye on +Z).
 // Every surface pixel has linear depth exactly 4, normal (0,0,1), and attribute = world x of
-// the pixel centre's ray hit, x = ndc_x * tan_half_fov_x * 4. Validation on; no messages allowed.
+// the pixel centre's ray hit, x = ndc_x * tan_half_fov_x * 4. With a per-vertex scalar the same
+// raster also writes the interpolated scalar. Validation on; no messages allowed.
 #include "tests/engine/vk_test_fixture.h"
 
+#include "engine/core/error.h"
 #include "engine/scene/gpu_mesh.h"
 #include "engine/scene/orbit_camera.h"
 #include "engine/vulkan/buffer.h"
@@ -12,9 +14,13 @@
 #include "passes/mask_depth_pass.h"
 #include "passes/shade_pass.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace {
@@ -26,6 +32,7 @@ struct Readback {
     std::vector<float> depth;
     std::vector<float> attribute;
     std::vector<std::uint8_t> shaded;
+    std::vector<float> scalar; // only when rendered with a scalar
 };
 
 float half_to_float(std::uint16_t h) {
@@ -46,6 +53,7 @@ protected:
     void release_resources() override {
         graph_.reset();
         backend_.reset();
+        scalar_.reset();
         mesh_.reset();
     }
 
@@ -58,9 +66,11 @@ protected:
         };
     }
 
+    /// scalar: when given (one float per vertex), the raster also writes the scalar target.
     Readback render(const ramus::engine::CameraMatrices& camera,
                     const std::vector<ramus::engine::MeshVertex>& vertices = square(),
-                    const std::vector<std::uint32_t>& indices = {0, 1, 2, 0, 2, 3}) {
+                    const std::vector<std::uint32_t>& indices = {0, 1, 2, 0, 2, 3},
+                    const std::optional<std::vector<float>>& scalar = std::nullopt) {
         using namespace ramus;
         release_resources(); // a previous render's graph goes before its backend
         mesh_ = std::make_unique<engine::GpuMesh>(context(), vertices, indices);
@@ -69,8 +79,14 @@ protected:
         passes::MaskDepthKernels raster(context());
         passes::ShadeKernels shade(context());
 
-        const auto inputs = passes::import_mesh(*graph_, *mesh_);
+        auto inputs = passes::import_mesh(*graph_, *mesh_);
+        if (scalar) {
+            scalar_ =
+                std::make_unique<engine::Buffer>(passes::upload_vertex_scalar(context(), *scalar));
+            inputs.scalar = passes::import_vertex_scalar(*graph_, *scalar_);
+        }
         const auto targets = passes::add_mask_depth_pass(*graph_, raster, {camera}, inputs);
+        EXPECT_EQ(targets.scalar.valid(), scalar.has_value());
         passes::ShadeParams params;
         params.tan_half_fov_x = camera.tan_half_fov_x;
         params.tan_half_fov_y = camera.tan_half_fov_y;
@@ -79,8 +95,11 @@ protected:
 
         const VkDeviceSize pixels = kSize * kSize;
         std::vector<engine::Buffer> host;
-        const std::vector<std::pair<engine::ImageHandle, VkDeviceSize>> images = {
+        std::vector<std::pair<engine::ImageHandle, VkDeviceSize>> images = {
             {targets.normal, 8}, {targets.depth, 4}, {targets.attribute, 4}, {shaded, 4}};
+        if (scalar) {
+            images.emplace_back(targets.scalar, 4);
+        }
         for (const auto& [image, texel] : images) {
             host.emplace_back(context(), pixels * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               engine::MemoryUsage::Readback);
@@ -119,10 +138,24 @@ protected:
         std::memcpy(out.attribute.data(), host[2].mapped(), pixels * 4);
         out.shaded.resize(pixels * 4);
         std::memcpy(out.shaded.data(), host[3].mapped(), pixels * 4);
+        if (scalar) {
+            out.scalar.resize(pixels);
+            std::memcpy(out.scalar.data(), host[4].mapped(), pixels * 4);
+        }
         return out;
     }
 
+    static ramus::engine::CameraMatrices head_on() {
+        ramus::engine::OrbitCameraSpec spec;
+        spec.azimuth_deg = 0.0f;
+        spec.elevation_deg = 0.0f;
+        spec.distance = 4.0f;
+        const ramus::engine::Bounds bounds{{-1, -1, 0}, {1, 1, 0}};
+        return ramus::engine::orbit_camera(spec, bounds, 1.0f);
+    }
+
     std::unique_ptr<ramus::engine::GpuMesh> mesh_;
+    std::unique_ptr<ramus::engine::Buffer> scalar_;
     std::unique_ptr<ramus::engine::VulkanGraphBackend> backend_;
     std::unique_ptr<ramus::engine::RenderGraph> graph_;
 };
@@ -241,4 +274,76 @@ TEST_F(Raster, DepthTestKeepsTheNearerSurfaceInEitherDrawOrder) {
         EXPECT_NEAR(r.depth[edge], 4.0f, 1e-4f);
         EXPECT_FLOAT_EQ(r.attribute[edge], 1.0f);
     }
+}
+
+TEST_F(Raster, ScalarTargetIsTheInterpolatedScalarAndLeavesTheOtherTargetsAlone) {
+    // s = 2 + x + y / 2 at the square's corners: linear in (x, y), so the barycentric
+    // interpolation over either triangle reproduces it exactly at every pixel centre; four
+    // distinct corner values also catch a wrong per-vertex fetch of binding 1.
+    std::vector<float> scalar;
+    for (const auto& v : square()) {
+        scalar.push_back(2.0f + v.position[0] + 0.5f * v.position[1]);
+    }
+    const auto camera = head_on();
+    const Readback plain = render(camera);
+    const Readback r = render(camera, square(), {0, 1, 2, 0, 2, 3}, scalar);
+
+    // The scalar variant's other targets are the plain raster's, bit for bit.
+    EXPECT_EQ(r.normal, plain.normal);
+    EXPECT_EQ(r.depth, plain.depth);
+    EXPECT_EQ(r.attribute, plain.attribute);
+    EXPECT_EQ(r.shaded, plain.shaded);
+
+    int surface = 0;
+    double worst = 0.0;
+    for (std::uint32_t y = 0; y < kSize; ++y) {
+        for (std::uint32_t x = 0; x < kSize; ++x) {
+            const std::size_t i = y * kSize + x;
+            if (r.normal[4 * i + 3] <= 0.5f) {
+                EXPECT_EQ(r.scalar[i], 0.0f) << "background " << x << "," << y;
+                continue;
+            }
+            ++surface;
+            const double ndc_x = (x + 0.5) / kSize * 2.0 - 1.0;
+            const double ndc_y = (y + 0.5) / kSize * 2.0 - 1.0;
+            const double wx = ndc_x * camera.tan_half_fov_x * 4.0;
+            const double wy = -ndc_y * camera.tan_half_fov_y * 4.0;
+            const double expected = 2.0 + wx + 0.5 * wy;
+            const double relative = std::abs(r.scalar[i] - expected) / expected;
+            worst = std::max(worst, relative);
+            EXPECT_LE(relative, 1e-4) << x << "," << y << ": " << r.scalar[i] << " vs " << expected;
+        }
+    }
+    std::printf("[ raster scalar ] %d surface pixels, worst relative error %.3g\n", surface, worst);
+    EXPECT_GT(surface, 100);
+}
+
+TEST_F(Raster, ScalarBufferShorterThanTheMeshThrowsWhenRecorded) {
+    using namespace ramus;
+    mesh_ = std::make_unique<engine::GpuMesh>(context(), square(),
+                                              std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3});
+    const std::vector<float> three = {0.0f, 1.0f, 2.0f}; // the square has four vertices
+    scalar_ = std::make_unique<engine::Buffer>(passes::upload_vertex_scalar(context(), three));
+    backend_ = std::make_unique<engine::VulkanGraphBackend>(context());
+    graph_ = std::make_unique<engine::RenderGraph>(*backend_);
+    passes::MaskDepthKernels raster(context());
+    auto inputs = passes::import_mesh(*graph_, *mesh_);
+    inputs.scalar = passes::import_vertex_scalar(*graph_, *scalar_);
+    const auto targets = passes::add_mask_depth_pass(*graph_, raster, {head_on()}, inputs);
+    // A reader of the scalar that the graph keeps, so the raster is not culled.
+    graph_->add_pass(
+        "consume", engine::PassKind::Transfer,
+        [&](engine::PassBuilder& b) {
+            b.read(targets.scalar, engine::Access::TransferSrc);
+            b.side_effect();
+        },
+        [](engine::PassContext&) {});
+    graph_->compile({kSize, kSize});
+    try {
+        context().submit_once([&](VkCommandBuffer cmd) { graph_->execute(cmd); });
+        ADD_FAILURE() << "a short scalar buffer was drawn";
+    } catch (const engine::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("scalar buffer"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(passes::upload_vertex_scalar(context(), {}), engine::Error);
 }

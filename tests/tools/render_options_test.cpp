@@ -1,6 +1,6 @@
 // tools/app/cli_options and the mesh conversion of tools/app/frame_renderer (no device).
+#include "passes/frame/scene_mesh.h"
 #include "tools/app/cli_options.h"
-#include "tools/app/frame_renderer.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ TEST(RenderOptions, AreaWeightedNormalsOfATetrahedronCorner) {
     V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1;
     Eigen::MatrixX3i F(4, 3);
     F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
-    const Eigen::MatrixX3d N = ramus::app::area_weighted_normals(V, F);
+    const Eigen::MatrixX3d N = ramus::frame::area_weighted_normals(V, F);
     const double k = 1.0 / std::sqrt(3.0);
     EXPECT_NEAR(N(0, 0), -k, 1e-12);
     EXPECT_NEAR(N(0, 1), -k, 1e-12);
@@ -65,10 +65,10 @@ TEST(RenderOptions, MeshVerticesCarryTheAttribute) {
     mesh.F << 0, 1, 2;
     mesh.vertex_fields["u"] = Eigen::Vector3d(0.25, 0.5, 0.75);
     mesh.vertex_fields["g"] = Eigen::Vector3d(1, 2, 3);
-    const auto by_default = ramus::app::mesh_vertices(mesh);
+    const auto by_default = ramus::frame::mesh_vertices(mesh);
     EXPECT_FLOAT_EQ(by_default[1].attribute, 0.5f);
     EXPECT_FLOAT_EQ(by_default[2].normal[2], 1.0f);
-    EXPECT_FLOAT_EQ(ramus::app::mesh_vertices(mesh, "g")[2].attribute, 3.0f);
-    EXPECT_THROW(ramus::app::mesh_vertices(mesh, "missing"), std::invalid_argument);
-    EXPECT_EQ(ramus::app::mesh_indices(mesh), (std::vector<std::uint32_t>{0, 1, 2}));
+    EXPECT_FLOAT_EQ(ramus::frame::mesh_vertices(mesh, "g")[2].attribute, 3.0f);
+    EXPECT_THROW(ramus::frame::mesh_vertices(mesh, "missing"), std::invalid_argument);
+    EXPECT_EQ(ramus::frame::mesh_indices(mesh), (std::vector<std::uint32_t>{0, 1, 2}));
 }

@@ -1,6 +1,6 @@
 // The project's brick texture: deterministic, tileable running bond with mortar joints of the
 // requested width.
-#include "tools/app/assets/brick_texture.h"
+#include "assets/brick_texture.h"
 
 #include <gtest/gtest.h>
 #include <stdexcept>
@@ -15,8 +15,8 @@ bool is_mortar(const ramus::engine::Rgba8Image& img, std::uint32_t x, std::uint3
 } // namespace
 
 TEST(StyleTexture, BrickLayoutAndMortarWidth) {
-    ramus::app::BrickTextureSpec spec;
-    const auto img = ramus::app::make_brick_texture(spec);
+    ramus::assets::BrickTextureSpec spec;
+    const auto img = ramus::assets::make_brick_texture(spec);
     ASSERT_EQ(img.width, spec.width);
     ASSERT_EQ(img.height, spec.height);
     ASSERT_EQ(img.pixels.size(), std::size_t(spec.width) * spec.height * 4);
@@ -41,8 +41,8 @@ TEST(StyleTexture, BrickLayoutAndMortarWidth) {
 }
 
 TEST(StyleTexture, DeterministicAndTileable) {
-    const auto a = ramus::app::make_brick_texture();
-    const auto b = ramus::app::make_brick_texture();
+    const auto a = ramus::assets::make_brick_texture();
+    const auto b = ramus::assets::make_brick_texture();
     EXPECT_EQ(a.pixels, b.pixels);
     // Tileable: the joint pattern wraps (column 0 and the last column both lie in the joint).
     for (std::uint32_t y = 0; y < a.height; ++y) {
@@ -51,19 +51,19 @@ TEST(StyleTexture, DeterministicAndTileable) {
     for (std::uint32_t x = 0; x < a.width; ++x) {
         EXPECT_EQ(is_mortar(a, x, 0), is_mortar(a, x, a.height - 1)) << x;
     }
-    ramus::app::BrickTextureSpec other;
+    ramus::assets::BrickTextureSpec other;
     other.seed = 8;
-    EXPECT_NE(ramus::app::make_brick_texture(other).pixels, a.pixels);
+    EXPECT_NE(ramus::assets::make_brick_texture(other).pixels, a.pixels);
 }
 
 TEST(StyleTexture, RejectsBadSizes) {
-    ramus::app::BrickTextureSpec s;
+    ramus::assets::BrickTextureSpec s;
     s.width = 4;
-    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+    EXPECT_THROW(ramus::assets::make_brick_texture(s), std::invalid_argument);
     s = {};
     s.mortar = 40;
-    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+    EXPECT_THROW(ramus::assets::make_brick_texture(s), std::invalid_argument);
     s = {};
     s.height = 100000;
-    EXPECT_THROW(ramus::app::make_brick_texture(s), std::invalid_argument);
+    EXPECT_THROW(ramus::assets::make_brick_texture(s), std::invalid_argument);
 }

@@ -4,7 +4,8 @@
 // rejected values) and the style file round trip (StyleState::json() read back by
 // `ramus render --style-file`'s resolve_style_options gives the same options).
 #include "engine/scene/orbit_camera.h"
-#include "tools/app/style_options.h"
+#include "passes/frame/style_settings.h"
+#include "tools/app/style_flags.h"
 #include "tools/app/viewer/camera_control.h"
 #include "tools/app/viewer/input_script.h"
 #include "tools/app/viewer/style_controls.h"
@@ -91,7 +92,7 @@ TEST(ViewScript, PanStyleAndShiftKeys) {
 }
 
 TEST(ViewStyleControls, EveryKeyHasATypedControlWithItsValidRange) {
-    const auto& params = app::style_parameters();
+    const auto& params = ramus::frame::style_parameters();
     const auto& controls = app::viewer::style_controls();
     ASSERT_EQ(controls.size(), params.size());
     for (std::size_t i = 0; i < params.size(); ++i) {
@@ -100,26 +101,26 @@ TEST(ViewStyleControls, EveryKeyHasATypedControlWithItsValidRange) {
         ASSERT_EQ(c.key, params[i].key);
         if (c.kind == StyleControlKind::text) {
             EXPECT_TRUE(c.key == "texture" || c.key == "scalar")
-                << "no typed control: add the key to style_controls.cpp";
+                << "no typed control: give the key a kind in style_settings.cpp";
         }
-        app::StyleOptions o;
+        ramus::frame::StyleSettings o;
         switch (c.kind) {
         case StyleControlKind::real:
         case StyleControlKind::integer:
             EXPECT_LE(c.lo, c.hi);
             if (c.lo > -FLT_MAX) {
-                EXPECT_NO_THROW(app::set_style_parameter(o, c.key, text_of(c.lo)));
+                EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, text_of(c.lo)));
                 const float below = c.kind == StyleControlKind::integer ? c.lo - 1.0f
                                     : c.lo > 0.0f                       ? 0.0f
                                                   : c.lo - std::max(1.0f, std::abs(c.lo));
-                EXPECT_THROW(app::set_style_parameter(o, c.key, text_of(below)),
+                EXPECT_THROW(ramus::frame::set_style_parameter(o, c.key, text_of(below)),
                              std::invalid_argument);
             }
             if (c.hi < 1e29f) { // else unbounded
                 const bool integral = c.kind == StyleControlKind::integer;
-                EXPECT_NO_THROW(app::set_style_parameter(
+                EXPECT_NO_THROW(ramus::frame::set_style_parameter(
                     o, c.key, integral ? std::to_string((long long)c.hi) : text_of(c.hi)));
-                EXPECT_THROW(app::set_style_parameter(
+                EXPECT_THROW(ramus::frame::set_style_parameter(
                                  o, c.key,
                                  integral
                                      ? std::to_string((long long)c.hi + 2) // floats hold 2^24 + 2
@@ -134,22 +135,25 @@ TEST(ViewStyleControls, EveryKeyHasATypedControlWithItsValidRange) {
         case StyleControlKind::choice:
             ASSERT_FALSE(c.choices.empty());
             for (const std::string& name : c.choices) {
-                EXPECT_NO_THROW(app::set_style_parameter(o, c.key, name)) << name;
+                EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, name)) << name;
             }
-            EXPECT_THROW(app::set_style_parameter(o, c.key, "no-such-name"), std::invalid_argument);
+            EXPECT_THROW(ramus::frame::set_style_parameter(o, c.key, "no-such-name"),
+                         std::invalid_argument);
             break;
         case StyleControlKind::boolean:
-            EXPECT_NO_THROW(app::set_style_parameter(o, c.key, "true"));
-            EXPECT_NO_THROW(app::set_style_parameter(o, c.key, "false"));
-            EXPECT_THROW(app::set_style_parameter(o, c.key, "maybe"), std::invalid_argument);
+            EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, "true"));
+            EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, "false"));
+            EXPECT_THROW(ramus::frame::set_style_parameter(o, c.key, "maybe"),
+                         std::invalid_argument);
             break;
         case StyleControlKind::colour:
-            EXPECT_NO_THROW(app::set_style_parameter(o, c.key, "0.25,0.5,1"));
-            EXPECT_THROW(app::set_style_parameter(o, c.key, "0.25,0.5"), std::invalid_argument);
+            EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, "0.25,0.5,1"));
+            EXPECT_THROW(ramus::frame::set_style_parameter(o, c.key, "0.25,0.5"),
+                         std::invalid_argument);
             break;
         case StyleControlKind::styles:
-            for (const std::string& name : app::style_names()) {
-                EXPECT_NO_THROW(app::set_style_parameter(o, c.key, name)) << name;
+            for (const std::string& name : ramus::frame::style_names()) {
+                EXPECT_NO_THROW(ramus::frame::set_style_parameter(o, c.key, name)) << name;
             }
             break;
         case StyleControlKind::text:
@@ -218,8 +222,9 @@ TEST(ViewStyleState, SavedFileReadsBackIdenticallyInRender) {
 
     app::StyleFlags flags;
     flags.style_file = file.string();
-    const app::StyleOptions back = app::resolve_style_options(flags); // `render --style-file`
-    const app::StyleOptions& a = s.options();
+    const ramus::frame::StyleSettings back =
+        app::resolve_style_options(flags); // `render --style-file`
+    const ramus::frame::StyleSettings& a = s.options();
     EXPECT_EQ(back.set_keys, a.set_keys);
     EXPECT_EQ(back.scalar, a.scalar);
     EXPECT_EQ(back.texture, a.texture);
@@ -231,18 +236,20 @@ TEST(ViewStyleState, SavedFileReadsBackIdenticallyInRender) {
     EXPECT_EQ(q.base_colour, p.base_colour);
     EXPECT_EQ(q.background, p.background);
     EXPECT_EQ(q.specular, p.specular);
-    EXPECT_EQ(q.u_spacing, p.u_spacing);
-    EXPECT_EQ(q.hatching.frequency, p.hatching.frequency);
+    EXPECT_EQ(back.u_spacing, a.u_spacing);
+    EXPECT_EQ(back.hatching_frequency, a.hatching_frequency);
     EXPECT_EQ(q.hatching.layers, p.hatching.layers);
     EXPECT_EQ(q.hatching.seed, p.hatching.seed);
     EXPECT_EQ(q.hatching.tilt, p.hatching.tilt);
     EXPECT_EQ(q.hatching.scalar_drives_variation, p.hatching.scalar_drives_variation);
-    EXPECT_EQ(q.glow_radius, p.glow_radius);
+    EXPECT_EQ(back.glow_radius, a.glow_radius);
     EXPECT_EQ(q.contour.chroma_depth, p.contour.chroma_depth);
     EXPECT_EQ(q.contour.colour, p.contour.colour);
-    EXPECT_EQ(q.contour.near_depth, p.contour.near_depth);
-    EXPECT_EQ(q.contour.far_depth, p.contour.far_depth);
-    EXPECT_EQ(q.scalar_min, p.scalar_min);
+    EXPECT_EQ(back.contour_near, a.contour_near);
+    EXPECT_EQ(back.contour_far, a.contour_far);
+    EXPECT_EQ(back.scalar_min, a.scalar_min);
+    EXPECT_EQ(*back.contour_near, 2.5f);
+    EXPECT_EQ(*back.scalar_min, -3.75f);
     EXPECT_EQ(q.legend, p.legend);
     EXPECT_FLOAT_EQ(p.base_colour.x, 0.123456789f);
     EXPECT_EQ(p.hatching.layers, 3u);
@@ -252,7 +259,7 @@ TEST(ViewStyleState, SavedFileReadsBackIdenticallyInRender) {
     EXPECT_EQ(again.json(), s.json());
     // Flags override the file, as in `ramus render`.
     flags.values["hatching-frequency"] = "2";
-    EXPECT_EQ(StyleState::from_flags(flags).options().params.hatching.frequency, 2.0f);
-    EXPECT_EQ(app::resolve_style_options(flags).params.hatching.frequency, 2.0f);
+    EXPECT_EQ(StyleState::from_flags(flags).options().hatching_frequency, 2.0f);
+    EXPECT_EQ(app::resolve_style_options(flags).hatching_frequency, 2.0f);
     fs::remove_all(dir);
 }

@@ -11,8 +11,11 @@
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
 #include "geometry/shapes/tube_tree.h"
-#include "tools/app/frame_renderer.h"
-#include "tools/app/style_options.h"
+#include "passes/frame/demo_scene.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/frame/scene_mesh.h"
+#include "passes/frame/style_settings.h"
+#include "tools/app/style_flags.h"
 #include "tools/app/viewer/camera_control.h"
 #include "tools/app/viewer/input_script.h"
 #include "tools/app/viewer/viewer_app.h"
@@ -122,14 +125,14 @@ TEST_F(ViewWindow, ResizeAndScriptedOrbitMatchHeadlessRender) {
     ASSERT_EQ(image.width, 400u);
     ASSERT_EQ(image.height, 300u);
 
-    app::FrameOptions options = app::demo_frame_options(400, 300);
+    ramus::frame::FrameOptions options = ramus::frame::demo_frame_options(400, 300);
     options.camera.azimuth_deg = 75.0f;
     options.camera.elevation_deg = 15.0f;
-    app::RenderedFrame ref;
+    ramus::frame::RenderedFrame ref;
     {
         const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
-        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
-        app::FrameRenderer renderer(context());
+        const engine::GpuMesh mesh = ramus::frame::upload_mesh(context(), tree.mesh);
+        ramus::frame::FrameRenderer renderer(context());
         ref = renderer.render(mesh, options);
     }
     std::size_t covered = 0, failing = 0;
@@ -160,12 +163,12 @@ TEST_F(ViewWindow, BackgroundParameterizationAndPickedSource) {
     using namespace ramus;
     const fs::path dir = fresh_dir("pick");
     // Click on a surface pixel of the first frame's view: the covered pixel nearest the centre.
-    app::RenderedFrame view;
+    ramus::frame::RenderedFrame view;
     {
         const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
-        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
-        app::FrameRenderer renderer(context());
-        view = renderer.render(mesh, app::demo_frame_options(320, 240));
+        const engine::GpuMesh mesh = ramus::frame::upload_mesh(context(), tree.mesh);
+        ramus::frame::FrameRenderer renderer(context());
+        view = renderer.render(mesh, ramus::frame::demo_frame_options(320, 240));
     }
     int click_x = -1, click_y = -1;
     double best = 1e30;
@@ -317,16 +320,16 @@ TEST_F(ViewWindow, ScriptedPanMatchesHeadlessRenderWithTheOffset) {
     ASSERT_EQ(v.frame, "shaded") << r.out;
     EXPECT_GT(glm::length(v.offset), 0.0f);
 
-    app::FrameOptions options = app::demo_frame_options(360, 270);
+    ramus::frame::FrameOptions options = ramus::frame::demo_frame_options(360, 270);
     options.camera.target_offset = v.offset;
     options.camera.distance = v.distance;
     const geometry::TubeTree tree = geometry::make_demo_vessel_tree();
-    app::RenderedFrame ref;
+    ramus::frame::RenderedFrame ref;
     engine::Bounds bounds;
     {
-        const engine::GpuMesh mesh = app::upload_mesh(context(), tree.mesh);
+        const engine::GpuMesh mesh = ramus::frame::upload_mesh(context(), tree.mesh);
         bounds = mesh.bounds();
-        app::FrameRenderer renderer(context());
+        ramus::frame::FrameRenderer renderer(context());
         ref = renderer.render(mesh, options);
     }
     const engine::Rgba8Image image = engine::read_png_rgba(shot);
@@ -387,17 +390,17 @@ TEST_F(ViewWindow, SavedStyleRendersLikeTheViewer) {
 
     app::StyleFlags flags;
     flags.style_file = style.string();
-    const app::StyleOptions options = app::resolve_style_options(flags);
-    EXPECT_EQ(options.params.styles, app::parse_style_list("hatching,contour,isolines"));
+    const ramus::frame::StyleSettings options = app::resolve_style_options(flags);
+    EXPECT_EQ(options.params.styles, ramus::frame::parse_style_list("hatching,contour,isolines"));
     EXPECT_FLOAT_EQ(options.params.line_width, 2.5f);
     const geometry::Mesh back = geometry::read_mesh(ply);
-    app::FrameOptions fo = app::demo_frame_options(320, 240);
-    app::RenderedFrame ref;
+    ramus::frame::FrameOptions fo = ramus::frame::demo_frame_options(320, 240);
+    ramus::frame::RenderedFrame ref;
     {
-        const engine::GpuMesh gpu = app::upload_mesh(context(), back);
-        app::FrameRenderer renderer(context());
-        ref = renderer.render_styled(gpu, app::resolve_vertex_scalar(back, options.scalar), fo,
-                                     options);
+        const engine::GpuMesh gpu = ramus::frame::upload_mesh(context(), back);
+        ramus::frame::FrameRenderer renderer(context());
+        ref = renderer.render_styled(gpu, ramus::frame::resolve_vertex_scalar(back, options.scalar),
+                                     fo, options);
     }
     const engine::Rgba8Image image = engine::read_png_rgba(shot);
     ASSERT_EQ(image.width, 320u);

@@ -23,12 +23,13 @@
 #include "engine/vulkan/transfer.h"
 #include "geometry/shapes/tube_tree.h"
 #include "passes/contour_pass.h"
+#include "passes/frame/demo_scene.h"
+#include "passes/frame/illustrative_frame.h"
+#include "passes/frame/scene_mesh.h"
 #include "passes/jfa_pass.h"
 #include "passes/mask_depth_pass.h"
 #include "passes/v_resolve_pass.h"
 #include "tools/app/commands.h"
-#include "tools/app/frame_renderer.h"
-#include "tools/app/style_options.h"
 #include "tools/app/svg_plot.h"
 
 #include <sys/resource.h>
@@ -73,11 +74,9 @@ struct BenchScene {
 
 /// The demo tree rendered by the frame's raster and contour passes, read back.
 BenchScene tree_scene(engine::Context& ctx, engine::VulkanGraphBackend& backend,
-                      const engine::GpuMesh& mesh, double max_radius, double vessel_radius,
-                      std::uint32_t w, std::uint32_t h) {
-    passes::MaskDepthKernels raster(ctx);
-    passes::ContourKernels contour(ctx);
-    const FrameOptions options = demo_frame_options(w, h);
+                      frame::FrameKernels& kernels, const engine::GpuMesh& mesh, double max_radius,
+                      double vessel_radius, std::uint32_t w, std::uint32_t h) {
+    const frame::FrameOptions options = frame::demo_frame_options(w, h);
     const engine::CameraMatrices camera =
         engine::orbit_camera(options.camera, mesh.bounds(), float(w) / float(h));
     BenchScene scene;
@@ -86,27 +85,26 @@ BenchScene tree_scene(engine::Context& ctx, engine::VulkanGraphBackend& backend,
     const float pixel_world = scene.scale.scale * camera.distance;
     const float nearest = std::max(camera.distance - mesh.bounds().radius(), 1e-3f);
     scene.widest_px = float(max_radius) / (scene.scale.scale * nearest);
-    scene.glow_px = default_glow_radius_px(vessel_radius, pixel_world, h);
+    scene.glow_px = frame::default_glow_radius_px(vessel_radius, pixel_world, h);
     const VkExtent2D extent{w, h};
     const std::size_t n = std::size_t(w) * h;
     engine::Buffer mask_rb(ctx, n, VK_BUFFER_USAGE_TRANSFER_DST_BIT, engine::MemoryUsage::Readback);
     engine::Buffer depth_rb(ctx, 4 * n, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                             engine::MemoryUsage::Readback);
     engine::RenderGraph graph(backend);
-    const passes::MaskDepthInputs mi = passes::import_mesh(graph, mesh);
-    const passes::MaskDepthOutputs md = passes::add_mask_depth_pass(graph, raster, {camera}, mi);
-    passes::ContourParams cp;
-    cp.extent = extent;
-    cp.view = camera.view;
-    cp.projection = camera.projection;
-    cp.eye = camera.eye;
-    cp.extrusion = 1.2f * pixel_world;
-    cp.min_extrusion_px = 1.2f;
-    cp.pixel_scale = scene.scale.scale;
-    cp.pixel_offset = scene.scale.offset;
-    cp.triangle_count = mesh.index_count() / 3;
-    const passes::ContourOutputs co = passes::add_contour_pass(
-        graph, contour, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
+    // The frame's own geometry steps (mask/depth raster, contour quads), as `ramus render`
+    // declares them: contour quads 1.2 px wide at every depth.
+    frame::FrameScene fs;
+    fs.mesh = &mesh;
+    fs.vessel_radius = vessel_radius;
+    frame::FrameView view;
+    view.extent = {w, h};
+    view.camera = camera;
+    frame::ResolvedStyle style;
+    style.contour_extrusion = 1.2f * pixel_world;
+    style.min_extrusion_px = 1.2f;
+    const passes::ContourOutputs co =
+        frame::add_frame_geometry(graph, kernels, fs, view, style).contour;
     auto import = [&](const char* name, engine::Buffer& b) {
         engine::ImportedBuffer ib{};
         ib.buffer = b.handle();
@@ -265,8 +263,9 @@ int run_bench(const Options& opt) {
             max_radius = std::max(max_radius, r);
         }
     }
-    const double vessel_radius = measure_mesh(tree.mesh.V, tree.mesh.F).radius;
-    const engine::GpuMesh tree_mesh = upload_mesh(ctx, tree.mesh);
+    const double vessel_radius = frame::measure_mesh(tree.mesh.V, tree.mesh.F).radius;
+    const engine::GpuMesh tree_mesh = frame::upload_mesh(ctx, tree.mesh);
+    frame::FrameKernels frame_kernels(ctx);
     std::fprintf(stderr, "scene: %s\n",
                  opt.scene == "tree" ? "built-in demo tree (ramus demo framing)"
                                      : "synthetic tubes (engine/image/tube_scene.h)");
@@ -281,7 +280,8 @@ int run_bench(const Options& opt) {
         const int w = int(sz.w), h = int(sz.h);
         BenchScene scene;
         if (opt.scene == "tree") {
-            scene = tree_scene(ctx, backend, tree_mesh, max_radius, vessel_radius, sz.w, sz.h);
+            scene = tree_scene(ctx, backend, frame_kernels, tree_mesh, max_radius, vessel_radius,
+                               sz.w, sz.h);
         } else {
             const auto tubes = engine::image::demo_tubes(w, h);
             scene.scale = passes::perspective_pixel_scale(fovy, sz.h);

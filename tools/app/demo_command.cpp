@@ -1,16 +1,19 @@
 // `ramus demo [--out DIR] [--size WxH] [--verbose] [--validate] [--no-gallery]`: the built-in
 // default — the generated demo vessel tree (geometry/shapes/tube_tree.h), rendered shaded into
-// DIR/demo.png; then root detection (geometry::detect_root) and U (geometry::compute_u) and the
-// gallery: one PNG per style plus the combinations of the paper's Figures 10 and 17
-// (DIR/<name>.png, scalar = the local tube radius), each path printed.
+// DIR/demo.png; then the tree is parameterized (geometry::parameterize) and the gallery: one PNG
+// per style plus the combinations of the paper's Figures 10 and 17 (DIR/<name>.png, scalar = the
+// local tube radius), each path printed.
 #include "tools/app/commands.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
 #include "geometry/shapes/tube_tree.h"
+#include "passes/frame/demo_scene.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/frame/scene_mesh.h"
+#include "passes/frame/style_presets.h"
 #include "tools/app/cli_options.h"
-#include "tools/app/frame_renderer.h"
-#include "tools/app/style_options.h"
+#include "tools/app/repeat_timings.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -22,6 +25,8 @@
 
 namespace ramus::app {
 namespace {
+
+using namespace ramus::frame;
 
 struct DemoArgs {
     std::string out = "out";
@@ -82,7 +87,7 @@ int run_demo(const DemoArgs& args) {
         const engine::GpuMesh gpu = upload_mesh(context, scene.mesh, "u");
         FrameRenderer renderer(context);
         for (const StylePreset& preset : demo_gallery()) {
-            const StyleOptions style = preset_style_options(preset, size.height);
+            const StyleSettings style = preset_style_options(preset, size.height);
             std::vector<RenderedFrame> frames;
             const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
             for (int i = 0; i < renders; ++i) {

@@ -61,20 +61,20 @@ int run_param_command(const ParamArgs& args) {
     const ParamResult result = run_param(request);
     if (args.verbose) {
         std::fprintf(stderr, "%s\n", result.clean.to_string().c_str());
-        const ParamTimings& t = result.timings;
+        const geometry::ParameterizeTimings& t = result.param.timings;
         std::fprintf(stderr,
                      "ramus: %ld vertices, %ld triangles, root %d (%s); ms: load %.1f geodesic "
                      "%.1f curvature %.1f field %.1f poisson %.1f total %.1f\n",
                      static_cast<long>(result.mesh.V.rows()),
-                     static_cast<long>(result.mesh.F.rows()), result.roots.front(),
-                     result.root_source.c_str(), t.load, t.geodesic, t.curvature, t.field,
-                     t.poisson, t.total);
+                     static_cast<long>(result.mesh.F.rows()), result.param.roots.front(),
+                     result.param.root_source.c_str(), result.load_ms, t.geodesic, t.curvature,
+                     t.field, t.poisson, result.total_ms);
     }
     if (!args.out.empty()) {
         geometry::ParamFields fields;
-        fields.geodesic = result.G;
-        fields.u = result.U;
-        fields.feature = result.feature;
+        fields.geodesic = result.param.G;
+        fields.u = result.param.U;
+        fields.feature = result.param.feature;
         geometry::WriteOptions options;
         options.ascii = args.ascii;
         geometry::write_param_mesh(args.out, result.mesh, fields, options);

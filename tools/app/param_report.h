@@ -1,11 +1,12 @@
 #pragma once
-// The `ramus param` pipeline as the tools run it (shared by `param` and `bench geometry`):
-// read_mesh → clean_mesh → per connected component the U pipeline (geometry/param) → fields and
-// the JSON report of ../shared/DESIGN.md ("param outputs"). Also the heap settings that make a
-// fresh process fast (../shared/SOLVERS.md: page faults cost ~2.7 ms/MiB on these machines).
+// The `ramus param` pipeline as the tools run it (shared by `param`, `render --features auto` and
+// `bench geometry`): read_mesh → clean_mesh → geometry::parameterize (the one parameterization:
+// roots, G, U, features) → the JSON report of ../shared/DESIGN.md ("param outputs"). Also the heap
+// settings that make a fresh process fast (../shared/SOLVERS.md: page faults cost ~2.7 ms/MiB on
+// these machines).
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/mesh.h"
-#include "geometry/param/u_coordinate.h"
+#include "geometry/param/parameterize.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -32,25 +33,13 @@ struct ParamRequest {
     geometry::UOptions options;
 };
 
-struct ParamTimings {
-    double load = 0.0, geodesic = 0.0, curvature = 0.0, field = 0.0, poisson = 0.0;
-    double contraction = 0.0, sphere_test = 0.0, root_curvature = 0.0, features = 0.0;
-    double total = 0.0;
-};
-
 struct ParamResult {
     geometry::Mesh mesh; ///< cleaned; the written mesh
     geometry::CleanReport clean;
-    Eigen::VectorXd G, U;               ///< #V (per component from its own root)
-    std::vector<std::uint8_t> feature;  ///< #V Feature codes (root = 3)
-    std::vector<int> roots;             ///< one per component, cleaned-mesh indices
-    std::vector<int> endpoints;         ///< from root detection (components with auto roots)
-    std::vector<int> fallback_roots;    ///< roots of components where detection found none
-    std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1)
-    std::vector<int> branch_points;     ///< branch points from U
-    std::string root_source;            ///< "user" | "auto"
+    geometry::Parameterization param; ///< G, U, roots, features on `mesh`
     long boundary_loops = 0;
-    ParamTimings timings;
+    double load_ms = 0.0;  ///< read + clean
+    double total_ms = 0.0; ///< the whole run
 };
 
 /// Runs the pipeline. Throws geometry errors (IoError, InvalidInput, ...) with one-line messages;

@@ -3,22 +3,26 @@
 //               [--style a,b,... --style-file F --shading blinn|none --texture FILE
 //                --scalar NAME|FILE --KEY VALUE ...] [--features auto|FILE.ply --marker-size PX]`
 // Headless: reads the mesh, renders the frame on the Vulkan device and writes the PNG. With any
-// style option the full illustrative frame (tools/app/style_options.h) is rendered, else the
-// plain headlight-shaded frame. --features marks end-points, branch points and the root over the
-// frame (tools/app/feature_overlay.h): `auto` runs the `ramus param` pipeline (root detection,
-// U, U features) on the mesh and renders the cleaned mesh it computed on; FILE.ply is a PLY with
-// `feature` flags (the --out of ramus param), whose marked vertices are drawn at their
+// style option the full illustrative frame (passes/frame/illustrative_frame.h) is rendered, else
+// the plain headlight-shaded frame. --features marks end-points, branch points and the root over
+// the frame (passes/frame/feature_markers.h): `auto` runs the `ramus param` pipeline (root
+// detection, U, U features) on the mesh and renders the cleaned mesh it computed on; FILE.ply is a
+// PLY with `feature` flags (the --out of ramus param), whose marked vertices are drawn at their
 // positions.
 #include "tools/app/commands.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
 #include "geometry/io/read_mesh.h"
+#include "passes/frame/feature_markers.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/frame/scene_mesh.h"
 #include "tools/app/cli_options.h"
-#include "tools/app/feature_overlay.h"
-#include "tools/app/frame_renderer.h"
 #include "tools/app/param_report.h"
+#include "tools/app/repeat_timings.h"
+#include "tools/app/style_flags.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -28,6 +32,8 @@
 
 namespace ramus::app {
 namespace {
+
+using namespace ramus::frame;
 
 struct RenderArgs {
     std::string mesh;
@@ -69,7 +75,7 @@ int run_render(const RenderArgs& args) {
     }
     options.camera.up = parse_up_axis(args.up);
     const bool styled = wants_style(args.style) || !args.dump.empty();
-    const StyleOptions style = styled ? resolve_style_options(args.style) : StyleOptions{};
+    const StyleSettings style = styled ? resolve_style_options(args.style) : StyleSettings{};
     if (!(args.marker_size >= 0.0 && args.marker_size <= 200.0)) {
         throw std::invalid_argument("--marker-size must be within 0..200 pixels");
     }
@@ -81,19 +87,20 @@ int run_render(const RenderArgs& args) {
         request.mesh = args.mesh;
         request.components = geometry::ComponentSelection::all;
         ParamResult result = run_param(request);
-        markers = markers_from_param(result);
+        markers = markers_from_param(result.mesh, result.param);
         if (args.verbose) {
-            const ParamTimings& t = result.timings;
+            const geometry::ParameterizeTimings& t = result.param.timings;
             std::fprintf(stderr,
                          "ramus: features: %zu root(s), %zu end-points (sphere test), %zu "
                          "end-points and %zu branch points (U); ms: contraction %.1f sphere test "
                          "%.1f root curvature %.1f features %.1f total %.1f\n",
-                         result.roots.size(), result.endpoints.size(),
-                         result.feature_endpoints.size(), result.branch_points.size(),
-                         t.contraction, t.sphere_test, t.root_curvature, t.features, t.total);
+                         result.param.roots.size(), result.param.endpoints.size(),
+                         result.param.feature_endpoints.size(), result.param.branch_points.size(),
+                         t.contraction, t.sphere_test, t.root_curvature, t.features,
+                         result.total_ms);
         }
         mesh = std::move(result.mesh);
-        mesh.vertex_fields["u"] = result.U;
+        mesh.vertex_fields["u"] = result.param.U;
     } else {
         mesh = geometry::read_mesh(args.mesh);
         if (!args.features.empty()) {
@@ -123,12 +130,33 @@ int run_render(const RenderArgs& args) {
         }
         RenderedFrame frame;
         std::vector<RenderedFrame> repeats;
-        // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out.
+        // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out,
+        // and the frames are pipelined: frame k+1 is recorded and submitted before frame k is
+        // taken (engine::kFramesInFlight in flight). A repeated frame's wall time is then the
+        // interval between two frames' completions: the frame time of a continuous renderer.
         const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
+        const auto submit = [&](int i) {
+            return styled ? renderer.submit_styled(gpu_mesh, scalar, options, style, nullptr,
+                                                   i + 1 == renders ? args.dump : "")
+                          : renderer.submit_shaded(gpu_mesh, options);
+        };
+        std::vector<std::uint64_t> in_flight;
+        auto last_done = std::chrono::steady_clock::now();
         for (int i = 0; i < renders; ++i) {
-            repeats.push_back(styled ? renderer.render_styled(gpu_mesh, scalar, options, style,
-                                                              i + 1 == renders ? args.dump : "")
-                                     : renderer.render(gpu_mesh, options));
+            in_flight.push_back(submit(i));
+            if (in_flight.size() == engine::kFramesInFlight || i + 1 == renders) {
+                while (!in_flight.empty() &&
+                       (in_flight.size() == engine::kFramesInFlight || i + 1 == renders)) {
+                    repeats.push_back(renderer.take(in_flight.front()));
+                    in_flight.erase(in_flight.begin());
+                    const auto now = std::chrono::steady_clock::now();
+                    if (repeats.size() > 1) {
+                        repeats.back().wall_ms =
+                            std::chrono::duration<double, std::milli>(now - last_done).count();
+                    }
+                    last_done = now;
+                }
+            }
         }
         if (args.repeat > 1) {
             repeats.erase(repeats.begin());
@@ -136,9 +164,7 @@ int run_render(const RenderArgs& args) {
         }
         frame = std::move(repeats.back());
         if (!args.features.empty()) {
-            // The frame's camera: the same spec, bounds and aspect as the renderer used.
-            const engine::CameraMatrices camera = engine::orbit_camera(
-                options.camera, gpu_mesh.bounds(), float(options.width) / float(options.height));
+            const engine::CameraMatrices camera = frame.camera;
             OverlayOptions overlay;
             overlay.radius_px = args.marker_size;
             const OverlayStats st = draw_feature_overlay(frame, camera, mesh, markers, overlay);
@@ -159,8 +185,8 @@ int run_render(const RenderArgs& args) {
             for (const engine::ScopeTiming& t : frame.gpu_timings) {
                 std::fprintf(stderr, "ramus: gpu %-12s %8.2f ms\n", t.name.c_str(), t.gpu_ms);
             }
-            std::fprintf(stderr, "ramus: frame %ux%u in %.2f ms (wall)\n", frame.width,
-                         frame.height, frame.wall_ms);
+            std::fprintf(stderr, "ramus: frame %ux%u in %.2f ms (wall), %.2f ms (gpu)\n",
+                         frame.width, frame.height, frame.wall_ms, frame.gpu_ms);
         }
         std::printf("%s\n", args.out.c_str());
     }
@@ -191,8 +217,10 @@ void add_render_command(CLI::App& root, CommandRun& run) {
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");
-    sub->add_option("--dump", args->dump,
-                    "with a style: write mask.png, depth.pfm, seed.pfm, v.pfm, u.pfm into DIR");
+    sub->add_option(
+        "--dump", args->dump,
+        "with a style: write mask.png, depth.pfm, contour_depth.pfm, seed.pfm, v.pfm, u.pfm "
+        "into DIR");
     sub->add_option("--features", args->features,
                     "mark end-points, branch points and the root: 'auto' (run root detection, U "
                     "and U features) or a PLY with feature flags (ramus param --out)");

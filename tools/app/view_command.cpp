@@ -3,7 +3,7 @@
 //             [--vsync on|off] [--param on|off] [--frames N --screenshot FILE.png --orbit DEG]
 //             [--script FILE] [--screenshot-ui] [--no-ui] [--validate] [--verbose]`
 // The interactive window (tools/app/viewer/): without MESH the built-in demo vessel tree. The
-// style flags are `ramus render`'s (tools/app/style_options.h); with any of them the
+// style flags are `ramus render`'s (tools/app/style_flags.h); with any of them the
 // illustrative frame is drawn from the start, else once the mesh has U.
 // Mouse: left drag orbits, middle or shift+left drag pans, wheel zooms, left click picks a new
 // source vertex (U recomputed). Keys: arrows orbit, shift+arrows pan, +/- zoom, R (Home) resets
@@ -13,7 +13,7 @@
 #include "tools/app/commands.h"
 
 #include "tools/app/cli_options.h"
-#include "tools/app/style_options.h"
+#include "tools/app/style_flags.h"
 #if defined(RAMUS_HAVE_VIEWER)
 #include "tools/app/viewer/viewer_app.h"
 #endif

@@ -1,8 +1,7 @@
 #include "tools/app/viewer/param_worker.h"
 
-#include "geometry/features/root_detection.h"
-#include "geometry/features/u_features.h"
 #include "geometry/mesh/clean.h"
+#include "geometry/param/parameterize.h"
 
 #include <chrono>
 #include <exception>
@@ -79,51 +78,42 @@ void ParamWorker::run(geometry::Mesh input) {
         if (stop_) {
             return;
         }
-        int root = -1;
+        geometry::ParameterizeOptions options;
         if (given_root) {
             Eigen::Index best = 0;
             (mesh->V.rowwise() - *given_root).rowwise().squaredNorm().minCoeff(&best);
-            root = static_cast<int>(best);
-        } else {
-            set_stage("root detection", 0.15f);
-            root = geometry::detect_root(*mesh).root_vertex;
-            if (root < 0) {
-                root = 0;
-            }
+            options.root = static_cast<int>(best);
         }
-        if (stop_) {
-            return;
-        }
-        set_stage("factorizing", 0.45f);
-        const geometry::UCoordinateSolver solver(*mesh);
+        const auto progress = [&](std::string_view stage, float fraction) {
+            set_stage(std::string(stage).c_str(), 0.05f + 0.9f * fraction);
+        };
+        geometry::Parameterization param = geometry::parameterize(*mesh, options, progress);
         setup_ms_ = ms_since(t0);
+        const int root = param.roots.front();
         int source = root;
         bool first = true;
+        double solve_ms = param.timings.total - param.timings.features;
         while (!stop_) {
-            set_stage(first ? "solving U" : "new source", first ? 0.85f : 1.0f);
-            const auto ts = std::chrono::steady_clock::now();
-            const geometry::UResult u = solver.solve(source);
-            const double solve_ms = ms_since(ts);
             auto shown = std::make_shared<geometry::Mesh>(*mesh);
-            shown->vertex_fields["u"] = u.U;
-            shown->vertex_fields["geodesic"] = u.G;
+            shown->vertex_fields["u"] = param.U;
+            shown->vertex_fields["geodesic"] = param.G;
             ParamSnapshot snap;
             snap.mesh = shown;
             snap.source = source;
             snap.root = root;
             snap.solve_ms = solve_ms;
-            snap.solve_timings = u.timings;
+            snap.solve_timings = {param.timings.geodesic, param.timings.curvature,
+                                  param.timings.field, param.timings.poisson, solve_ms};
             snap.first = first;
             if (!first) {
                 // U first, so the new source shows at once; the features follow.
                 std::lock_guard lock(mutex_);
                 result_ = snap;
+                param.update_features();
             }
-            const auto tf = std::chrono::steady_clock::now();
-            const geometry::UFeatures features = geometry::extract_u_features(*shown, u.U);
-            snap.endpoints = features.endpoints;
-            snap.branch_points = features.branch_points;
-            snap.features_ms = ms_since(tf);
+            snap.endpoints = param.feature_endpoints;
+            snap.branch_points = param.branch_points;
+            snap.features_ms = param.timings.features;
             snap.features = true;
             std::unique_lock lock(mutex_);
             if (!first && result_) {
@@ -146,6 +136,11 @@ void ParamWorker::run(geometry::Mesh input) {
                 return;
             }
             source = requested_;
+            lock.unlock();
+            set_stage("new source", 1.0f);
+            const auto ts = std::chrono::steady_clock::now();
+            param = param.reroot(source, false);
+            solve_ms = ms_since(ts);
         }
     } catch (const std::exception& e) {
         std::lock_guard lock(mutex_);

@@ -1,9 +1,9 @@
 #pragma once
 // The viewer's background parameterization: on its own thread it cleans the mesh (largest
-// component, outward orientation), detects the root (contraction + sphere test; the file's
-// feature = 3 vertex when a PARAM.ply names one), builds a UCoordinateSolver (factorizations and
-// curvature, once), solves U from the root and extracts the U features. Afterwards it waits for
-// new sources (picked vertices): each costs UCoordinateSolver::solve only (back-substitutions).
+// component, outward orientation) and runs geometry::parameterize (root detection unless the
+// file's feature = 3 vertex of a PARAM.ply names one; factorizations kept; U; U features).
+// Afterwards it waits for new sources (picked vertices): each costs Parameterization::reroot
+// (back-substitutions), then the features.
 // The render thread polls take_result(); all Vulkan work stays on the render thread.
 #include "geometry/mesh/mesh.h"
 #include "geometry/param/u_coordinate.h"

@@ -52,35 +52,16 @@ constexpr VkPipelineStageFlags2 kColour = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_O
 
 } // namespace
 
-Presenter::Presenter(engine::Context& context, Window& window, bool vsync)
-    : context_(context), window_(window),
+Presenter::Presenter(engine::Context& context, Window& window, bool vsync, engine::FrameLoop& loop)
+    : context_(context), window_(window), loop_(loop),
       swapchain_(context, context.surface(), window.framebuffer_size(), vsync), vsync_(vsync) {
     VkDevice device = context_.device();
-    for (FrameSlot& s : slots_) {
-        VkCommandPoolCreateInfo pool{};
-        pool.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-        pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool.queueFamilyIndex = context_.queue_family();
-        VkCommandPool p = VK_NULL_HANDLE;
-        RAMUS_VK_CHECK(vkCreateCommandPool(device, &pool, nullptr, &p));
-        s.pool = engine::UniqueCommandPool(device, p);
-        VkCommandBufferAllocateInfo alloc{};
-        alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-        alloc.commandPool = p;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        RAMUS_VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &s.cmd));
-        VkFenceCreateInfo fence{};
-        fence.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-        fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-        VkFence f = VK_NULL_HANDLE;
-        RAMUS_VK_CHECK(vkCreateFence(device, &fence, nullptr, &f));
-        s.fence = engine::UniqueFence(device, f);
-        VkSemaphoreCreateInfo sem{};
-        sem.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
+    for (engine::UniqueSemaphore& sem : image_available_) {
+        VkSemaphoreCreateInfo info{};
+        info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
         VkSemaphore sm = VK_NULL_HANDLE;
-        RAMUS_VK_CHECK(vkCreateSemaphore(device, &sem, nullptr, &sm));
-        s.image_available = engine::UniqueSemaphore(device, sm);
+        RAMUS_VK_CHECK(vkCreateSemaphore(device, &info, nullptr, &sm));
+        sem = engine::UniqueSemaphore(device, sm);
     }
     create_render_pass();
     create_per_image();
@@ -91,7 +72,8 @@ Presenter::~Presenter() {
 }
 
 void Presenter::wait_idle() {
-    vkDeviceWaitIdle(context_.device());
+    loop_.wait_idle();
+    vkDeviceWaitIdle(context_.device()); // presentation may still read an image
 }
 
 void Presenter::create_render_pass() {
@@ -109,8 +91,8 @@ void Presenter::create_render_pass() {
     subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
     subpass.colorAttachmentCount = 1;
     subpass.pColorAttachments = &ref;
-    // The barrier before the pass makes the copy visible; this orders the attachment work after
-    // it and the final transition after the UI draws.
+    // The graph's final barrier makes the blit visible to colour-attachment access; this orders
+    // the attachment work after it and the final transition after the UI draws.
     VkSubpassDependency deps[2]{};
     deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
     deps[0].dstSubpass = 0;
@@ -201,77 +183,59 @@ void Presenter::set_vsync(bool on) {
     create_per_image();
 }
 
-bool Presenter::present(std::span<const std::uint8_t> rgba,
-                        const std::function<void(VkCommandBuffer)>& ui, ScreenshotPoint shot,
-                        Screenshot* out) {
+std::optional<AcquiredImage> Presenter::acquire() {
     if (!swapchain_.valid()) {
-        return false;
+        return std::nullopt;
     }
+    // The slot's semaphore was waited on by the slot's previous frame: reuse it once that
+    // frame finished.
+    const std::uint32_t slot = loop_.next_slot();
+    loop_.wait(loop_.slot(slot).frame);
+    AcquiredImage out;
+    VkSemaphore available = image_available_[slot].get();
+    if (swapchain_.acquire(available, out.index) == engine::AcquireStatus::out_of_date) {
+        return std::nullopt; // the semaphore was not signalled: it stays usable
+    }
+    out.target.image = swapchain_.image(out.index);
+    out.target.format = swapchain_.format();
+    out.target.extent = swapchain_.extent();
+    out.target.initial_stages = kCopy;
+    out.sync.wait = available;
+    out.sync.wait_stages = kCopy; // the graph's blit (and its layout transition) waits for it
+    out.sync.signal = render_finished_.at(out.index).get();
+    return out;
+}
+
+void Presenter::record_ui(VkCommandBuffer cmd, const AcquiredImage& acquired,
+                          const std::function<void(VkCommandBuffer)>& ui, ScreenshotPoint shot) {
     const VkExtent2D extent = swapchain_.extent();
     const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 4;
-    if (rgba.size() != bytes) {
-        throw engine::Error("presented frame size does not match the swapchain");
-    }
-    VkDevice device = context_.device();
-    FrameSlot& s = slots_[slot_];
-    VkFence fence = s.fence.get();
-    RAMUS_VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
-
-    std::uint32_t index = 0;
-    if (swapchain_.acquire(s.image_available.get(), index) == engine::AcquireStatus::out_of_date) {
-        return false; // the semaphore was not signalled: the slot stays usable
-    }
-    RAMUS_VK_CHECK(vkResetFences(device, 1, &fence));
-
-    if (!s.staging || s.staging.size() != bytes) {
-        s.staging = engine::Buffer();
-        s.staging = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                   engine::MemoryUsage::Upload);
-    }
-    const bool bgra = swapchain_.format() == VK_FORMAT_B8G8R8A8_UNORM;
-    copy_swizzled(s.staging.mapped(), rgba.data(), extent.width * std::size_t{extent.height}, bgra);
     if (shot != ScreenshotPoint::none && (!screenshot_ || screenshot_.size() != bytes)) {
+        loop_.wait_idle(); // an earlier screenshot's frame may still write the buffer
         screenshot_ = engine::Buffer();
         screenshot_ = engine::Buffer(context_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                      engine::MemoryUsage::Readback);
     }
-
-    VkCommandBuffer cmd = s.cmd;
-    RAMUS_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-    VkCommandBufferBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    RAMUS_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    VkImage image = swapchain_.image(index);
-    // Waits on the acquire semaphore at the copy stage (see the submit below).
-    image_barrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                  kCopy, VK_ACCESS_2_NONE, kCopy, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    VkImage image = acquired.target.image;
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent.width, extent.height, 1};
-    vkCmdCopyBufferToImage(cmd, s.staging.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                           &region);
+    const VkAccessFlags2 attachment =
+        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     if (shot == ScreenshotPoint::before_ui) {
-        image_barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kCopy, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      kCopy, VK_ACCESS_2_TRANSFER_READ_BIT);
+        image_barrier(cmd, image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kColour, attachment, kCopy,
+                      VK_ACCESS_2_TRANSFER_READ_BIT);
         vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                screenshot_.handle(), 1, &region);
         image_barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kCopy, VK_ACCESS_2_NONE, kColour,
-                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
-                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    } else {
-        image_barrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kCopy,
-                      VK_ACCESS_2_TRANSFER_WRITE_BIT, kColour,
-                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT |
-                          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+                      attachment);
     }
     VkRenderPassBeginInfo rp{};
     rp.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
     rp.renderPass = render_pass_.get();
-    rp.framebuffer = framebuffers_.at(index).get();
+    rp.framebuffer = framebuffers_.at(acquired.index).get();
     rp.renderArea = {{0, 0}, extent};
     vkCmdBeginRenderPass(cmd, &rp, VK_SUBPASS_CONTENTS_INLINE);
     if (ui) {
@@ -288,35 +252,30 @@ bool Presenter::present(std::span<const std::uint8_t> rgba,
                       VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, kCopy, VK_ACCESS_2_NONE,
                       VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
     }
-    RAMUS_VK_CHECK(vkEndCommandBuffer(cmd));
+    if (shot != ScreenshotPoint::none) {
+        VkMemoryBarrier2 host{};
+        host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
+        host.srcStageMask = kCopy;
+        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo dep{};
+        dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &host;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    }
+}
 
-    VkSemaphoreSubmitInfo wait{};
-
-    wait.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
-    wait.semaphore = s.image_available.get();
-    wait.stageMask = kCopy;
-    VkSemaphoreSubmitInfo signal{};
-    signal.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO;
-    signal.semaphore = render_finished_.at(index).get();
-    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    VkCommandBufferSubmitInfo cb{};
-    cb.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO;
-    cb.commandBuffer = cmd;
-    VkSubmitInfo2 submit{};
-    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2;
-    submit.waitSemaphoreInfoCount = 1;
-    submit.pWaitSemaphoreInfos = &wait;
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &cb;
-    submit.signalSemaphoreInfoCount = 1;
-    submit.pSignalSemaphoreInfos = &signal;
-    RAMUS_VK_CHECK(vkQueueSubmit2(context_.queue(), 1, &submit, fence));
+void Presenter::present(const AcquiredImage& acquired, std::uint64_t frame, ScreenshotPoint shot,
+                        Screenshot* out) {
     const engine::AcquireStatus presented =
-        swapchain_.present(context_.queue(), render_finished_.at(index).get(), index);
-    slot_ = (slot_ + 1) % kFramesInFlight;
-
+        swapchain_.present(context_.queue(), acquired.sync.signal, acquired.index);
     if (shot != ScreenshotPoint::none && out) {
-        RAMUS_VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
+        loop_.wait(frame);
+        const VkExtent2D extent = swapchain_.extent();
+        const VkDeviceSize bytes = VkDeviceSize{extent.width} * extent.height * 4;
+        const bool bgra = swapchain_.format() == VK_FORMAT_B8G8R8A8_UNORM;
         out->width = extent.width;
         out->height = extent.height;
         out->rgba.resize(bytes);
@@ -327,7 +286,6 @@ bool Presenter::present(std::span<const std::uint8_t> rgba,
     if (presented != engine::AcquireStatus::ok) {
         sync_size(true);
     }
-    return true;
 }
 
 } // namespace ramus::app::viewer

@@ -1,21 +1,24 @@
 #pragma once
-// Puts rendered frames on the window: the adapter between FrameRenderer (which renders into a
-// host-visible readback buffer) and the swapchain. Per frame in flight (kFramesInFlight) a fence,
-// an image-available semaphore, a command buffer and a host-visible staging buffer; per swapchain
-// image a render-finished semaphore and a framebuffer. Each frame copies the RGBA bytes into the
-// staging buffer (swapping R and B for BGRA swapchains), copies that into the acquired image,
-// optionally reads the image back for a screenshot, then draws the Dear ImGui overlay in a render
-// pass (load = keep the frame) that ends in PRESENT_SRC, and presents.
+// Puts rendered frames on the window without a host round trip: the frame renderer's graph blits
+// its final image straight into the acquired swapchain image (frame::FrameTarget), then this
+// records the Dear ImGui overlay into the same command buffer (a render pass, load = keep the
+// frame, ending in PRESENT_SRC) and presents. Frames are paced by the renderer's engine::FrameLoop
+// (two in flight): per loop slot an image-available semaphore, per swapchain image a
+// render-finished semaphore and a framebuffer. A screenshot copies the swapchain image into a
+// host buffer in the same command buffer (before or after the UI).
 // Resize/out-of-date: the swapchain and the framebuffers are re-created from the window's
 // framebuffer size; the caller renders the next frame at the new extent().
 #include "engine/vulkan/buffer.h"
+#include "engine/vulkan/frame_loop.h"
 #include "engine/vulkan/handle.h"
 #include "engine/vulkan/swapchain.h"
+#include "passes/frame/frame_renderer.h"
 
 #include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,8 +32,6 @@ namespace ramus::app::viewer {
 
 class Window;
 
-inline constexpr std::uint32_t kFramesInFlight = 2;
-
 /// A swapchain image read back: RGBA8 (R first), rows top first.
 struct Screenshot {
     std::uint32_t width = 0;
@@ -41,9 +42,17 @@ struct Screenshot {
 /// Where in the frame a screenshot is taken.
 enum class ScreenshotPoint { none, before_ui, after_ui };
 
+/// An acquired swapchain image and the semaphores of its frame's submission.
+struct AcquiredImage {
+    std::uint32_t index = 0;
+    frame::FrameTarget target;    ///< for FrameRenderer::submit_*
+    engine::FrameSubmitSync sync; ///< wait: acquired; signal: render finished
+};
+
 class Presenter {
 public:
-    Presenter(engine::Context& context, Window& window, bool vsync);
+    /// The loop must be the one the frames are submitted on (FrameRenderer::loop()).
+    Presenter(engine::Context& context, Window& window, bool vsync, engine::FrameLoop& loop);
     ~Presenter();
     Presenter(const Presenter&) = delete;
     Presenter& operator=(const Presenter&) = delete;
@@ -57,22 +66,21 @@ public:
     bool sync_size(bool force = false);
     void set_vsync(bool on);
 
-    /// Presents `rgba` (extent() sized, R first, top row first). `ui` draws the overlay into the
-    /// command buffer inside the render pass (may be empty). Returns false when the frame was
-    /// skipped (swapchain out of date: call sync_size(true) and render again).
-    bool present(std::span<const std::uint8_t> rgba, const std::function<void(VkCommandBuffer)>& ui,
-                 ScreenshotPoint shot = ScreenshotPoint::none, Screenshot* out = nullptr);
+    /// Waits until the loop's next slot is free, then acquires an image. nullopt when the
+    /// swapchain is out of date (call sync_size(true) and try again).
+    std::optional<AcquiredImage> acquire();
+    /// Records, after the frame's passes: the optional screenshot copy before the UI, the UI
+    /// render pass (`ui` draws into it; may be empty), the optional copy after it.
+    void record_ui(VkCommandBuffer cmd, const AcquiredImage& image,
+                   const std::function<void(VkCommandBuffer)>& ui, ScreenshotPoint shot);
+    /// Presents the image once its frame (the loop's frame number) is submitted; with a
+    /// screenshot, waits for the frame and reads it into `out`.
+    void present(const AcquiredImage& image, std::uint64_t frame, ScreenshotPoint shot,
+                 Screenshot* out);
 
     void wait_idle();
 
 private:
-    struct FrameSlot {
-        engine::UniqueCommandPool pool;
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        engine::UniqueFence fence;
-        engine::UniqueSemaphore image_available;
-        engine::Buffer staging;
-    };
     using UniqueRenderPass = engine::DeviceHandle<VkRenderPass, vkDestroyRenderPass>;
     using UniqueFramebuffer = engine::DeviceHandle<VkFramebuffer, vkDestroyFramebuffer>;
 
@@ -81,13 +89,13 @@ private:
 
     engine::Context& context_;
     Window& window_;
+    engine::FrameLoop& loop_;
     engine::Swapchain swapchain_;
     UniqueRenderPass render_pass_;
     std::vector<UniqueFramebuffer> framebuffers_;
     std::vector<engine::UniqueSemaphore> render_finished_;
-    std::array<FrameSlot, kFramesInFlight> slots_;
+    std::array<engine::UniqueSemaphore, engine::kFramesInFlight> image_available_;
     engine::Buffer screenshot_;
-    std::uint32_t slot_ = 0;
     bool vsync_;
 };
 

@@ -1,16 +1,13 @@
 #pragma once
-// The viewer's live style state and the control it offers for each style key of
-// tools/app/style_options.h (style_parameters(): the same keys as `ramus render --KEY` and style
-// files). The state keeps the text of every key that is set (style file, --KEY flags, UI edits),
-// in the order of style_parameters(), and resolves it into StyleOptions with set_style_parameter
-// exactly as `ramus render` does, so a saved style file (json()) reads back with
-// load_style_file / `ramus render --style-file` into the same options (values and set keys).
-// Unset keys keep their defaults ("auto" keys are filled from the frame by the renderer).
-//
-// style_options.h documents the keys but not their value kinds or ranges: style_controls() is
-// this viewer's table of them (the ranges mirror set_style_parameter's validation, checked by
-// tests/tools/view_style_test.cpp); a key missing from it gets a text input.
-#include "tools/app/style_options.h"
+// The viewer's live style state. Every control comes from the frame library's one style table
+// (passes/frame/style_settings.h style_parameters(): the same keys, kinds, ranges and slider
+// ranges as `ramus render --KEY` and style files). The state keeps the text of every key that is
+// set (style file, --KEY flags, UI edits) and resolves it into StyleSettings with
+// set_style_parameter exactly as `ramus render` does, so a saved style file (json()) reads back
+// with `ramus render --style-file` into the same settings (values and set keys). Unset keys keep
+// their defaults ("auto" keys are filled from the frame by resolve_style).
+#include "passes/frame/style_settings.h"
+#include "tools/app/style_flags.h"
 
 #include <filesystem>
 #include <map>
@@ -19,26 +16,19 @@
 
 namespace ramus::app::viewer {
 
-enum class StyleControlKind { styles, choice, boolean, colour, real, integer, text };
+using frame::parse_style_list;
+using frame::style_list_name;
+using frame::style_names;
+using frame::style_parameters;
+using frame::StyleParameter;
+using StyleControlKind = frame::StyleKind;
+using StyleControl = frame::StyleParameter;
 
-struct StyleControl {
-    std::string key;
-    StyleControlKind kind = StyleControlKind::text;
-    /// real/integer: the valid range set_style_parameter accepts (±FLT_MAX: unbounded).
-    float lo = 0.0f, hi = 0.0f;
-    /// The slider's range; world = true: in units of the model's bounding radius (world-unit
-    /// keys), world = -1 marks inverse world units (per world unit). slider_lo == slider_hi: a
-    /// drag field without fixed range.
-    float slider_lo = 0.0f, slider_hi = 0.0f;
-    int world = 0;
-    std::vector<std::string> choices; ///< choice: the accepted names
-};
-
-/// The control of every key of style_parameters(), in that order (unknown keys: kind text).
+/// The control of every key, in table order (frame::style_parameters()).
 const std::vector<StyleControl>& style_controls();
 /// The key's group in the panel: the style its help text names first (uv/u/v merged), else
 /// "surface".
-std::string style_group(const StyleParameter& parameter);
+std::string style_group(const StyleControl& parameter);
 
 class StyleState {
 public:
@@ -56,7 +46,7 @@ public:
     bool is_set(const std::string& key) const { return texts_.count(key) != 0; }
     /// The set text, else the documented default (may be "auto" or a description).
     std::string text(const std::string& key) const;
-    const StyleOptions& options() const noexcept { return options_; }
+    const frame::StyleSettings& options() const noexcept { return options_; }
     /// Changes with every successful set/reset (lets the viewer cache derived data).
     unsigned revision() const noexcept { return revision_; }
 
@@ -67,10 +57,10 @@ public:
     void save(const std::filesystem::path& path) const;
 
 private:
-    static StyleOptions resolve(const std::map<std::string, std::string>& texts);
+    static frame::StyleSettings resolve(const std::map<std::string, std::string>& texts);
 
     std::map<std::string, std::string> texts_;
-    StyleOptions options_;
+    frame::StyleSettings options_;
     unsigned revision_ = 0;
 };
 

@@ -7,7 +7,9 @@
 #include "engine/vulkan/context.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/shapes/tube_tree.h"
-#include "tools/app/frame_renderer.h"
+#include "passes/frame/feature_markers.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/frame/scene_mesh.h"
 #include "tools/app/viewer/camera_control.h"
 #include "tools/app/viewer/param_worker.h"
 #include "tools/app/viewer/picking.h"
@@ -34,6 +36,13 @@ namespace ramus::app::viewer {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using namespace ramus::frame;
+
+// The one marker colour table (frame::marker_colour), as ImGui colours.
+ImU32 glyph_colour(MarkerKind kind, int alpha) {
+    const std::array<std::uint8_t, 3> c = marker_colour(kind);
+    return IM_COL32(c[0], c[1], c[2], alpha);
+}
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
@@ -263,6 +272,7 @@ private:
     std::unique_ptr<Window> window_;
     std::unique_ptr<engine::Context> context_;
     std::unique_ptr<FrameRenderer> renderer_;
+    std::uint64_t in_flight_ = 0; ///< the submitted frame whose timings are not read yet
     std::unique_ptr<Presenter> presenter_;
     std::unique_ptr<Gui> gui_;
     std::unique_ptr<ParamWorker> worker_;
@@ -497,14 +507,14 @@ void Viewer::draw_glyphs() {
     };
     if (show_endpoints_) {
         for (int v : endpoints_)
-            glyph(v, IM_COL32(40, 200, 255, 230), 5.0f);
+            glyph(v, glyph_colour(MarkerKind::end_point, 230), 5.0f);
     }
     if (show_branch_points_) {
         for (int v : branch_points_)
-            glyph(v, IM_COL32(255, 210, 40, 230), 5.0f);
+            glyph(v, glyph_colour(MarkerKind::branch_point, 230), 5.0f);
     }
     if (show_root_) {
-        glyph(root_, IM_COL32(60, 230, 60, 255), 7.0f);
+        glyph(root_, glyph_colour(MarkerKind::root, 255), 7.0f);
         if (source_ != root_)
             glyph(source_, IM_COL32(255, 255, 255, 255), 6.0f);
     }
@@ -647,7 +657,7 @@ int Viewer::run() {
         load_mesh();
         renderer_ = std::make_unique<FrameRenderer>(*context_);
         cpu_device_ = context_->properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-        presenter_ = std::make_unique<Presenter>(*context_, *window_, vsync_);
+        presenter_ = std::make_unique<Presenter>(*context_, *window_, vsync_, renderer_->loop());
         gui_ = std::make_unique<Gui>(*context_, *window_, *presenter_);
 
         std::uint64_t frame = 0;
@@ -703,10 +713,6 @@ int Viewer::run() {
             fo.camera = camera_.spec(framed);
             last_camera_ = engine::orbit_camera(fo.camera, gpu_mesh_->bounds(), aspect);
             last_extent_ = extent;
-            const RenderedFrame rendered =
-                styled_frame()
-                    ? renderer_->render_styled(*gpu_mesh_, scalar(), fo, style_.options())
-                    : renderer_->render(*gpu_mesh_, fo);
 
             gui_->new_frame();
             if (show_ui_) {
@@ -720,23 +726,42 @@ int Viewer::run() {
                 point = (last_frame ? options_.screenshot_ui : false) ? ScreenshotPoint::after_ui
                                                                       : ScreenshotPoint::before_ui;
             }
-            Screenshot shot;
-            const bool shown = presenter_->present(
-                rendered.rgba,
-                [draw](VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(draw, cmd); }, point,
-                &shot);
-            if (!shown) {
+            const std::optional<AcquiredImage> image = presenter_->acquire();
+            if (!image) {
                 presenter_->sync_size(true);
                 continue; // out of date: render again at the new size
             }
+            // The graph blits its final image into the swapchain image; the UI is drawn over it
+            // in the same command buffer.
+            renderer_->set_submit_hooks(
+                [&](VkCommandBuffer cmd) {
+                    presenter_->record_ui(
+                        cmd, *image,
+                        [draw](VkCommandBuffer c) { ImGui_ImplVulkan_RenderDrawData(draw, c); },
+                        point);
+                },
+                image->sync);
+            const std::uint64_t submitted =
+                styled_frame() ? renderer_->submit_styled(*gpu_mesh_, scalar(), fo,
+                                                          style_.options(), &image->target)
+                               : renderer_->submit_shaded(*gpu_mesh_, fo, &image->target);
+            renderer_->set_submit_hooks({}, {});
+            Screenshot shot;
+            presenter_->present(*image, submitted, point, &shot);
+            // Frames in flight: the previous frame's timings are read now, this one's next time.
+            std::optional<RenderedFrame> rendered;
+            if (in_flight_ != 0) {
+                rendered = renderer_->take(in_flight_);
+            }
+            in_flight_ = submitted;
+            if (!rendered) {
+                rendered = RenderedFrame{};
+            }
             const auto now = Clock::now();
-            stats_.update(rendered, ms_between(last, now));
+            stats_.update(*rendered, ms_between(last, now));
             if (options_.frames > 0 && advance) {
                 frame_ms_.push_back(ms_between(last, now));
-                double gpu = 0.0;
-                for (const engine::ScopeTiming& t : rendered.gpu_timings)
-                    gpu += t.gpu_ms;
-                gpu_ms_.push_back(gpu);
+                gpu_ms_.push_back(rendered->gpu_ms);
             }
             last = now;
             if (save_requested_ && !last_frame) {
@@ -781,6 +806,10 @@ int Viewer::run() {
                 }
                 break;
             }
+        }
+        if (in_flight_ != 0) {
+            renderer_->take(in_flight_);
+            in_flight_ = 0;
         }
         presenter_->wait_idle();
         gui_.reset();

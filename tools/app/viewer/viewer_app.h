@@ -18,7 +18,7 @@ struct ViewerOptions {
     std::filesystem::path mesh; ///< empty: the built-in demo vessel tree
     std::uint32_t width = 1280, height = 720;
     engine::OrbitCameraSpec camera; ///< initial view
-    /// The style (tools/app/style_options.h keys). The illustrative frame (render_styled) is
+    /// The style (passes/frame/style_settings.h keys). The illustrative frame (render_styled) is
     /// drawn once the mesh has U (background parameterization or a PARAM.ply), or from the start
     /// when `styled` is set (any style flag or file given); before that, the shaded frame.
     StyleState style;

@@ -1,0 +1,232 @@
+#include "geometry/param/parameterize.h"
+
+#include "geometry/error.h"
+#include "geometry/features/u_features.h"
+#include "geometry/mesh/topology.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace ramus::geometry {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+} // namespace
+
+struct Parameterization::Component {
+    Mesh part;                // the component alone (the whole mesh when there is one)
+    std::vector<int> to_mesh; // part vertex -> mesh vertex (empty: identity)
+    std::unique_ptr<UCoordinateSolver> solver;
+    int to_global(int v) const { return to_mesh.empty() ? v : to_mesh[std::size_t(v)]; }
+};
+
+struct Parameterization::Shared {
+    Eigen::MatrixX3i F;
+    Eigen::Index vertex_count = 0;
+    Eigen::VectorXi vertex_component;
+    std::vector<int> to_part; // mesh vertex -> its index in its component
+    std::vector<Component> components;
+};
+
+int Parameterization::component_of(int vertex) const {
+    if (!shared_ || vertex < 0 || vertex >= shared_->vertex_count) {
+        throw InvalidInput("vertex " + std::to_string(vertex) + " out of range (the mesh has " +
+                           std::to_string(shared_ ? shared_->vertex_count : 0) + " vertices)");
+    }
+    return shared_->vertex_component[vertex];
+}
+
+void Parameterization::update_features() {
+    const auto t0 = Clock::now();
+    feature_endpoints.clear();
+    branch_points.clear();
+    for (const Component& c : shared_->components) {
+        Eigen::VectorXd u(c.part.V.rows());
+        for (Eigen::Index v = 0; v < u.size(); ++v) {
+            u[v] = U[c.to_global(int(v))];
+        }
+        const UFeatures f = extract_u_features(c.part, u);
+        for (int v : f.endpoints) {
+            feature_endpoints.push_back(c.to_global(v));
+        }
+        for (int v : f.branch_points) {
+            branch_points.push_back(c.to_global(v));
+        }
+    }
+    std::sort(feature_endpoints.begin(), feature_endpoints.end());
+    std::sort(branch_points.begin(), branch_points.end());
+    critical = count_critical_points(shared_->F, U);
+    feature.assign(std::size_t(shared_->vertex_count), std::uint8_t(Feature::none));
+    for (int v : feature_endpoints) {
+        feature[std::size_t(v)] = std::uint8_t(Feature::end_point);
+    }
+    for (int v : branch_points) {
+        feature[std::size_t(v)] = std::uint8_t(Feature::branch_point);
+    }
+    for (int v : roots) {
+        feature[std::size_t(v)] = std::uint8_t(Feature::root);
+    }
+    timings.features = ms_since(t0);
+}
+
+Parameterization Parameterization::reroot(int vertex, bool features) const {
+    const auto t0 = Clock::now();
+    const int c = component_of(vertex);
+    Parameterization out = *this;
+    const Component& comp = shared_->components[std::size_t(c)];
+    const UResult u = comp.solver->solve(shared_->to_part[std::size_t(vertex)]);
+    for (Eigen::Index v = 0; v < comp.part.V.rows(); ++v) {
+        const int g = comp.to_global(int(v));
+        out.G[g] = u.G[v];
+        out.U[g] = u.U[v];
+    }
+    out.roots[std::size_t(c)] = vertex;
+    if (c == 0) {
+        out.root_source = "user";
+    }
+    out.timings = {};
+    out.timings.geodesic = u.timings.geodesic;
+    out.timings.curvature = u.timings.curvature;
+    out.timings.field = u.timings.field;
+    out.timings.poisson = u.timings.poisson;
+    if (features) {
+        out.update_features();
+    }
+    out.timings.total = ms_since(t0);
+    return out;
+}
+
+Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& options,
+                              const ParameterizeProgress& progress) {
+    const auto t_start = Clock::now();
+    const Eigen::Index n = mesh.V.rows();
+    if (n == 0 || mesh.F.rows() == 0) {
+        throw InvalidInput("parameterize: the mesh is empty");
+    }
+    if (options.root && (*options.root < 0 || *options.root >= n)) {
+        throw InvalidInput("root vertex " + std::to_string(*options.root) +
+                           " is out of range (the mesh has " + std::to_string(n) + " vertices)");
+    }
+    const auto report = [&](std::string_view stage, float fraction) {
+        if (progress) {
+            progress(stage, fraction);
+        }
+    };
+    auto shared = std::make_shared<Parameterization::Shared>();
+    shared->F = mesh.F;
+    shared->vertex_count = n;
+    const Topology topology(mesh.F, n); // throws InvalidInput for bad indices
+    const int count = topology.component_count();
+    shared->vertex_component = topology.vertex_components();
+    const Eigen::VectorXi& fcomp = topology.face_components();
+    shared->to_part.assign(std::size_t(n), -1);
+    shared->components.resize(std::size_t(count));
+    if (count == 1) {
+        shared->components[0].part.V = mesh.V;
+        shared->components[0].part.F = mesh.F;
+        for (Eigen::Index v = 0; v < n; ++v) {
+            shared->to_part[std::size_t(v)] = int(v);
+        }
+    } else {
+        std::vector<Eigen::Index> faces(std::size_t(count), 0);
+        for (Eigen::Index v = 0; v < n; ++v) {
+            auto& c = shared->components[std::size_t(shared->vertex_component[v])];
+            shared->to_part[std::size_t(v)] = int(c.to_mesh.size());
+            c.to_mesh.push_back(int(v));
+        }
+        for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+            ++faces[std::size_t(fcomp[f])];
+        }
+        std::vector<Eigen::Index> next(std::size_t(count), 0);
+        for (int c = 0; c < count; ++c) {
+            auto& comp = shared->components[std::size_t(c)];
+            comp.part.V.resize(Eigen::Index(comp.to_mesh.size()), 3);
+            for (std::size_t i = 0; i < comp.to_mesh.size(); ++i) {
+                comp.part.V.row(Eigen::Index(i)) = mesh.V.row(comp.to_mesh[i]);
+            }
+            comp.part.F.resize(faces[std::size_t(c)], 3);
+        }
+        for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+            auto& comp = shared->components[std::size_t(fcomp[f])];
+            comp.part.F.row(next[std::size_t(fcomp[f])]++)
+                << shared->to_part[std::size_t(mesh.F(f, 0))],
+                shared->to_part[std::size_t(mesh.F(f, 1))],
+                shared->to_part[std::size_t(mesh.F(f, 2))];
+        }
+    }
+
+    Parameterization p;
+    p.G = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+    p.U = p.G;
+    const int user_component = options.root ? shared->vertex_component[*options.root] : -1;
+    for (int c = 0; c < count; ++c) {
+        Parameterization::Component& comp = shared->components[std::size_t(c)];
+        const float base = float(c) / float(count), span = 1.0f / float(count);
+        int root = -1;
+        std::string source = "auto";
+        if (c == user_component) {
+            root = shared->to_part[std::size_t(*options.root)];
+            source = "user";
+        } else {
+            report("root detection", base);
+            const RootDetection detection = detect_root(comp.part, options.root_detection);
+            p.timings.contraction += detection.timings.contraction_ms;
+            p.timings.sphere_test += detection.timings.sphere_test_ms;
+            p.timings.root_curvature += detection.timings.curvature_ms;
+            for (const Endpoint& e : detection.endpoints) {
+                p.endpoints.push_back(comp.to_global(e.vertex));
+            }
+            root = detection.root_vertex;
+            if (root < 0) {
+                // The one fallback rule: the vertex farthest from the vertex centroid.
+                Eigen::Index far = 0;
+                (comp.part.V.rowwise() - comp.part.V.colwise().mean())
+                    .rowwise()
+                    .squaredNorm()
+                    .maxCoeff(&far);
+                root = int(far);
+                p.fallback_roots.push_back(comp.to_global(root));
+                source = "fallback";
+            }
+        }
+        if (c == 0) {
+            p.root_source = source;
+        }
+        report("factorizing", base + 0.45f * span);
+        comp.solver = std::make_unique<UCoordinateSolver>(comp.part, options.u);
+        report("solving U", base + 0.85f * span);
+        const UResult u = comp.solver->solve(root);
+        for (Eigen::Index v = 0; v < comp.part.V.rows(); ++v) {
+            const int g = comp.to_global(int(v));
+            p.G[g] = u.G[v];
+            p.U[g] = u.U[v];
+        }
+        p.roots.push_back(comp.to_global(root));
+        p.timings.geodesic += u.timings.geodesic + comp.solver->setup_timings().geodesic;
+        p.timings.curvature += u.timings.curvature + comp.solver->setup_timings().curvature;
+        p.timings.field += u.timings.field;
+        p.timings.poisson += u.timings.poisson;
+    }
+    p.shared_ = std::move(shared);
+    if (options.features) {
+        report("features", 0.95f);
+        p.update_features();
+    } else {
+        p.feature.assign(std::size_t(n), std::uint8_t(Feature::none));
+        for (int v : p.roots) {
+            p.feature[std::size_t(v)] = std::uint8_t(Feature::root);
+        }
+    }
+    p.timings.total = ms_since(t_start);
+    report("ready", 1.0f);
+    return p;
+}
+
+} // namespace ramus::geometry

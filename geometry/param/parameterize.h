@@ -1,0 +1,90 @@
+#pragma once
+// The one parameterization of a cleaned mesh (../shared/DESIGN.md, Library): per connected
+// component a root (the caller's vertex, else root detection by contraction + sphere test, paper
+// Sec. 3, else the one fallback rule below), G and U from it (geometry/param/u_coordinate.h), the
+// U features (paper Sec. 4.1) and the critical points of U. `ramus param`, `render`, `view`,
+// `demo`, `bench`, the Python module and the tests all call parameterize(); nothing else picks a
+// root.
+//
+// Fallback rule (a component where root detection finds no end-point, e.g. an octopus' eye or a
+// closed blob): the vertex farthest from the component's vertex centroid, reported in
+// fallback_roots and with root_source "fallback" when it is the first component's root.
+//
+// The result keeps every component's UCoordinateSolver (its factorizations and curvature), so
+// reroot() costs back-substitutions only. The mesh must be cleaned (geometry/mesh/clean.h:
+// consistently and outwardly oriented, manifold).
+#include "geometry/features/root_detection.h"
+#include "geometry/features/u_critical_points.h"
+#include "geometry/io/write_mesh.h" // Feature codes
+#include "geometry/mesh/mesh.h"
+#include "geometry/param/u_coordinate.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ramus::geometry {
+
+struct ParameterizeOptions {
+    /// Source vertex (of the mesh given), or nullopt for automatic root detection. With several
+    /// components, those without the given vertex get a detected root.
+    std::optional<int> root;
+    UOptions u;
+    RootDetectionOptions root_detection;
+    /// Extract the U features (end-points, branch points) and count U's critical points.
+    bool features = true;
+};
+
+/// Progress: the stage ("root detection", "factorizing", "solving U", "features") and the
+/// fraction of the whole work done (0..1). Called on the calling thread.
+using ParameterizeProgress = std::function<void(std::string_view stage, float fraction)>;
+
+/// Wall-clock milliseconds, summed over components.
+struct ParameterizeTimings {
+    double geodesic = 0.0, curvature = 0.0, field = 0.0, poisson = 0.0;
+    double contraction = 0.0, sphere_test = 0.0, root_curvature = 0.0, features = 0.0;
+    double total = 0.0;
+};
+
+class Parameterization {
+public:
+    Eigen::VectorXd G, U;              ///< #V, per component from its own root
+    std::vector<std::uint8_t> feature; ///< #V Feature codes (geometry/io/write_mesh.h)
+    std::vector<int> roots;            ///< one per component
+    std::string root_source;           ///< "user" | "auto" | "fallback" (of roots.front())
+    std::vector<int> endpoints;        ///< root detection's end-points (components with auto roots)
+    std::vector<int> fallback_roots;   ///< roots chosen by the fallback rule
+    std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1), ascending
+    std::vector<int> branch_points;     ///< branch points from U, ascending
+    UCriticalPoints critical;           ///< of U, over all components
+    ParameterizeTimings timings;
+
+    /// U and G from a new source vertex: the vertex's component is solved again on its kept
+    /// factorizations (others are unchanged), its features recomputed when `features`. Throws
+    /// InvalidInput for a vertex out of range.
+    [[nodiscard]] Parameterization reroot(int vertex, bool features = true) const;
+    /// Recomputes features, critical points and feature codes from the current U.
+    void update_features();
+    /// The component a vertex belongs to (0 .. roots.size() - 1).
+    [[nodiscard]] int component_of(int vertex) const;
+
+private:
+    friend Parameterization parameterize(const Mesh&, const ParameterizeOptions&,
+                                         const ParameterizeProgress&);
+    struct Component;
+    struct Shared;
+    std::shared_ptr<const Shared> shared_; ///< the mesh, its components and their solvers
+};
+
+/// Parameterizes a cleaned mesh. Throws InvalidInput for an empty mesh or a root out of range;
+/// solver errors as SolverError.
+[[nodiscard]] Parameterization parameterize(const Mesh& mesh,
+                                            const ParameterizeOptions& options = {},
+                                            const ParameterizeProgress& progress = {});
+
+} // namespace ramus::geometry

@@ -1,0 +1,62 @@
+// FrameRenderer::render_styled (ramus render --style ... --dump DIR) on lavapipe with validation:
+// the dump files of DESIGN.md exist with the documented encodings and agree with each other.
+#include "engine/core/png_io.h"
+#include "engine/image/pfm.h"
+#include "geometry/shapes/primitives.h"
+#include "passes/frame/demo_scene.h"
+#include "passes/frame/frame_renderer.h"
+#include "passes/frame/scene_mesh.h"
+#include "tests/engine/vk_test_fixture.h"
+
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+class StyleRenderVk : public ramus::test::VulkanTest {};
+
+TEST_F(StyleRenderVk, DumpFilesAreConsistent) {
+    ramus::geometry::Mesh mesh = ramus::geometry::make_cylinder(1.0, 8.0, 48, 16, true);
+    Eigen::VectorXd u = mesh.V.col(2).array() + 4.0;
+    mesh.vertex_fields["u"] = u;
+    const auto dir = std::filesystem::temp_directory_path() / "ramus_style_dump_test";
+    std::filesystem::remove_all(dir);
+    {
+        const auto gpu = ramus::frame::upload_mesh(context(), mesh, "u");
+        ramus::frame::FrameRenderer renderer(context());
+        ramus::frame::StyleSettings style;
+        ramus::frame::set_style_parameter(style, "style", "hatching,contour,glow");
+        const auto scalar = ramus::frame::resolve_vertex_scalar(mesh, "");
+        const auto frame =
+            renderer.render_styled(gpu, scalar, ramus::frame::FrameOptions{}, style, dir);
+        ASSERT_EQ(frame.rgba.size(), std::size_t(frame.width) * frame.height * 4);
+    }
+    const auto mask = ramus::engine::read_png_rgba(dir / "mask.png");
+    const auto depth = ramus::engine::image::read_pfm(dir / "depth.pfm");
+    const auto seed = ramus::engine::image::read_pfm(dir / "seed.pfm");
+    const auto v = ramus::engine::image::read_pfm(dir / "v.pfm");
+    const auto uu = ramus::engine::image::read_pfm(dir / "u.pfm");
+    const std::size_t n = std::size_t(depth.width) * depth.height;
+    ASSERT_EQ(mask.pixels.size(), 4 * n);
+    ASSERT_EQ(seed.pixels.size(), n);
+    std::size_t surface = 0, contour = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const int m = mask.pixels[4 * i];
+        ASSERT_TRUE(m == 0 || m == 128 || m == 255) << m;
+        if (m == 255) {
+            ++contour;
+            EXPECT_EQ(seed.pixels[i], 0.0f);
+            EXPECT_EQ(v.pixels[i], 0.0f);
+        } else if (m == 128) {
+            ++surface;
+            EXPECT_GT(depth.pixels[i], 0.0f);
+            EXPECT_GE(uu.pixels[i], float(u.minCoeff()) - 1e-3f);
+            EXPECT_LE(uu.pixels[i], float(u.maxCoeff()) + 1e-3f);
+            if (std::isfinite(v.pixels[i])) {
+                EXPECT_GT(seed.pixels[i], 0.0f);
+            }
+        }
+    }
+    EXPECT_GT(surface, 1000u);
+    EXPECT_GT(contour, 100u);
+    std::filesystem::remove_all(dir);
+}
