@@ -12,7 +12,7 @@ if [[ "${RAMUS_SKIP_SANITIZE:-0}" != 1 ]]; then
     # tests need is built (the Vulkan tests run once, above, under the validation layer).
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DRAMUS_BUILD_TESTS=ON \
         -DRAMUS_SANITIZE=ON -DRAMUS_BUILD_VIEWER=OFF >/dev/null
-    cmake --build build-sanitize -j "$jobs" --target ramus ramus_geometry_tests ramus_engine_tests \
+    cmake --build build-sanitize -j "$jobs" --target ramus ramus_geometry_tests ramus_engine_tests ramus_frame_tests \
         ramus_tools_tests
     # Leak checking is off: the Vulkan loader and Mesa keep process-lifetime allocations.
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

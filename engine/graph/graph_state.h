@@ -78,6 +78,27 @@ struct BatchResources {
     std::vector<std::uint32_t> buffers;
 };
 
+/// A compiled frame kept across reset(): reused by compile() when the next frame's declarations
+/// have the same shape (signature).
+struct CompiledPlan {
+    std::string signature; ///< empty: nothing kept
+    VkExtent2D extent{0, 0};
+    std::vector<PlannedPass> plan;
+    std::vector<BatchResources> plan_resources;
+    BarrierBatch final_barriers;
+    BatchResources final_resources;
+    std::vector<bool> culled;
+    std::vector<std::uint32_t> resource_slot;
+    std::vector<VkExtent2D> resource_extent;
+    std::vector<VkDeviceSize> resource_size;
+    std::vector<VkFlags> resource_usage;
+};
+
+/// The shape of the declared graph at an extent: every resource (name, kind, description, import
+/// states — not the imported handles) and every pass (name, kind, accesses). Equal signatures give
+/// the same compiled plan.
+std::string graph_signature(const GraphState& state, VkExtent2D extent);
+
 struct GraphState {
     GraphBackend* backend = nullptr;
     std::vector<ResourceDecl> resources;
@@ -97,6 +118,9 @@ struct GraphState {
     std::vector<VkExtent2D> resource_extent;  ///< per resource (images)
     std::vector<VkDeviceSize> resource_size;  ///< per resource (buffers)
     std::vector<VkFlags> resource_usage;      ///< per resource: image or buffer usage
+    CompiledPlan kept;                        ///< the last compiled plan, across reset()
+    bool plan_reused = false;                 ///< the last compile() reused `kept`
+    std::uint64_t plans_built = 0;            ///< compile() calls that planned from scratch
 
     // Physical transients (kept across reset() and compile() while their description matches).
     std::vector<ImageSlot> image_slots;

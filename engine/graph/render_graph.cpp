@@ -476,6 +476,21 @@ void RenderGraph::set_imported_buffer(BufferHandle h, VkBuffer buffer) {
 
 void RenderGraph::reset() {
     detail::GraphState& s = *state_;
+    // Keep the compiled plan: the next frame usually declares the same graph again.
+    if (s.compiled) {
+        detail::CompiledPlan& k = s.kept;
+        k.signature = detail::graph_signature(s, s.extent);
+        k.extent = s.extent;
+        k.plan = std::move(s.plan);
+        k.plan_resources = std::move(s.plan_resources);
+        k.final_barriers = std::move(s.final_barriers);
+        k.final_resources = std::move(s.final_resources);
+        k.culled = std::move(s.culled);
+        k.resource_slot = std::move(s.resource_slot);
+        k.resource_extent = std::move(s.resource_extent);
+        k.resource_size = std::move(s.resource_size);
+        k.resource_usage = std::move(s.resource_usage);
+    }
     s.resources.clear();
     s.passes.clear();
     s.resource_by_name.clear();
@@ -548,11 +563,33 @@ struct Edge {
 void RenderGraph::compile(VkExtent2D frame) {
     detail::GraphState& s = *state_;
     s.compiled = false;
+    s.plan_reused = false;
     if (frame.width == 0 || frame.height == 0 || frame.width > kMaxImageSide ||
         frame.height > kMaxImageSide) {
         throw GraphError("render graph frame extent " + std::to_string(frame.width) + "x" +
                          std::to_string(frame.height) + " is outside 1..16384");
     }
+    // The same shape as the kept plan: reuse it (ordering, culling, barriers and physical
+    // resources depend on nothing else; imported handles are read when recording).
+    if (!s.kept.signature.empty() && s.kept.signature == detail::graph_signature(s, frame)) {
+        detail::CompiledPlan& k = s.kept;
+        s.extent = k.extent;
+        s.plan = std::move(k.plan);
+        s.plan_resources = std::move(k.plan_resources);
+        s.final_barriers = std::move(k.final_barriers);
+        s.final_resources = std::move(k.final_resources);
+        s.culled = std::move(k.culled);
+        s.resource_slot = std::move(k.resource_slot);
+        s.resource_extent = std::move(k.resource_extent);
+        s.resource_size = std::move(k.resource_size);
+        s.resource_usage = std::move(k.resource_usage);
+        k = {};
+        s.plan_reused = true;
+        s.compiled = true;
+        return;
+    }
+    s.kept = {};
+    ++s.plans_built;
     const auto pass_count = static_cast<std::uint32_t>(s.passes.size());
     const auto resource_count = static_cast<std::uint32_t>(s.resources.size());
 
@@ -1197,6 +1234,86 @@ void RenderGraph::compile(VkExtent2D frame) {
         s.culled[p] = false;
     }
     s.compiled = true;
+}
+
+std::string detail::graph_signature(const GraphState& s, VkExtent2D extent) {
+    std::string sig;
+    const auto put = [&sig](const auto& value) {
+        sig.append(reinterpret_cast<const char*>(&value), sizeof(value));
+    };
+    const auto put_state = [&](const ResourceState& r) {
+        put(r.layout);
+        put(r.stages);
+        put(r.access);
+    };
+    put(extent.width);
+    put(extent.height);
+    put(s.aliasing_enabled);
+    for (const ResourceDecl& r : s.resources) {
+        sig += r.name;
+        sig += '\0';
+        put(r.is_image);
+        put(r.imported);
+        if (r.imported && r.is_image) {
+            const ImportedImage& i = r.imported_image;
+            put(i.format);
+            put(i.extent.width);
+            put(i.extent.height);
+            put(i.mip_levels);
+            put(i.array_layers);
+            put_state(i.initial);
+            put_state(i.final);
+        } else if (r.imported) {
+            put(r.imported_buffer.size);
+            put_state(r.imported_buffer.initial);
+            put_state(r.imported_buffer.final);
+        } else if (r.is_image) {
+            const ImageDesc& d = r.image;
+            put(d.format);
+            put(d.size_mode);
+            put(d.scale_x);
+            put(d.scale_y);
+            put(d.extent.width);
+            put(d.extent.height);
+            put(d.mip_levels);
+            put(d.array_layers);
+            put(d.extra_usage);
+        } else {
+            put(r.buffer.size);
+            put(r.buffer.bytes_per_pixel);
+            put(r.buffer.extra_usage);
+        }
+    }
+    for (const PassDecl& p : s.passes) {
+        sig += p.name;
+        sig += '\0';
+        put(p.kind);
+        put(p.side_effect);
+        put(p.accesses.size());
+        for (const AccessDecl& a : p.accesses) {
+            put(a.resource);
+            put(a.version);
+            put(a.write);
+            for (Access access : a.accesses) {
+                put(access);
+            }
+            put(a.info.stages);
+            put(a.info.access);
+            put(a.info.write_access);
+            put(a.info.layout);
+            put(a.info.image_usage);
+            put(a.info.buffer_usage);
+        }
+    }
+    return sig;
+}
+
+bool RenderGraph::plan_reused() const {
+    return state_->plan_reused;
+}
+
+std::uint64_t RenderGraph::plans_built() const {
+    return state_->plans_built;
 }
 
 // --- RenderGraph: execute ----------------------------------------------------------------------

@@ -201,16 +201,23 @@ public:
     /// Number of aliasing memory blocks currently held (0 without aliasing).
     std::size_t memory_block_count() const;
 
-    /// Drops all passes and resources but keeps the physical resources for the next compile()
-    /// (a graph rebuilt every frame reuses them).
+    /// Drops all passes and resources but keeps the physical resources and the compiled plan for
+    /// the next compile() (a graph rebuilt every frame reuses them).
     void reset();
 
     // --- compilation and execution -----------------------------------------------------------
     /// Validates, orders, culls, plans barriers and allocates transients for frame_extent
     /// (non-zero, at most 16384 per side). Throws GraphError for a cycle (naming the passes and
     /// resources), a read of a never-written resource (naming pass and resource) or an invalid
-    /// description.
+    /// description. When the graph declared since reset() has the same shape as the last compiled
+    /// one (resources, descriptions, import states, passes and their accesses, extent; imported
+    /// handles and execute callbacks may differ), the compiled plan is reused as it is: a frame
+    /// re-declared every frame is compiled once per (size, shape).
     void compile(VkExtent2D frame_extent);
+    /// Whether the last compile() reused the previous plan.
+    bool plan_reused() const;
+    /// How many compile() calls planned from scratch so far.
+    std::uint64_t plans_built() const;
     /// Records the compiled frame into cmd. Throws GraphError when not compiled or changed since.
     void execute(VkCommandBuffer cmd, PassTimer* timer = nullptr);
 

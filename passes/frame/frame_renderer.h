@@ -4,9 +4,9 @@
 // (a per-slot readback buffer) or into an imported target image such as a swapchain image (a GPU
 // blit; nothing goes through the host). submit_*() returns as soon as the frame is recorded and
 // submitted; take() waits for it and returns its pixels and GPU timings. render_*() is submit +
-// take. The graph is declared per frame (a few dozen microseconds) and keeps its physical
-// resources across frames; its compiled plan is reused while the frame's shape (size, styles,
-// target, dumps) stays the same.
+// take. The graph is declared per frame (its callbacks carry that frame's camera and parameters)
+// and keeps its physical resources and its compiled plan across frames: it is planned once per
+// (size, style shape, target, dump) and re-executed (engine::RenderGraph::compile).
 #include "engine/scene/gpu_mesh.h"
 #include "engine/scene/orbit_camera.h"
 #include "engine/vulkan/buffer.h"
@@ -108,6 +108,8 @@ public:
     void set_submit_hooks(std::function<void(VkCommandBuffer)> record_after,
                           engine::FrameSubmitSync sync);
 
+    /// Frames whose graph had to be planned from scratch (the rest reused the compiled plan).
+    std::uint64_t plans_built() const { return graph_->plans_built(); }
     /// Graphviz dot of the last submitted frame's graph.
     std::string graphviz() const;
     /// MeshScale of a GPU mesh, read back from its buffers (cached for the last mesh).

@@ -1435,3 +1435,75 @@ TEST(RenderGraphAliasing, ResizeReallocatesOnlyResolutionDependentBlocks) {
 
 } // namespace
 } // namespace ramus::engine
+
+namespace ramus::engine {
+namespace {
+
+// A frame declared anew every frame (new execute callbacks, new imported handles) with the same
+// shape is compiled once; a change of shape or size plans again.
+void declare_reused_frame(RenderGraph& graph, std::uintptr_t output, VkFormat field_format,
+                          int* executed) {
+    ImageHandle field = graph.create_image("field", ImageDesc::frame_relative(field_format));
+    ImportedImage target = imported_output();
+    target.image = reinterpret_cast<VkImage>(output);
+    ImageHandle out = graph.import_image("out", target);
+    graph.add_pass(
+        "solve", PassKind::Compute,
+        [&](PassBuilder& b) { field = b.write(field, Access::StorageWrite); },
+        [executed](PassContext&) { ++*executed; });
+    graph.add_pass(
+        "shade", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.read(field, Access::Sampled);
+            out = b.write(out, Access::ColorAttachment);
+        },
+        [executed](PassContext&) { ++*executed; });
+}
+
+TEST(RenderGraphPlanReuse, SameShapeIsCompiledOnceAndRecordsTheNewImportsAndCallbacks) {
+    FakeBackend backend;
+    RenderGraph graph(backend);
+    int first = 0, second = 0;
+    declare_reused_frame(graph, 0x20000, VK_FORMAT_R32_SFLOAT, &first);
+    graph.compile(kFullHd);
+    EXPECT_FALSE(graph.plan_reused());
+    const std::string plan = graph.describe_plan();
+    graph.execute(fake_cmd());
+    EXPECT_EQ(first, 2);
+
+    graph.reset();
+    declare_reused_frame(graph, 0x30000, VK_FORMAT_R32_SFLOAT, &second);
+    graph.compile(kFullHd);
+    EXPECT_TRUE(graph.plan_reused());
+    EXPECT_EQ(graph.plans_built(), 1u);
+    EXPECT_EQ(graph.describe_plan(), plan);
+    backend.recorded.clear();
+    graph.execute(fake_cmd());
+    EXPECT_EQ(first, 2); // the old callbacks are gone
+    EXPECT_EQ(second, 2);
+    // The output's barrier names this frame's image.
+    bool saw_new_output = false;
+    for (const auto& r : backend.recorded) {
+        for (const VkImageMemoryBarrier2& b : r.images) {
+            EXPECT_NE(b.image, reinterpret_cast<VkImage>(std::uintptr_t{0x20000}));
+            saw_new_output =
+                saw_new_output || b.image == reinterpret_cast<VkImage>(std::uintptr_t{0x30000});
+        }
+    }
+    EXPECT_TRUE(saw_new_output);
+
+    // Another format (shape), then another size: planned again.
+    graph.reset();
+    declare_reused_frame(graph, 0x30000, VK_FORMAT_R16_SFLOAT, &second);
+    graph.compile(kFullHd);
+    EXPECT_FALSE(graph.plan_reused());
+    EXPECT_EQ(graph.plans_built(), 2u);
+    graph.reset();
+    declare_reused_frame(graph, 0x30000, VK_FORMAT_R16_SFLOAT, &second);
+    graph.compile({640, 480});
+    EXPECT_FALSE(graph.plan_reused());
+    EXPECT_EQ(graph.plans_built(), 3u);
+}
+
+} // namespace
+} // namespace ramus::engine

@@ -133,7 +133,7 @@ int run_render(const RenderArgs& args) {
         // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out,
         // and the frames are pipelined: frame k+1 is recorded and submitted before frame k is
         // taken (engine::kFramesInFlight in flight). A repeated frame's wall time is then the
-        // interval between two frames' completions: the frame time of a continuous renderer.
+        // interval between frames' completions: the frame time of a continuous renderer.
         const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
         const auto submit = [&](int i) {
             return styled ? renderer.submit_styled(gpu_mesh, scalar, options, style, nullptr,
@@ -141,20 +141,23 @@ int run_render(const RenderArgs& args) {
                           : renderer.submit_shaded(gpu_mesh, options);
         };
         std::vector<std::uint64_t> in_flight;
-        auto last_done = std::chrono::steady_clock::now();
+        std::vector<std::chrono::steady_clock::time_point> done;
         for (int i = 0; i < renders; ++i) {
             in_flight.push_back(submit(i));
-            if (in_flight.size() == engine::kFramesInFlight || i + 1 == renders) {
-                while (!in_flight.empty() &&
-                       (in_flight.size() == engine::kFramesInFlight || i + 1 == renders)) {
-                    repeats.push_back(renderer.take(in_flight.front()));
-                    in_flight.erase(in_flight.begin());
-                    const auto now = std::chrono::steady_clock::now();
-                    if (repeats.size() > 1) {
-                        repeats.back().wall_ms =
-                            std::chrono::duration<double, std::milli>(now - last_done).count();
-                    }
-                    last_done = now;
+            while (!in_flight.empty() &&
+                   (in_flight.size() == engine::kFramesInFlight || i + 1 == renders)) {
+                repeats.push_back(renderer.take(in_flight.front()));
+                in_flight.erase(in_flight.begin());
+                done.push_back(std::chrono::steady_clock::now());
+                // The completion interval, averaged over the frames in flight: the waiting
+                // thread may wake late for one frame and early for the next.
+                const std::size_t k = done.size() - 1;
+                const std::size_t span = std::min<std::size_t>(k, engine::kFramesInFlight);
+                if (span > 0) {
+                    repeats.back().wall_ms =
+                        std::chrono::duration<double, std::milli>(done[k] - done[k - span])
+                            .count() /
+                        double(span);
                 }
             }
         }
@@ -187,6 +190,9 @@ int run_render(const RenderArgs& args) {
             }
             std::fprintf(stderr, "ramus: frame %ux%u in %.2f ms (wall), %.2f ms (gpu)\n",
                          frame.width, frame.height, frame.wall_ms, frame.gpu_ms);
+            std::fprintf(stderr, "ramus: %zu frames, render graph planned %llu time(s)\n",
+                         repeats.size() + (args.repeat > 1 ? 1 : 0),
+                         static_cast<unsigned long long>(renderer.plans_built()));
         }
         std::printf("%s\n", args.out.c_str());
     }

@@ -42,7 +42,7 @@ void print_repeat_timings(const std::vector<frame::RenderedFrame>& frames) {
     for (const frame::RenderedFrame& f : frames) {
         span.push_back(f.gpu_ms);
     }
-    report("gpu frame", span);
+    report("gpu total", span); // the frame: first pass start to last pass end
     std::vector<double> cpu;
     for (const frame::RenderedFrame& f : frames) {
         cpu.push_back(f.cpu_ms);

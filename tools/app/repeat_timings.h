@@ -1,7 +1,8 @@
 #pragma once
-// `--repeat N --verbose`: median and minimum of the frames' wall time, per-pass GPU time, the
-// frame's GPU time (first pass start to last pass end) and the CPU time of recording. Scripts
-// read the line `ramus: frame wall         median X ms`.
+// `--repeat N --verbose`: median and minimum of the frames' wall time, per-pass GPU time, their
+// sum, the frame's GPU time ("gpu total": first pass start to last pass end) and the CPU time of
+// declaring, compiling, recording and submitting. Scripts read the line
+// `ramus: frame wall         median X ms`.
 #include "passes/frame/frame_renderer.h"
 
 #include <vector>
