@@ -43,6 +43,13 @@ int Parameterization::component_of(int vertex) const {
     return shared_->vertex_component[vertex];
 }
 
+const UCoordinateSolver& Parameterization::solver(int component) const {
+    if (!shared_ || component < 0 || component >= int(shared_->components.size())) {
+        throw InvalidInput("component " + std::to_string(component) + " out of range");
+    }
+    return *shared_->components[std::size_t(component)].solver;
+}
+
 void Parameterization::update_features() {
     const auto t0 = Clock::now();
     feature_endpoints.clear();

@@ -72,6 +72,8 @@ public:
     void update_features();
     /// The component a vertex belongs to (0 .. roots.size() - 1).
     [[nodiscard]] int component_of(int vertex) const;
+    /// The kept solver of a component (factorizations, curvature; e.g. for its timings).
+    [[nodiscard]] const UCoordinateSolver& solver(int component) const;
 
 private:
     friend Parameterization parameterize(const Mesh&, const ParameterizeOptions&,

@@ -13,6 +13,7 @@
 #include "geometry/error.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/mesh/clean.h"
+#include "geometry/param/parameterize.h"
 #include "geometry/param/u_coordinate.h"
 #include "geometry/shapes/primitives.h"
 #include "geometry/shapes/tube_tree.h"
@@ -129,7 +130,7 @@ std::size_t bench_heap_bytes(const std::string& spec) {
     return static_cast<std::size_t>(std::min<std::uintmax_t>(triangles * 2048, 4ull << 30));
 }
 
-nlohmann::json stage_json(const geometry::UTimings& t) {
+nlohmann::json stage_json(const geometry::ParameterizeTimings& t) {
     return {{"geodesic", t.geodesic},
             {"curvature", t.curvature},
             {"field", t.field},
@@ -147,15 +148,21 @@ int run_child(const BenchArgs& args) {
     geometry::UOptions options;
     options.heat.backend = geometry::parse_ldlt_backend(args.backend);
     options.heat.ordering = geometry::parse_fill_ordering(args.ordering);
+    // The product's parameterization from a fixed source (no root detection, no features: those
+    // are timed last, below).
+    geometry::ParameterizeOptions param_options;
+    param_options.root = source;
+    param_options.u = options;
+    param_options.features = false;
     double cpu0 = process_cpu_ms();
-    const geometry::UResult first = geometry::compute_u(mesh, source, options);
+    const geometry::Parameterization first = geometry::parameterize(mesh, param_options);
     const double first_cpu = process_cpu_ms() - cpu0;
     rusage first_usage{};
     getrusage(RUSAGE_SELF, &first_usage); // what `ramus param` peaks at: one pipeline
     std::vector<double> g, c, f, p, total, cpu;
     for (int i = 0; i < args.repeats; ++i) {
         cpu0 = process_cpu_ms();
-        const geometry::UResult r = geometry::compute_u(mesh, source, options);
+        const geometry::Parameterization r = geometry::parameterize(mesh, param_options);
         cpu.push_back(process_cpu_ms() - cpu0);
         g.push_back(r.timings.geodesic);
         c.push_back(r.timings.curvature);
@@ -163,11 +170,12 @@ int run_child(const BenchArgs& args) {
         p.push_back(r.timings.poisson);
         total.push_back(r.timings.total);
     }
-    const geometry::UCoordinateSolver solver(mesh, options);
+    // New sources on the kept factorizations (Parameterization::reroot).
+    const geometry::UCoordinateSolver& solver = first.solver(0);
     std::vector<double> again, heat, normalize, phi, field, poisson;
     for (int i = 0; i < std::max(3, args.repeats); ++i) {
         const int s = static_cast<int>((static_cast<long long>(i + 1) * 7919) % mesh.V.rows());
-        const geometry::UResult r = solver.solve(s);
+        const geometry::Parameterization r = first.reroot(s, false);
         const geometry::HeatGeodesicSolveTimings& h = solver.geodesic().last_solve_timings();
         again.push_back(r.timings.total);
         heat.push_back(h.heat);

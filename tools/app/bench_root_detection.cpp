@@ -3,7 +3,7 @@
 #include "geometry/error.h"
 #include "geometry/features/root_detection.h"
 #include "geometry/features/u_features.h"
-#include "geometry/param/u_coordinate.h"
+#include "geometry/param/parameterize.h"
 
 #include <chrono>
 #include <string>
@@ -36,7 +36,10 @@ nlohmann::json time_root_detection(const geometry::Mesh& cleaned_mesh, const Eig
             throw geometry::Error("bench root detection: no end-point found");
         }
         t0 = Clock::now();
-        computed = geometry::compute_u(cleaned_mesh, det.root_vertex).U;
+        geometry::ParameterizeOptions options;
+        options.root = det.root_vertex;
+        options.features = false;
+        computed = geometry::parameterize(cleaned_mesh, options).U;
         timings["u"] = ms_since(t0);
         u = &computed;
     }
