@@ -1,0 +1,127 @@
+// geometry::parameterize (the one parameterization every tool uses) and the critical points of U:
+// analytic height functions, generated trees with known tips, the user root, the fallback rule,
+// several components, and reroot on the kept factorizations.
+#include "geometry/error.h"
+#include "geometry/features/u_critical_points.h"
+#include "geometry/param/parameterize.h"
+#include "geometry/shapes/primitives.h"
+#include "geometry/shapes/tube_tree.h"
+
+#include <Eigen/Core>
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace ramus::geometry;
+
+TEST(CriticalPoints, HeightOnASphereHasOneMinimumAndOneMaximum) {
+    const Mesh sphere = make_icosphere(1.0, 3);
+    const UCriticalPoints c = count_critical_points(sphere.F, sphere.V.col(2));
+    EXPECT_EQ(c.minima, 1);
+    EXPECT_EQ(c.maxima, 1);
+    EXPECT_EQ(c.saddles, 0);
+}
+
+TEST(CriticalPoints, HeightAcrossAnUprightTorusHasTwoSaddles) {
+    const Mesh torus = make_torus(2.0, 0.6, 48, 24);
+    // The height along x, the torus lying in z = 0 seen from the side: one minimum, one
+    // maximum and a saddle on each side of the hole (tilted slightly: no two heights equal).
+    const Eigen::VectorXd f = torus.V.col(0) + 1e-3 * torus.V.col(1);
+    const UCriticalPoints c = count_critical_points(torus.F, f);
+    EXPECT_EQ(c.minima, 1);
+    EXPECT_EQ(c.maxima, 1);
+    EXPECT_EQ(c.saddles, 2);
+}
+
+TEST(CriticalPoints, APlateauCountsOnceAndAConstantNone) {
+    const Mesh plane = make_plane_patch(1.0, 1.0, 8, 8);
+    // f = max(0, |p - centre| - 0.2): a flat minimum disc of several vertices.
+    Eigen::VectorXd f(plane.V.rows());
+    for (Eigen::Index v = 0; v < f.size(); ++v) {
+        const double r = std::hypot(plane.V(v, 0) - 0.5, plane.V(v, 1) - 0.5);
+        f[v] = std::max(0.0, r - 0.2);
+    }
+    EXPECT_EQ(count_critical_points(plane.F, f).minima, 1);
+    EXPECT_EQ(count_critical_points(plane.F, Eigen::VectorXd::Ones(f.size())).minima, 0);
+    EXPECT_EQ(count_critical_points(plane.F, Eigen::VectorXd::Ones(f.size())).maxima, 0);
+    // Non-finite values (other components) are ignored.
+    f[0] = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(count_critical_points(plane.F, f).minima, 1);
+    EXPECT_THROW((void)count_critical_points(plane.F, Eigen::VectorXd::Ones(3)), InvalidInput);
+}
+
+TEST(Parameterize, GeneratedTreeHasItsRootAndOneMaximumPerTip) {
+    TubeTreeOptions options;
+    options.target_triangles = 12000;
+    const TubeTree tree = make_tube_tree(TubeShape::binary3, options);
+    const Parameterization p = parameterize(tree.mesh);
+    ASSERT_EQ(p.roots.size(), 1u);
+    EXPECT_EQ(p.root_source, "auto");
+    EXPECT_TRUE(p.fallback_roots.empty());
+    const Eigen::Vector3d root = tree.mesh.V.row(p.roots[0]).transpose();
+    EXPECT_LT((root - tree.root.position).norm(), 2.0 * tree.root.radius);
+    EXPECT_EQ(p.U[p.roots[0]], 0.0);
+    EXPECT_EQ(p.critical.minima, 1);
+    EXPECT_EQ(p.critical.maxima, int(tree.tips.size()));
+    EXPECT_EQ(p.feature_endpoints.size(), tree.tips.size());
+    EXPECT_EQ(p.feature[std::size_t(p.roots[0])], std::uint8_t(Feature::root));
+    EXPECT_GT(p.timings.total, 0.0);
+}
+
+TEST(Parameterize, UserRootAndRerootEqualAFreshParameterization) {
+    TubeTreeOptions options;
+    options.target_triangles = 8000;
+    const TubeTree tree = make_tube_tree(TubeShape::y, options);
+    ParameterizeOptions user;
+    user.root = 17;
+    const Parameterization p = parameterize(tree.mesh, user);
+    EXPECT_EQ(p.root_source, "user");
+    EXPECT_EQ(p.roots[0], 17);
+    EXPECT_EQ(p.U[17], 0.0);
+    const Parameterization moved = p.reroot(300);
+    ParameterizeOptions fresh_options;
+    fresh_options.root = 300;
+    const Parameterization fresh = parameterize(tree.mesh, fresh_options);
+    EXPECT_EQ(moved.roots[0], 300);
+    EXPECT_LT((moved.U - fresh.U).cwiseAbs().maxCoeff(), 1e-9 * fresh.U.maxCoeff());
+    EXPECT_LT((moved.G - fresh.G).cwiseAbs().maxCoeff(), 1e-9 * fresh.G.maxCoeff());
+    EXPECT_EQ(moved.feature_endpoints, fresh.feature_endpoints);
+    EXPECT_EQ(moved.critical.minima, fresh.critical.minima);
+    EXPECT_THROW((void)p.reroot(-1), InvalidInput);
+    EXPECT_THROW((void)p.reroot(int(tree.mesh.V.rows())), InvalidInput);
+    ParameterizeOptions bad;
+    bad.root = int(tree.mesh.V.rows());
+    EXPECT_THROW((void)parameterize(tree.mesh, bad), InvalidInput);
+    EXPECT_THROW((void)parameterize(Mesh{}), InvalidInput);
+}
+
+TEST(Parameterize, ABlobGetsTheFallbackRootAndEachComponentItsOwn) {
+    // A tree and a sphere (no end-points: the fallback rule) in one mesh.
+    TubeTreeOptions options;
+    options.target_triangles = 6000;
+    const TubeTree tree = make_tube_tree(TubeShape::y, options);
+    Mesh sphere = make_icosphere(1.0, 2);
+    sphere.V.col(0).array() += 50.0;
+    Mesh both;
+    both.V.resize(tree.mesh.V.rows() + sphere.V.rows(), 3);
+    both.V << tree.mesh.V, sphere.V;
+    both.F.resize(tree.mesh.F.rows() + sphere.F.rows(), 3);
+    both.F << tree.mesh.F, (sphere.F.array() + int(tree.mesh.V.rows())).matrix();
+    const Parameterization p = parameterize(both);
+    ASSERT_EQ(p.roots.size(), 2u);
+    ASSERT_EQ(p.fallback_roots.size(), 1u);
+    EXPECT_EQ(p.roots[1], p.fallback_roots[0]);
+    EXPECT_EQ(p.component_of(p.roots[1]), 1);
+    // The fallback is the vertex farthest from the sphere's centroid: on the sphere, distance 1.
+    const Eigen::Vector3d centre(50.0, 0.0, 0.0);
+    EXPECT_NEAR((both.V.row(p.roots[1]).transpose() - centre).norm(), 1.0, 1e-9);
+    EXPECT_EQ(p.U[p.roots[1]], 0.0);
+    EXPECT_TRUE(std::isfinite(p.U.maxCoeff()));
+    // A new source in the sphere leaves the tree's U alone.
+    const Parameterization q = p.reroot(int(tree.mesh.V.rows()) + 5);
+    EXPECT_EQ(q.U.head(tree.mesh.V.rows()), p.U.head(tree.mesh.V.rows()));
+    EXPECT_EQ(q.roots[0], p.roots[0]);
+}
+
+} // namespace
