@@ -79,6 +79,12 @@ TEST_F(ParamCli, WritesThePlyAndTheReportOfTheDesign) {
     for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(j["root"]["position"][k].get<double>(), written.V(root, k), 1e-6);
     }
+    EXPECT_EQ(j["source"]["kind"].get<std::string>(), "vertex");
+    EXPECT_EQ(j["source"]["vertices"].get<int>(), 1);
+    // U from the source rises along the tube: one minimum (the source), at least one maximum.
+    EXPECT_EQ(j["u_critical"]["minima"].get<int>(), 1);
+    EXPECT_GE(j["u_critical"]["maxima"].get<int>(), 1);
+    EXPECT_GE(j["u_critical"]["saddles"].get<int>(), 0);
     EXPECT_TRUE(j["endpoints"].is_array());
     EXPECT_TRUE(j["features"]["endpoints"].is_array());
     EXPECT_TRUE(j["features"]["branch_points"].is_array());
