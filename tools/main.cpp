@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     bench->require_subcommand(1);
     ramus::app::add_bench_geometry_command(*bench, run);
     ramus::app::add_bench_jfa_command(*bench, run);
+    ramus::app::add_bench_frame_command(*bench, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

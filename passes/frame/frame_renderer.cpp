@@ -363,6 +363,32 @@ std::string FrameRenderer::graphviz() const {
     return graph_->to_graphviz();
 }
 
+std::vector<RenderedFrame> render_pipelined(FrameRenderer& renderer, int count,
+                                            const std::function<std::uint64_t(int)>& submit,
+                                            std::size_t max_in_flight) {
+    if (max_in_flight < 1 || max_in_flight > engine::kFramesInFlight) {
+        throw engine::Error("frames in flight must be 1.." +
+                            std::to_string(engine::kFramesInFlight));
+    }
+    std::vector<RenderedFrame> out;
+    std::vector<std::uint64_t> in_flight;
+    std::vector<Clock::time_point> done;
+    for (int i = 0; i < count; ++i) {
+        in_flight.push_back(submit(i));
+        while (!in_flight.empty() && (in_flight.size() == max_in_flight || i + 1 == count)) {
+            out.push_back(renderer.take(in_flight.front()));
+            in_flight.erase(in_flight.begin());
+            done.push_back(Clock::now());
+            const std::size_t k = done.size() - 1;
+            const std::size_t span = std::min(k, max_in_flight);
+            if (span > 0) {
+                out.back().wall_ms = ms_between(done[k - span], done[k]) / double(span);
+            }
+        }
+    }
+    return out;
+}
+
 void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame) {
     if (path.has_parent_path()) {
         std::error_code ec;

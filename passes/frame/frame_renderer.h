@@ -147,6 +147,15 @@ private:
     std::unique_ptr<engine::RenderGraph> graph_; // after backend_: destroyed first
 };
 
+/// Renders `count` frames pipelined with up to `max_in_flight` (1..engine::kFramesInFlight) in
+/// flight: submit(i) records and submits frame i and returns its frame number; a frame is taken
+/// once the next ones are submitted. A frame's wall_ms becomes its completion interval (averaged
+/// over the frames in flight: the waiting thread may wake late for one frame and early for the
+/// next), i.e. the frame time of a continuous renderer; the first frame keeps its own.
+std::vector<RenderedFrame> render_pipelined(FrameRenderer& renderer, int count,
+                                            const std::function<std::uint64_t(int)>& submit,
+                                            std::size_t max_in_flight = engine::kFramesInFlight);
+
 /// Writes a rendered frame as PNG (creating the parent directory), throws engine::Error.
 void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame);
 

@@ -15,8 +15,9 @@ void add_param_command(CLI::App& root, CommandRun& run);
 void add_render_command(CLI::App& root, CommandRun& run);
 void add_view_command(CLI::App& root, CommandRun& run);
 void add_demo_command(CLI::App& root, CommandRun& run);
-/// `bench` is a parent command; bench_geometry and bench_jfa add themselves under it.
+/// `bench` is a parent command; bench_geometry, bench_jfa and bench_frame add themselves under it.
 void add_bench_geometry_command(CLI::App& bench, CommandRun& run);
 void add_bench_jfa_command(CLI::App& bench, CommandRun& run);
+void add_bench_frame_command(CLI::App& bench, CommandRun& run);
 
 } // namespace ramus::app

@@ -131,36 +131,14 @@ int run_render(const RenderArgs& args) {
         RenderedFrame frame;
         std::vector<RenderedFrame> repeats;
         // With --repeat, one extra warm-up frame (pipeline compilation on lavapipe) is left out,
-        // and the frames are pipelined: frame k+1 is recorded and submitted before frame k is
-        // taken (engine::kFramesInFlight in flight). A repeated frame's wall time is then the
-        // interval between frames' completions: the frame time of a continuous renderer.
+        // and the frames are pipelined (frame::render_pipelined: wall = completion interval).
         const int renders = args.repeat > 1 ? args.repeat + 1 : 1;
         const auto submit = [&](int i) {
             return styled ? renderer.submit_styled(gpu_mesh, scalar, options, style, nullptr,
                                                    i + 1 == renders ? args.dump : "")
                           : renderer.submit_shaded(gpu_mesh, options);
         };
-        std::vector<std::uint64_t> in_flight;
-        std::vector<std::chrono::steady_clock::time_point> done;
-        for (int i = 0; i < renders; ++i) {
-            in_flight.push_back(submit(i));
-            while (!in_flight.empty() &&
-                   (in_flight.size() == engine::kFramesInFlight || i + 1 == renders)) {
-                repeats.push_back(renderer.take(in_flight.front()));
-                in_flight.erase(in_flight.begin());
-                done.push_back(std::chrono::steady_clock::now());
-                // The completion interval, averaged over the frames in flight: the waiting
-                // thread may wake late for one frame and early for the next.
-                const std::size_t k = done.size() - 1;
-                const std::size_t span = std::min<std::size_t>(k, engine::kFramesInFlight);
-                if (span > 0) {
-                    repeats.back().wall_ms =
-                        std::chrono::duration<double, std::milli>(done[k] - done[k - span])
-                            .count() /
-                        double(span);
-                }
-            }
-        }
+        repeats = render_pipelined(renderer, renders, submit);
         if (args.repeat > 1) {
             repeats.erase(repeats.begin());
             print_repeat_timings(repeats);

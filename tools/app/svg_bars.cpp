@@ -53,6 +53,24 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
+/// Rough width in pixels of sans-serif text (no font metrics here).
+double text_width(const std::string& s, double font_size) {
+    return 0.6 * font_size * double(s.size());
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t nl = s.find('\n', start);
+        out.push_back(s.substr(start, nl - start));
+        if (nl == std::string::npos) {
+            return out;
+        }
+        start = nl + 1;
+    }
+}
+
 double finite_or_zero(double v) {
     return std::isfinite(v) && v > 0.0 ? v : 0.0;
 }
@@ -67,16 +85,21 @@ std::string render_bar_svg(const SvgBarChart& chart) {
     const double left = 70, top = 44, ph = 340, bottom = 140, legend = 230;
     const double bar_w = 34, bar_gap = 8, group_gap = 40, pad = 20;
 
+    // Each group's slot: its bars, or its widest label line when that is wider (bars centred).
+    std::vector<double> bars_width, slot_width;
     double content = 0.0;
     for (std::size_t g = 0; g < chart.groups.size(); ++g) {
         const std::size_t n = chart.groups[g].bars.size();
-        content += double(n) * bar_w + double(n > 0 ? n - 1 : 0) * bar_gap;
-        if (g > 0) {
-            content += group_gap;
+        bars_width.push_back(double(n) * bar_w + double(n > 0 ? n - 1 : 0) * bar_gap);
+        double label = 0.0;
+        for (const std::string& line : lines_of(chart.groups[g].label)) {
+            label = std::max(label, text_width(line, 12) + 8);
         }
+        slot_width.push_back(std::max(bars_width.back(), label));
+        content += slot_width.back() + (g > 0 ? group_gap : 0.0);
     }
     const double pw = std::max(320.0, content + 2 * pad);
-    const double W = left + pw + legend;
+    const double W = std::max(left + pw + legend, text_width(chart.title, 15) + 40);
     const double legend_rows = double(chart.segment_names.size() + 1);
     const double H = std::max(top + ph + bottom, top + 20 + 20 * legend_rows + 20);
 
@@ -104,7 +127,7 @@ std::string render_bar_svg(const SvgBarChart& chart) {
          fmt("%.0f", H) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     o += "<rect width=\"" + fmt("%.0f", W) + "\" height=\"" + fmt("%.0f", H) +
          "\" fill=\"white\"/>\n";
-    o += "<text x=\"" + fmt("%.1f", left + pw / 2) + "\" y=\"24\" text-anchor=\"middle\" " +
+    o += "<text x=\"" + fmt("%.1f", W / 2) + "\" y=\"24\" text-anchor=\"middle\" " +
          "font-size=\"15\">" + escape(chart.title) + "</text>\n";
     for (double y = 0.0; y <= ymax + 1e-9; y += ys) {
         o += "<line x1=\"" + fmt("%.1f", left) + "\" y1=\"" + fmt("%.1f", Y(y)) + "\" x2=\"" +
@@ -121,7 +144,8 @@ std::string render_bar_svg(const SvgBarChart& chart) {
         if (g > 0) {
             x += group_gap;
         }
-        const double group_x0 = x;
+        const double slot_x0 = x;
+        x += (slot_width[g] - bars_width[g]) / 2;
         o += "<g>\n";
         for (std::size_t b = 0; b < group.bars.size(); ++b) {
             const StackedBar& bar = group.bars[b];
@@ -136,10 +160,10 @@ std::string render_bar_svg(const SvgBarChart& chart) {
                     continue;
                 }
                 const double y0 = Y(base), y1 = Y(base + v);
-                o += "<rect x=\"" + fmt("%.1f", x) + "\" y=\"" + fmt("%.2f", y1) +
-                     "\" width=\"" + fmt("%.1f", bar_w) + "\" height=\"" +
-                     fmt("%.2f", std::max(0.0, y0 - y1)) + "\" fill=\"" + colors[s % kColors] +
-                     "\"><title>" + escape(chart.segment_names[s]) + ": " + fmt("%.3f", v) +
+                o += "<rect x=\"" + fmt("%.1f", x) + "\" y=\"" + fmt("%.2f", y1) + "\" width=\"" +
+                     fmt("%.1f", bar_w) + "\" height=\"" + fmt("%.2f", std::max(0.0, y0 - y1)) +
+                     "\" fill=\"" + colors[s % kColors] + "\"><title>" +
+                     escape(chart.segment_names[s]) + ": " + fmt("%.3f", v) +
                      " ms</title></rect>\n";
                 base += v;
             }
@@ -157,9 +181,13 @@ std::string render_bar_svg(const SvgBarChart& chart) {
                  "</text>\n";
             x += bar_w;
         }
-        o += "<text x=\"" + fmt("%.1f", (group_x0 + x) / 2) + "\" y=\"" +
-             fmt("%.1f", top + ph + bottom - 14) + "\" text-anchor=\"middle\">" +
-             escape(group.label) + "</text>\n";
+        const std::vector<std::string> lines = lines_of(group.label);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const double y = top + ph + bottom - 14 - 15 * double(lines.size() - 1 - i);
+            o += "<text x=\"" + fmt("%.1f", slot_x0 + slot_width[g] / 2) + "\" y=\"" +
+                 fmt("%.1f", y) + "\" text-anchor=\"middle\">" + escape(lines[i]) + "</text>\n";
+        }
+        x = slot_x0 + slot_width[g];
         o += "</g>\n";
     }
     o += "<rect x=\"" + fmt("%.1f", left) + "\" y=\"" + fmt("%.1f", top) + "\" width=\"" +

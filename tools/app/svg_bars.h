@@ -19,7 +19,7 @@ struct StackedBar {
 };
 
 struct BarGroup {
-    std::string label;
+    std::string label; ///< below the group's bars; '\n' separates lines
     std::vector<StackedBar> bars;
 };
 

@@ -1,0 +1,50 @@
+// `ramus bench frame` bad input: one `ramus: error:` line on stderr and exit code 1 (2 for bad
+// usage). Every argument and every mesh is checked before the Vulkan device is opened, so none of
+// these cases needs a device.
+#include "tests/support/run_ramus.h"
+
+#include <algorithm>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace {
+using Outcome = ramus::test::RamusOutcome;
+using ramus::test::run_ramus;
+
+void expect_one_error_line(const Outcome& o, const std::string& fragment) {
+    EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+    EXPECT_EQ(o.stderr_text.rfind("ramus: error: ", 0), 0u) << o.stderr_text;
+    EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
+    EXPECT_NE(o.stderr_text.find(fragment), std::string::npos) << o.stderr_text;
+}
+} // namespace
+
+TEST(BenchFrameErrors, BadSizes) {
+    expect_one_error_line(run_ramus("bench frame demo --sizes 0x0"), "0x0");
+    expect_one_error_line(run_ramus("bench frame demo --sizes 160x120,12x"), "12x");
+    expect_one_error_line(run_ramus("bench frame --sizes 100000x100000"), "too large");
+}
+
+TEST(BenchFrameErrors, BadStyles) {
+    expect_one_error_line(run_ramus("bench frame demo --styles sparkles"), "sparkles");
+    expect_one_error_line(run_ramus("bench frame demo --styles 'hatching;contour,sparkles'"),
+                          "sparkles");
+    expect_one_error_line(run_ramus("bench frame demo --styles 'hatching;;contour'"), "empty");
+}
+
+TEST(BenchFrameErrors, MissingMesh) {
+    // Checked before the demo tree is parameterized and before the device is opened.
+    expect_one_error_line(run_ramus("bench frame demo /nonexistent/tree.ply"),
+                          "/nonexistent/tree.ply");
+}
+
+TEST(BenchFrameErrors, BadFramesUpAndCamera) {
+    expect_one_error_line(run_ramus("bench frame demo --frames 0"), "--frames");
+    expect_one_error_line(run_ramus("bench frame demo --up x"), "x");
+    expect_one_error_line(run_ramus("bench frame demo --camera 1,2,-3"), "distance");
+}
+
+TEST(BenchFrameErrors, UsageErrorsExitTwo) {
+    EXPECT_EQ(run_ramus("bench frame demo --no-such-flag").exit_code, 2);
+    EXPECT_EQ(run_ramus("bench frame demo --frames many").exit_code, 2);
+}
