@@ -98,6 +98,8 @@ struct CompiledPlan {
 /// states — not the imported handles) and every pass (name, kind, accesses). Equal signatures give
 /// the same compiled plan.
 std::string graph_signature(const GraphState& state, VkExtent2D extent);
+/// Exchanges the compiled-frame fields of the state with a kept plan.
+void swap_plan(GraphState& state, CompiledPlan& kept);
 
 struct GraphState {
     GraphBackend* backend = nullptr;

@@ -478,18 +478,9 @@ void RenderGraph::reset() {
     detail::GraphState& s = *state_;
     // Keep the compiled plan: the next frame usually declares the same graph again.
     if (s.compiled) {
-        detail::CompiledPlan& k = s.kept;
-        k.signature = detail::graph_signature(s, s.extent);
-        k.extent = s.extent;
-        k.plan = std::move(s.plan);
-        k.plan_resources = std::move(s.plan_resources);
-        k.final_barriers = std::move(s.final_barriers);
-        k.final_resources = std::move(s.final_resources);
-        k.culled = std::move(s.culled);
-        k.resource_slot = std::move(s.resource_slot);
-        k.resource_extent = std::move(s.resource_extent);
-        k.resource_size = std::move(s.resource_size);
-        k.resource_usage = std::move(s.resource_usage);
+        s.kept = {};
+        s.kept.signature = detail::graph_signature(s, s.extent);
+        detail::swap_plan(s, s.kept);
     }
     s.resources.clear();
     s.passes.clear();
@@ -572,18 +563,8 @@ void RenderGraph::compile(VkExtent2D frame) {
     // The same shape as the kept plan: reuse it (ordering, culling, barriers and physical
     // resources depend on nothing else; imported handles are read when recording).
     if (!s.kept.signature.empty() && s.kept.signature == detail::graph_signature(s, frame)) {
-        detail::CompiledPlan& k = s.kept;
-        s.extent = k.extent;
-        s.plan = std::move(k.plan);
-        s.plan_resources = std::move(k.plan_resources);
-        s.final_barriers = std::move(k.final_barriers);
-        s.final_resources = std::move(k.final_resources);
-        s.culled = std::move(k.culled);
-        s.resource_slot = std::move(k.resource_slot);
-        s.resource_extent = std::move(k.resource_extent);
-        s.resource_size = std::move(k.resource_size);
-        s.resource_usage = std::move(k.resource_usage);
-        k = {};
+        detail::swap_plan(s, s.kept);
+        s.kept = {};
         s.plan_reused = true;
         s.compiled = true;
         return;
@@ -1234,6 +1215,19 @@ void RenderGraph::compile(VkExtent2D frame) {
         s.culled[p] = false;
     }
     s.compiled = true;
+}
+
+void detail::swap_plan(GraphState& s, CompiledPlan& k) {
+    std::swap(s.extent, k.extent);
+    std::swap(s.plan, k.plan);
+    std::swap(s.plan_resources, k.plan_resources);
+    std::swap(s.final_barriers, k.final_barriers);
+    std::swap(s.final_resources, k.final_resources);
+    std::swap(s.culled, k.culled);
+    std::swap(s.resource_slot, k.resource_slot);
+    std::swap(s.resource_extent, k.resource_extent);
+    std::swap(s.resource_size, k.resource_size);
+    std::swap(s.resource_usage, k.resource_usage);
 }
 
 std::string detail::graph_signature(const GraphState& s, VkExtent2D extent) {

@@ -1,5 +1,7 @@
 #include "tools/app/svg_plot.h"
 
+#include "tools/app/svg_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,46 +11,9 @@
 namespace ramus::app {
 namespace {
 
-std::string escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '&':
-            out += "&amp;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
-
-/// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `ticks` intervals.
-double nice_step(double range, int ticks) {
-    const double raw = range / ticks;
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
-    for (double m : {1.0, 2.0, 5.0, 10.0}) {
-        if (m * p >= raw) {
-            return m * p;
-        }
-    }
-    return 10.0 * p;
-}
-
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using svg::escape;
+using svg::fmt;
+using svg::nice_step;
 
 } // namespace
 
