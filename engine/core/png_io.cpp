@@ -3,6 +3,7 @@
 #include "engine/core/error.h"
 
 #include <climits>
+#include <limits>
 #include <string>
 
 #include <stb/stb_image.h>
@@ -34,6 +35,23 @@ Rgba8Image read_png_rgba(const std::filesystem::path& path) {
     stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &n, 4);
     if (!data) {
         throw Error("cannot read image " + path.string());
+    }
+    Rgba8Image image;
+    image.width = static_cast<std::uint32_t>(w);
+    image.height = static_cast<std::uint32_t>(h);
+    image.pixels.assign(data, data + std::size_t(w) * h * 4);
+    stbi_image_free(data);
+    return image;
+}
+
+Rgba8Image decode_png_rgba(std::span<const std::uint8_t> bytes, const std::string& what) {
+    int w = 0, h = 0, n = 0;
+    stbi_uc* data =
+        bytes.size() > std::size_t(std::numeric_limits<int>::max())
+            ? nullptr
+            : stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &n, 4);
+    if (!data) {
+        throw Error("cannot decode image " + what);
     }
     Rgba8Image image;
     image.width = static_cast<std::uint32_t>(w);

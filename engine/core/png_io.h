@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace ramus::engine {
@@ -21,5 +22,8 @@ struct Rgba8Image {
     std::vector<std::uint8_t> pixels; ///< width*height*4, rows top first
 };
 Rgba8Image read_png_rgba(const std::filesystem::path& path);
+/// Decodes PNG bytes in memory (e.g. an embedded asset) as RGBA. `what` names the data in the
+/// error. Throws Error when the bytes are not a readable image.
+Rgba8Image decode_png_rgba(std::span<const std::uint8_t> bytes, const std::string& what);
 
 } // namespace ramus::engine

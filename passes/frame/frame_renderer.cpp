@@ -1,6 +1,6 @@
 #include "passes/frame/frame_renderer.h"
 
-#include "assets/brick_texture.h"
+#include "assets/embedded.h"
 #include "engine/core/error.h"
 #include "engine/core/png_io.h"
 #include "engine/vulkan/context.h"
@@ -183,8 +183,11 @@ void FrameRenderer::ensure_texture(const std::filesystem::path& path) {
     if (texture_path_ && *texture_path_ == path) {
         return;
     }
+    // The default: the embedded brick texture (assets/README.md).
     const engine::Rgba8Image tex =
-        path.empty() ? assets::make_brick_texture() : engine::read_png_rgba(path);
+        path.empty() ? engine::decode_png_rgba(assets::embedded_file("textures/brick.png"),
+                                               "textures/brick.png")
+                     : engine::read_png_rgba(path);
     kernels_.composite.set_texture(tex.width, tex.height, tex.pixels); // waits for the device
     texture_path_ = path;
 }

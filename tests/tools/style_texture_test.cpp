@@ -1,9 +1,14 @@
 // The project's brick texture: deterministic, tileable running bond with mortar joints of the
 // requested width.
 #include "assets/brick_texture.h"
+#include "assets/embedded.h"
+#include "engine/core/error.h"
+#include "engine/core/png_io.h"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
 #include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -66,4 +71,24 @@ TEST(StyleTexture, RejectsBadSizes) {
     s = {};
     s.height = 100000;
     EXPECT_THROW(ramus::assets::make_brick_texture(s), std::invalid_argument);
+}
+
+// The embedded textures/brick.png is exactly the generator's default texture (PNG is lossless).
+// RAMUS_UPDATE_ASSETS=1 writes it anew into assets/.
+TEST(StyleTexture, EmbeddedBrickPngIsTheGeneratorsTexture) {
+    const auto generated = ramus::assets::make_brick_texture();
+    if (std::getenv("RAMUS_UPDATE_ASSETS") != nullptr) {
+        ramus::engine::write_png(std::string(RAMUS_SOURCE_DIR) + "/assets/textures/brick.png",
+                                 generated.width, generated.height, 4, generated.pixels);
+        GTEST_SKIP() << "wrote assets/textures/brick.png";
+    }
+    const auto bytes = ramus::assets::embedded_file("textures/brick.png");
+    ASSERT_FALSE(bytes.empty());
+    const auto embedded = ramus::engine::decode_png_rgba(bytes, "textures/brick.png");
+    EXPECT_EQ(embedded.width, generated.width);
+    EXPECT_EQ(embedded.height, generated.height);
+    EXPECT_EQ(embedded.pixels, generated.pixels);
+    EXPECT_TRUE(ramus::assets::embedded_file("textures/none.png").empty());
+    const std::uint8_t junk[] = {1, 2, 3};
+    EXPECT_THROW(ramus::engine::decode_png_rgba(junk, "junk"), ramus::engine::Error);
 }
