@@ -10,6 +10,7 @@ packages=(
     libnanoflann-dev libcli11-dev nlohmann-json3-dev libsuitesparse-dev libimgui-dev
     libopenblas0-pthread
     xvfb xauth
+    python3
 )
 missing=()
 for p in "${packages[@]}"; do
