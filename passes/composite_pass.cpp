@@ -25,10 +25,10 @@ struct CompositeUniforms {
     std::uint32_t legend_text[4]; // max, mid, min labels (legend_label_codes)
 };
 static_assert(sizeof(CompositeUniforms) == 21 * 16);
-
-constexpr std::uint32_t kContourChroma = 1, kContourDashes = 2, kContourArrows = 4,
-                        kContourWorld = 8, kContourDashScalar = 16;
-constexpr std::uint32_t kAllStyles = (1u << 11) - 1;
+static_assert((kStyleUv | kStyleU | kStyleV | kStyleIsolines | kStyleHatching | kStyleGlow |
+               kStyleContour | kStyleDecals | kStyleTexture | kStyleStipple | kStyleScalar) ==
+                  RAMUS_STYLE_ALL,
+              "StyleBits must name every bit of RAMUS_STYLE_ALL");
 
 void require(bool ok, const char* what) {
     if (!ok) {
@@ -49,11 +49,11 @@ CompositeUniforms pack(const CompositeParams& p) {
     const ContourStyle& c = p.contour;
     CompositeUniforms u{};
     std::uint32_t cf = 0;
-    cf |= c.chroma_depth ? kContourChroma : 0;
-    cf |= c.dashed ? kContourDashes : 0;
-    cf |= c.arrows ? kContourArrows : 0;
-    cf |= c.world_width ? kContourWorld : 0;
-    cf |= c.dash_follows_scalar ? kContourDashScalar : 0;
+    cf |= c.chroma_depth ? RAMUS_CONTOUR_CHROMA : 0;
+    cf |= c.dashed ? RAMUS_CONTOUR_DASHES : 0;
+    cf |= c.arrows ? RAMUS_CONTOUR_ARROWS : 0;
+    cf |= c.world_width ? RAMUS_CONTOUR_WORLD : 0;
+    cf |= c.dash_follows_scalar ? RAMUS_CONTOUR_DASH_SCALAR : 0;
     u.flags[0] = p.styles;
     u.flags[1] = p.shading ? 1u : 0u;
     u.flags[2] = static_cast<std::uint32_t>(p.colour_map);
@@ -128,7 +128,7 @@ std::uint32_t legend_label_codes(float value) {
 void validate_composite_params(const CompositeParams& p) {
     const HatchingStyle& h = p.hatching;
     const ContourStyle& c = p.contour;
-    require((p.styles & ~kAllStyles) == 0, "unknown style bits");
+    require((p.styles & ~RAMUS_STYLE_ALL) == 0, "unknown style bits");
     require(positive(p.u_period) && positive(p.v_period), "uv periods must be positive");
     require(positive(p.u_max) && positive(p.v_max), "u/v colour map maxima must be positive");
     require(positive(p.u_spacing) && positive(p.v_spacing), "isoline spacings must be positive");

@@ -16,6 +16,7 @@
 #include "engine/vulkan/handle.h"
 #include "engine/vulkan/image.h"
 #include "engine/vulkan/pipeline.h"
+#include "shaders/common/style_bits.h"
 
 #include <array>
 #include <cstdint>
@@ -32,37 +33,45 @@ namespace ramus::passes {
 
 inline constexpr VkFormat kCompositeFormat = VK_FORMAT_R8G8B8A8_UNORM;
 
-/// Style bits (combine with |).
+/// Style bits (combine with |); the values come from shaders/common/style_bits.h, which the
+/// shader includes too.
 enum StyleBits : std::uint32_t {
-    kStyleUv = 1u << 0,       ///< fract(U / period), fract(V / period) as red/green (Fig. 7)
-    kStyleU = 1u << 1,        ///< U through the colour map (Fig. 1)
-    kStyleV = 1u << 2,        ///< V through the colour map (Fig. 5)
-    kStyleIsolines = 1u << 3, ///< isolines of U and V (world spacing), of the glow metric
-    kStyleHatching = 1u << 4, ///< Eq. 5-9 (Figs. 10, 11, 12)
-    kStyleGlow = 1u << 5,     ///< depth-aware background glow (Figs. 9, 10)
-    kStyleContour = 1u << 6,  ///< contour margin (Figs. 14 top, 15, 16, 17)
-    kStyleDecals = 1u << 7,   ///< arrows on the surface by (U, V) (Fig. 14 bottom)
-    kStyleTexture = 1u << 8,  ///< RGBA texture by (U, V) (Fig. 23)
-    kStyleStipple = 1u << 9,  ///< stipple dots by (U, V) (Fig. 21)
-    kStyleScalar = 1u << 10,  ///< per-vertex scalar colour map, unshaded, legend (Fig. 17)
+    kStyleUv = RAMUS_STYLE_UV, ///< fract(U / period), fract(V / period) as red/green (Fig. 7)
+    kStyleU = RAMUS_STYLE_U,   ///< U through the colour map (Fig. 1)
+    kStyleV = RAMUS_STYLE_V,   ///< V through the colour map (Fig. 5)
+    kStyleIsolines = RAMUS_STYLE_ISOLINES, ///< isolines of U, V (world spacing), the glow metric
+    kStyleHatching = RAMUS_STYLE_HATCHING, ///< Eq. 5-9 (Figs. 10, 11, 12)
+    kStyleGlow = RAMUS_STYLE_GLOW,         ///< depth-aware background glow (Figs. 9, 10)
+    kStyleContour = RAMUS_STYLE_CONTOUR,   ///< contour margin (Figs. 14 top, 15, 16, 17)
+    kStyleDecals = RAMUS_STYLE_DECALS,     ///< arrows on the surface by (U, V) (Fig. 14 bottom)
+    kStyleTexture = RAMUS_STYLE_TEXTURE,   ///< RGBA texture by (U, V) (Fig. 23)
+    kStyleStipple = RAMUS_STYLE_STIPPLE,   ///< stipple dots by (U, V) (Fig. 21)
+    kStyleScalar = RAMUS_STYLE_SCALAR, ///< per-vertex scalar colour map, unshaded, legend (Fig. 17)
 };
 
-enum class ColourMap : std::uint32_t { Viridis = 0, Inferno = 1, Coolwarm = 2 };
+enum class ColourMap : std::uint32_t {
+    Viridis = RAMUS_COLOUR_MAP_VIRIDIS,
+    Inferno = RAMUS_COLOUR_MAP_INFERNO,
+    Coolwarm = RAMUS_COLOUR_MAP_COOLWARM
+};
 
-/// Paper 4.3; defaults give visible strokes on a tube of radius ~1 world unit.
+/// Paper 4.3; defaults give visible strokes on a tube of radius ~1 world unit (the frame derives
+/// f and l from the mesh and the camera: passes/frame/style_settings.h).
 struct HatchingStyle {
     float frequency = 4.0f;        ///< f: strokes per unit of U (world units)
-    float width = 0.15f;           ///< w of Eq. 7 (>= 0; larger: thinner strokes)
-    float length = 0.6f;           ///< l of Eq. 8, world units of V from the contour (> 0)
+    float width = 0.1f;            ///< w of Eq. 7 (>= 0; larger: thinner, lighter strokes)
+    float length = 2.5f;           ///< l of Eq. 8, world units of V from the contour (> 0)
     float falloff = 2.0f;          ///< s of Eq. 8 (> 0)
     std::uint32_t layers = 2;      ///< overlaid stroke sets (1..8)
     float layer_offset = 0.5f;     ///< offset between layers, in bins
     float tilt = 0.3f;             ///< o = o_k + tilt * V (Fig. 11 right); 0: strokes along U
     std::uint32_t seed = 1;        ///< pseudo-random seed of r_i1, r_i2
     float length_variation = 0.6f; ///< a_l in [0, 1]: l (1 + a_l (2 r1 - 1))
-    float width_variation = 0.7f;  ///< a_w in [0, 1]: w mixed towards r2
+    float width_variation = 0.5f;  ///< a_w in [0, 1]: w mixed towards r2
     bool scalar_drives_variation = false; ///< variation scaled by the scalar (Fig. 12)
-    float ink = 0.85f;                    ///< opacity of the strokes
+    /// Opacity of the strokes: the displayed (gamma-encoded) colour goes to the ink colour by
+    /// (1 - h) ink; at 1 a black ink scales it by the paper's intensity h (Eq. 9).
+    float ink = 1.0f;
 };
 
 struct ContourStyle {

@@ -8,6 +8,7 @@
 // metric. Output: display-encoded (gamma 2) RGBA8, as the shade pass.
 #extension GL_GOOGLE_include_directive : require
 #include "common/jfa_common.glsl"
+#include "common/style_bits.h"
 #include "common/style_chroma_depth.glsl"
 #include "common/style_colour_maps.glsl"
 #include "common/style_dashes.glsl"
@@ -35,7 +36,7 @@ layout(set = 0, binding = 10, rgba8) uniform writeonly image2D out_image;
 
 // Mirrors CompositeUniforms in passes/composite_pass.cpp (std140, vec4 slots only).
 layout(set = 0, binding = 11, std140) uniform Params {
-    uvec4 flags;        // styles, shading on, colour map, contour flags
+    uvec4 flags;        // styles, shading on, colour map, contour flags (common/style_bits.h)
     vec4 base_colour;   // rgb linear, a ambient
     vec4 background;    // rgb linear, a alpha
     vec4 camera;        // tan_half_fov x y, pixel scale (d_p = z * z_ + w)
@@ -57,11 +58,6 @@ layout(set = 0, binding = 11, std140) uniform Params {
     vec4 ink;           // rgb linear ink colour of lines and strokes
     uvec4 legend_text;  // max, mid, min labels (common/style_font.glsl codes)
 } P;
-
-const uint S_UV = 1u, S_U = 2u, S_V = 4u, S_ISOLINES = 8u, S_HATCHING = 16u, S_GLOW = 32u,
-           S_CONTOUR = 64u, S_DECALS = 128u, S_TEXTURE = 256u, S_STIPPLE = 512u,
-           S_SCALAR = 1024u;
-const uint C_CHROMA = 1u, C_DASHES = 2u, C_ARROWS = 4u, C_WORLD = 8u, C_DASH_SCALAR = 16u;
 
 ivec2 g_size;
 
@@ -116,7 +112,7 @@ HatchingParams hatching_params() {
 
 /// The contour margin's colour at depth z (chroma-depth or the fixed colour).
 vec3 margin_colour(float z) {
-    if (contour_on(C_CHROMA)) {
+    if (contour_on(RAMUS_CONTOUR_CHROMA)) {
         return style_chroma_depth((z - P.contour0.y) / max(P.contour0.z - P.contour0.y, 1e-20));
     }
     return P.contour_colour.rgb;
@@ -126,9 +122,9 @@ vec3 margin_colour(float z) {
 /// colour (dashes and arrows).
 bool margin_shade(float u, float across, float z, float s_t, float px_u, float px_across,
                   inout vec3 colour) {
-    if (contour_on(C_DASHES)) {
+    if (contour_on(RAMUS_CONTOUR_DASHES)) {
         float spacing = P.contour0.w;
-        if (contour_on(C_DASH_SCALAR)) {
+        if (contour_on(RAMUS_CONTOUR_DASH_SCALAR)) {
             spacing *= mix(1.0, P.contour1.y, s_t);
         }
         if (!style_dash_on(u, spacing, P.contour1.x)) {
@@ -136,7 +132,7 @@ bool margin_shade(float u, float across, float z, float s_t, float px_u, float p
         }
     }
     colour = margin_colour(z);
-    if (contour_on(C_ARROWS)) {
+    if (contour_on(RAMUS_CONTOUR_ARROWS)) {
         const float spacing = P.contour1.z;
         const float a = fract(u / spacing);
         const float c = 2.0 * clamp(across, 0.0, 1.0) - 1.0;
@@ -190,7 +186,7 @@ void main() {
     if (p.x >= g_size.x || p.y >= g_size.y) {
         return;
     }
-    if (on(S_SCALAR) && P.scalar.z > 0.5) {
+    if (on(RAMUS_STYLE_SCALAR) && P.scalar.z > 0.5) {
         bool hit;
         const vec3 l = legend(p, true, hit);
         if (hit) {
@@ -222,20 +218,20 @@ void main() {
         const float dp = pixel_size(has_seed ? z_seed : z);
         bool unshaded = P.flags.y == 0u;
         vec3 albedo = P.base_colour.rgb;
-        if (on(S_U)) {
+        if (on(RAMUS_STYLE_U)) {
             albedo = style_to_linear(style_colour_map(P.flags.z, u / P.uv_map.z));
         }
-        if (on(S_V)) {
+        if (on(RAMUS_STYLE_V)) {
             albedo = style_to_linear(style_colour_map(P.flags.z, v / P.uv_map.w));
         }
-        if (on(S_UV)) {
+        if (on(RAMUS_STYLE_UV)) {
             albedo = style_to_linear(vec3(fract(u / P.uv_map.x), fract(v / P.uv_map.y), 0.35));
         }
-        if (on(S_SCALAR)) {
+        if (on(RAMUS_STYLE_SCALAR)) {
             albedo = style_to_linear(style_colour_map(P.flags.z, s_t));
             unshaded = true;
         }
-        if (on(S_TEXTURE)) {
+        if (on(RAMUS_STYLE_TEXTURE)) {
             const vec4 t = texture(texture_image, style_texture_coord(u, v, P.tex.xy));
             albedo = mix(albedo, style_to_linear(t.rgb), t.a * P.tex.z);
         }
@@ -257,30 +253,33 @@ void main() {
             colour = albedo * (P.base_colour.a + (1.0 - P.base_colour.a) * diffuse) +
                      P.glow_colour.a * spec;
         }
-        if (on(S_STIPPLE)) {
+        if (on(RAMUS_STYLE_STIPPLE)) {
             const float dark = 1.0 - luminance(colour);
             const float cover =
                 style_stipple(vec2(u, v), P.stipple.x, dark, P.stipple.y, P.stipple.x / dp);
             colour = mix(vec3(1.0), P.ink.rgb, cover);
         }
-        if (on(S_DECALS)) {
+        if (on(RAMUS_STYLE_DECALS)) {
             const float a = fract(u / P.decal.x);
             const float c = 2.0 * fract(v / P.decal.y) - 1.0;
             const float cover = style_arrow(a, c, dp / P.decal.x, 2.0 * dp / P.decal.y);
             colour = mix(colour, P.decal_colour.rgb, cover);
         }
-        if (on(S_ISOLINES)) {
+        if (on(RAMUS_STYLE_ISOLINES)) {
             const float lu = style_isoline(u, P.isolines.x, u_change_per_pixel(p, u), P.isolines.z);
             const float lv = has_seed ? style_isoline(v, P.isolines.y, dp, P.isolines.z) : 0.0;
             colour = mix(colour, P.ink.rgb, max(lu, lv));
         }
-        if (on(S_HATCHING)) {
+        if (on(RAMUS_STYLE_HATCHING)) {
             const float variation = P.hatch2.z > 0.5 ? s_t : 1.0;
             const float h = style_hatching(hatching_params(), u, has_seed ? v : 1e30, variation);
-            colour = mix(P.ink.rgb, colour, mix(1.0, h, P.hatch2.w));
+            // h is the paper's pixel intensity (Eq. 7-9): it scales the displayed colour. Mixed
+            // in linear light a stroke of h = 0.5 would show only 29% darker (gamma 2).
+            const float keep = mix(1.0, h, P.hatch2.w);
+            colour = style_to_linear(mix(encode_display(P.ink.rgb), encode_display(colour), keep));
         }
-        if (on(S_CONTOUR) && has_seed) {
-            const bool world = contour_on(C_WORLD);
+        if (on(RAMUS_STYLE_CONTOUR) && has_seed) {
+            const bool world = contour_on(RAMUS_CONTOUR_WORLD);
             const float dist = world ? v : d_c; // from the silhouette, world units or pixels
             const float width = P.contour0.x;
             if (dist < width + (world ? 0.0 : 0.5)) {
@@ -297,7 +296,7 @@ void main() {
 
     vec3 colour = P.background.rgb;
     float alpha = P.background.a;
-    if (contour_pixel && on(S_CONTOUR)) {
+    if (contour_pixel && on(RAMUS_STYLE_CONTOUR)) {
         // The contour geometry outside the silhouette: part of the margin (its own U, V in
         // [0, extrusion]); its depth is the silhouette's.
         const float z = imageLoad(v_depth_image, p).r;
@@ -320,12 +319,12 @@ void main() {
             return;
         }
     }
-    if (on(S_GLOW) && has_seed) {
+    if (on(RAMUS_STYLE_GLOW) && has_seed) {
         const float metric = style_glow_metric(d_c, z_seed, P.jfa.x, 0.5 * P.jfa.y);
         const float g = style_glow(metric, P.jfa.z) * P.jfa.w;
         colour = mix(colour, P.glow_colour.rgb, g);
         alpha = max(alpha, g);
-        if (on(S_ISOLINES) && P.isolines.w > 0.0) {
+        if (on(RAMUS_STYLE_ISOLINES) && P.isolines.w > 0.0) {
             const float line = style_isoline(metric, P.isolines.w, pow(z_seed / P.jfa.x, 0.5 * P.jfa.y),
                                              P.isolines.z) * 0.6;
             colour = mix(colour, P.ink.rgb, line);

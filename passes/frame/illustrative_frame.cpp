@@ -29,6 +29,8 @@ ResolvedStyle resolve_style(const StyleSettings& settings, const FrameScene& sce
     resolve_lengths(settings, scene.vessel_radius, r.params);
     r.params.glow_radius = settings.glow_radius.value_or(
         default_glow_radius_px(scene.vessel_radius, pixel_world, view.extent.height));
+    r.params.hatching.frequency = settings.hatching_frequency.value_or(
+        default_hatching_frequency(scene.vessel_radius, pixel_world));
     r.params.u_max = settings.u_max.value_or(std::max(scene.mesh->attribute_max(), 1e-6f));
     r.params.contour.near_depth =
         settings.contour_near.value_or(std::max(camera.center_depth - 0.6f * radius, 1e-3f));

@@ -57,7 +57,8 @@ struct ResolvedStyle {
 };
 
 /// Fills the automatic values of `settings` from the scene and the view: world lengths from r̄,
-/// the glow radius (3.8 r̄ at the reference depth), u-max, the contour depth range (the mesh's
+/// the glow radius (3.8 r̄ at the reference depth), the hatching frequency (a stroke period of
+/// r̄ / 4 within 8..16 px at the reference depth), u-max, the contour depth range (the mesh's
 /// bounding sphere about the centre depth), the scalar range and the contour extrusion (1.2 px at
 /// every depth). Throws std::invalid_argument for a non-positive r̄.
 ResolvedStyle resolve_style(const StyleSettings& settings, const FrameScene& scene,

@@ -25,7 +25,10 @@ const std::vector<StylePreset>& demo_gallery() {
         {"texture", "style=texture", "Fig. 23"},
         {"stipple", "style=stipple", "Fig. 21"},
         {"scalar", "style=scalar", "Fig. 17 (colour map only)"},
-        {"hatching_scalar", "style=hatching;hatching-scalar-variation=true", "Fig. 12"},
+        // One stroke set, so the scalar-driven variation (uniform to varied) is not hidden by a
+        // second layer's strokes in between.
+        {"hatching_scalar", "style=hatching;hatching-scalar-variation=true;hatching-layers=1",
+         "Fig. 12"},
         {"fig10_glow_hatching",
          "style=glow,hatching;base-colour=0.85,0.85,0.85;glow-colour=0.9,0.55,0.1", "Fig. 10"},
         {"fig17_scalar_chroma_hatching", "style=scalar,contour,hatching;hatching-ink=0.6",

@@ -123,6 +123,13 @@ struct Entry {
     Target target = {};              ///< ... and the parameter it resolves into (length keys)
 };
 
+// The automatic stroke period (default_hatching_frequency): r̄ / 4 keeps the strokes fixed on
+// the mesh while zooming; the pixel bounds keep the two default layers' interleaved strokes
+// (half a period apart) resolvable on thin or far vessels and thin in close-ups.
+constexpr float kHatchingPeriodRadii = 0.25f;
+constexpr float kHatchingPeriodMinPx = 8.0f;
+constexpr float kHatchingPeriodMaxPx = 16.0f;
+
 std::string radius_rule(float factor, int power) {
     return power > 0 ? fmt(factor) + " r̄" : fmt(factor) + " / r̄";
 }
@@ -298,14 +305,24 @@ std::vector<Entry> make_entries() {
          "isolines with glow: spacing (pixels) of the background's depth-aware metric; 0 off", 0.0f,
          4096.0f, {0.0f, 64.0f},
          [](StyleSettings& o) -> float& { return o.params.glow_line_spacing; });
-    length("hatching-frequency", 5.3f, -1, "hatching f: strokes per world unit of U", pos, 1e30f,
-           {0.5f, 500.0f, -1}, &StyleSettings::hatching_frequency,
-           [](CompositeParams& p) -> float& { return p.hatching.frequency; });
-    real("hatching-width", d.hatching.width, "hatching w (Eq. 7; larger: thinner strokes)", 0.0f,
-         1.0f, {0.0f, 1.0f}, [](StyleSettings& o) -> float& { return o.params.hatching.width; });
-    length("hatching-length", 0.45f, 1,
-           "hatching l (Eq. 8): stroke length from the contour, world units of V", pos, inf,
-           {0.002f, 0.5f, 1}, &StyleSettings::hatching_length,
+    automatic("hatching-frequency",
+              "hatching f: strokes per world unit of U (auto: a stroke period of " +
+                  fmt(kHatchingPeriodRadii) + " r̄, kept within " + fmt(kHatchingPeriodMinPx) +
+                  ".." + fmt(kHatchingPeriodMaxPx) +
+                  " pixels at the reference depth; r̄ = the mesh's mean vessel radius "
+                  "2 |volume| / area)",
+              pos, 1e30f, {0.5f, 500.0f, -1}, &StyleSettings::hatching_frequency);
+    real("hatching-width", d.hatching.width,
+         "hatching w (Eq. 7; larger: thinner, lighter strokes; a fraction of the stroke period, "
+         "so the on-screen width follows hatching-frequency)",
+         0.0f, 1.0f, {0.0f, 1.0f},
+         [](StyleSettings& o) -> float& { return o.params.hatching.width; });
+    // V on a tube's centre line is its radius: at 2.5 r̄ even the shortest strokes
+    // (hatching-length-variation 0.6) reach across the visible half of a tube of radius r̄.
+    length("hatching-length", 2.5f, 1,
+           "hatching l (Eq. 8): stroke length from the contour, world units of V (V = r on the "
+           "centre line of a tube of radius r)",
+           pos, inf, {0.005f, 2.0f, 1}, &StyleSettings::hatching_length,
            [](CompositeParams& p) -> float& { return p.hatching.length; });
     real("hatching-falloff", d.hatching.falloff, "hatching s (Eq. 8): falloff exponent", pos, 64.0f,
          {0.1f, 16.0f}, [](StyleSettings& o) -> float& { return o.params.hatching.falloff; });
@@ -329,8 +346,9 @@ std::vector<Entry> make_entries() {
     flag("hatching-scalar-variation", d.hatching.scalar_drives_variation,
          "hatching: the scalar scales the variation (Fig. 12)",
          [](StyleSettings& o) -> bool& { return o.params.hatching.scalar_drives_variation; });
-    real("hatching-ink", d.hatching.ink, "hatching: stroke opacity", 0.0f, 1.0f, {0.0f, 1.0f},
-         [](StyleSettings& o) -> float& { return o.params.hatching.ink; });
+    real("hatching-ink", d.hatching.ink,
+         "hatching: stroke opacity (1: the displayed colour times the intensity h of Eq. 9)", 0.0f,
+         1.0f, {0.0f, 1.0f}, [](StyleSettings& o) -> float& { return o.params.hatching.ink; });
     automatic("glow-radius",
               "glow: radius in pixels of structures at the reference depth (the camera distance); "
               "scales with (reference / depth)^3 (auto: 3.8 r̄ in world units at the reference "
@@ -626,6 +644,15 @@ float default_glow_radius_px(double vessel_radius, double pixel_world, std::uint
     return float(std::clamp(std::isfinite(px) ? px : hi, 2.0, hi));
 }
 
+float default_hatching_frequency(double vessel_radius, double pixel_world) {
+    double period = double(kHatchingPeriodRadii) * vessel_radius;
+    if (std::isfinite(pixel_world) && pixel_world > 0.0) {
+        period = std::clamp(period, double(kHatchingPeriodMinPx) * pixel_world,
+                            double(kHatchingPeriodMaxPx) * pixel_world);
+    }
+    return float(1.0 / period);
+}
+
 void validate_style_settings(const StyleSettings& settings) {
     passes::CompositeParams p = settings.params;
     // Automatic values stand in as any valid value (resolve_lengths at r̄ = 1); the contour
@@ -636,6 +663,7 @@ void validate_style_settings(const StyleSettings& settings) {
     p.contour.far_depth = far ? *far : p.contour.near_depth + 1.0f;
     p.u_max = settings.u_max.value_or(1.0f);
     p.glow_radius = settings.glow_radius.value_or(p.glow_radius);
+    p.hatching.frequency = settings.hatching_frequency.value_or(p.hatching.frequency);
     p.scalar_min = settings.scalar_min.value_or(0.0f);
     p.scalar_max = settings.scalar_max.value_or(p.scalar_min + 1.0f);
     try {

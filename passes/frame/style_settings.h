@@ -9,8 +9,8 @@
 //
 // Automatic values are std::optional in StyleSettings (nullopt = automatic) and are filled in one
 // place, resolve_style() (illustrative_frame.h), from the mesh, the camera and the scalar: world
-// lengths from r̄ (the mesh's mean vessel radius), the glow radius, the U and scalar ranges, the
-// contour depth range and the contour extrusion.
+// lengths from r̄ (the mesh's mean vessel radius), the glow radius and the hatching frequency
+// from r̄ on screen, the U and scalar ranges, the contour depth range and the contour extrusion.
 #include "passes/composite_pass.h"
 
 #include <cstdint>
@@ -42,16 +42,17 @@ struct StyleSettings {
     std::string scalar;            ///< --scalar NAME|FILE; empty: first extra field, else U
 
     // Automatic from the frame (nullopt: resolve_style decides).
-    std::optional<float> u_max;             ///< the mesh's maximum U
-    std::optional<float> glow_radius;       ///< pixels: 3.8 r̄ at the reference depth
-    std::optional<float> contour_near;      ///< the model's nearest depth
-    std::optional<float> contour_far;       ///< its farthest depth
-    std::optional<float> scalar_min;        ///< the scalar's minimum
-    std::optional<float> scalar_max;        ///< ... and maximum
-    std::optional<float> contour_extrusion; ///< world units; auto: 1.2 px at every depth
+    std::optional<float> u_max;              ///< the mesh's maximum U
+    std::optional<float> glow_radius;        ///< pixels: 3.8 r̄ at the reference depth
+    std::optional<float> contour_near;       ///< the model's nearest depth
+    std::optional<float> contour_far;        ///< its farthest depth
+    std::optional<float> scalar_min;         ///< the scalar's minimum
+    std::optional<float> scalar_max;         ///< ... and maximum
+    std::optional<float> contour_extrusion;  ///< world units; auto: 1.2 px at every depth
+    std::optional<float> hatching_frequency; ///< per world unit; default_hatching_frequency
     // World lengths (auto: radius_factor × r̄^radius_power of their table row).
     std::optional<float> u_period, v_period, v_max, u_spacing, v_spacing;
-    std::optional<float> hatching_frequency, hatching_length;
+    std::optional<float> hatching_length;
     std::optional<float> contour_dash_spacing, contour_arrow_spacing;
     std::optional<float> decal_u, decal_v, texture_u, texture_v, stipple_spacing;
 
@@ -115,6 +116,13 @@ void resolve_lengths(const StyleSettings& settings, double vessel_radius,
 /// units at that depth (pixel_world = the world size of one pixel there), within
 /// [2, 0.2 height] pixels (a glow reaching over the whole frame says nothing).
 float default_glow_radius_px(double vessel_radius, double pixel_world, std::uint32_t height);
+
+/// Hatching frequency f (strokes per world unit of U) when hatching-frequency is not set: a
+/// stroke period of r̄ / 4, kept within 8..16 pixels at the reference depth (pixel_world = the
+/// world size of one pixel there; ignored when not positive). U is in world units, so a fixed
+/// f / r̄ alone gives sub-pixel strokes that blur into grey wherever r̄ is small on screen; the
+/// strokes' pixel width follows the period (hatching-width is a fraction of it).
+float default_hatching_frequency(double vessel_radius, double pixel_world);
 
 /// Checks the explicit parameters (passes::validate_composite_params, automatic values stood in
 /// for) and converts its error to std::invalid_argument.

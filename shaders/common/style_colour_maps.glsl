@@ -5,9 +5,7 @@
 #ifndef RAMUS_STYLE_COLOUR_MAPS_GLSL
 #define RAMUS_STYLE_COLOUR_MAPS_GLSL
 
-const uint STYLE_MAP_VIRIDIS = 0u;
-const uint STYLE_MAP_INFERNO = 1u;
-const uint STYLE_MAP_COOLWARM = 2u;
+#include "common/style_bits.h" // RAMUS_COLOUR_MAP_* ids
 
 vec3 style_to_linear(vec3 c) { return c * c; }
 
@@ -42,10 +40,10 @@ vec3 style_coolwarm(float t) {
 
 /// Display-encoded colour of t in [0, 1] under map id.
 vec3 style_colour_map(uint id, float t) {
-    if (id == STYLE_MAP_INFERNO) {
+    if (id == RAMUS_COLOUR_MAP_INFERNO) {
         return style_inferno(t);
     }
-    if (id == STYLE_MAP_COOLWARM) {
+    if (id == RAMUS_COLOUR_MAP_COOLWARM) {
         return style_coolwarm(t);
     }
     return style_viridis(t);

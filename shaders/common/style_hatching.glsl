@@ -9,7 +9,8 @@
 // (the paper's l a (2 r1 - 1) gives negative lengths for half of the bins; this keeps the mean at
 // l), width w mixed towards r2 by a_w. Layers: offset o = o_k + tilt V (tilted strokes, Fig. 11
 // right), o_k = k * layer_offset / f; the layers' intensities multiply. scalar_t in [0, 1] scales
-// both variations (Fig. 12: uniform strokes at 0, fully varied at 1).
+// both variations (Fig. 12: uniform strokes at 0, fully varied at 1). h is a pixel intensity: the
+// composite scales the displayed (gamma-encoded) colour by it, as the paper's renderer does.
 #ifndef RAMUS_STYLE_HATCHING_GLSL
 #define RAMUS_STYLE_HATCHING_GLSL
 #include "common/style_hash.glsl"

@@ -151,8 +151,7 @@ TEST(StyleSettings, LengthDefaultsScaleWithTheVesselRadiusAndKeepSetKeys) {
     ramus::frame::set_style_parameter(o, "u-spacing", "7");
     ramus::passes::CompositeParams p = o.params;
     ramus::frame::resolve_lengths(o, 2.0, p);
-    EXPECT_FLOAT_EQ(p.hatching.frequency, 5.3f / 2.0f);
-    EXPECT_FLOAT_EQ(p.hatching.length, 0.45f * 2.0f);
+    EXPECT_FLOAT_EQ(p.hatching.length, 2.5f * 2.0f);
     EXPECT_FLOAT_EQ(p.v_max, 1.5f * 2.0f);
     EXPECT_FLOAT_EQ(p.stipple_spacing, 0.045f * 2.0f);
     EXPECT_FLOAT_EQ(p.u_spacing, 7.0f);             // given explicitly: kept
@@ -166,13 +165,35 @@ TEST(StyleSettings, LengthDefaultsScaleWithTheVesselRadiusAndKeepSetKeys) {
             EXPECT_NE(p.help.find("r̄"), std::string::npos) << p.key;
         }
     }
-    EXPECT_EQ(
-        scaled,
-        14); // periods, v-max, spacings, hatching f and l, dash, arrow, decal, texture, stipple
+    EXPECT_EQ(scaled,
+              13); // periods, v-max, spacings, hatching l, dash, arrow, decal, texture, stipple
     // The glow: 3.8 r̄ at the reference depth, clamped to 0.2 of the height.
     EXPECT_FLOAT_EQ(ramus::frame::default_glow_radius_px(1.0, 0.1, 1080), 38.0f);
     EXPECT_FLOAT_EQ(ramus::frame::default_glow_radius_px(1.0, 0.001, 1080), 216.0f);
     EXPECT_THROW(ramus::frame::resolve_lengths(o, 0.0, p), std::invalid_argument);
+}
+
+// The automatic hatching frequency: a stroke period of r̄ / 4 while that is 8..16 pixels at the
+// reference depth, else the nearer bound (U is in world units, the strokes must resolve on screen).
+TEST(StyleSettings, HatchingFrequencyFollowsTheOnScreenVesselRadius) {
+    using ramus::frame::default_hatching_frequency;
+    EXPECT_FLOAT_EQ(default_hatching_frequency(2.0, 0.05), 2.0f);       // 10 px: 1 / (r̄ / 4)
+    EXPECT_FLOAT_EQ(default_hatching_frequency(2.0, 0.5), 1.0f / 4.0f); // 1 px: 8 px period
+    EXPECT_FLOAT_EQ(default_hatching_frequency(2.0, 0.001), 62.5f);     // 500 px: 16 px period
+    EXPECT_FLOAT_EQ(default_hatching_frequency(2000.0, 50.0), 0.002f);  // same in millimetres
+    EXPECT_FLOAT_EQ(default_hatching_frequency(2.0, 0.0), 2.0f);        // no pixel size: r̄ / 4
+    StyleSettings given;
+    ramus::frame::set_style_parameter(given, "hatching-frequency", "7.5");
+    EXPECT_EQ(given.hatching_frequency, 7.5f); // explicit values are kept as given
+    for (const auto& p : ramus::frame::style_parameters()) {
+        if (p.key == "hatching-frequency" || p.key == "hatching-length") {
+            EXPECT_EQ(p.default_value, "auto") << p.key;
+            EXPECT_NE(p.help.find("r̄"), std::string::npos) << p.key;
+        }
+        if (p.key == "hatching-frequency") {
+            EXPECT_NE(p.help.find("8..16 pixels"), std::string::npos) << p.help;
+        }
+    }
 }
 
 // contour-near/far are auto keys: one given alone is checked on its own range, and the pair is
