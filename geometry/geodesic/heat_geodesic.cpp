@@ -3,14 +3,18 @@
 #include "geometry/error.h"
 #include "geometry/operators/divergence.h"
 #include "geometry/operators/gradient.h"
-#include "geometry/operators/mass_matrix.h"
+#include "geometry/operators/intrinsic_delaunay.h"
+#include "geometry/operators/triangle_geometry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -67,6 +71,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     if (!(options.time_factor > 0.0) || !std::isfinite(options.time_factor)) {
         throw InvalidInput("heat time factor must be positive");
     }
+    if (!(options.intrinsic_poisson_fraction >= 0.0)) {
+        throw InvalidInput("intrinsic Poisson fraction must be at least 0");
+    }
     auto t0 = Clock::now();
     // The assembler (pattern, slots: ~80 B per triangle) is freed before the factorizations,
     // which set the peak memory.
@@ -75,13 +82,16 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     L_ = assembler->matrix();
     const std::vector<int> diag = assembler->diagonal_slots();
     basis_ = geometry::gradient_basis(V, F);
-    areas_ = geometry::face_areas(V, F);
+    // Areas (as face_areas(), mass_matrix.h), lumped masses and h in one pass over the faces.
+    areas_.resize(F.rows());
     mass_ = Eigen::VectorXd::Zero(n);
     double edge_sum = 0.0;
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const Eigen::Vector3d p[3] = {V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))};
+        areas_[f] = 0.5 * detail::guarded_double_area(p[0], p[1], p[2]);
         for (int k = 0; k < 3; ++k) {
             mass_[F(f, k)] += areas_[f] / 3.0;
-            edge_sum += (V.row(F(f, k)) - V.row(F(f, (k + 1) % 3))).norm();
+            edge_sum += (p[k] - p[(k + 1) % 3]).norm();
         }
     }
     h_ = edge_sum / (3.0 * static_cast<double>(F.rows()));
@@ -97,8 +107,26 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
                            " vertices in no triangle (or only in point-like ones)");
     }
     t_ = options.time_factor * h_ * h_;
-    // Boundary edges: undirected edges (canonical slot: row < column) used by one face only.
-    {
+    // The heat method's own triangulation (header): only the changed faces and the sparse
+    // changes of L and M are kept, in the union pattern.
+    std::optional<IntrinsicHeatOperators> intrinsic;
+    if (options.intrinsic_delaunay) {
+        const auto ti = Clock::now();
+        const IntrinsicTriangulation T = intrinsic_delaunay(V, F, *assembler);
+        timings_.flips = T.flips;
+        // t = h² with h the mean edge length of the triangulation the heat runs on (as CGAL's
+        // Heat_method_3 on its intrinsic Delaunay triangulation): flips shorten edges.
+        const double h_heat = h_ + T.side_length_change / (3.0 * static_cast<double>(F.rows()));
+        t_ = options.time_factor * h_heat * h_heat;
+        boundary_ = T.boundary; // boundary edges are never flipped: the input's
+        if (T.flips > 0) {
+            intrinsic = intrinsic_heat_operators(V, F, L_, T);
+            face_changed_ = std::move(intrinsic->face_changed);
+            intrinsic_faces_ = std::move(intrinsic->faces);
+        }
+        timings_.intrinsic = ms_since(ti);
+    } else {
+        // Boundary edges: undirected edges (canonical slot: row < column) used by one face only.
         std::vector<unsigned char> uses(static_cast<size_t>(L_.nonZeros()), 0);
         const std::vector<int>& slots = assembler->edge_slots();
         auto canonical = [&](Eigen::Index f, int k) {
@@ -120,69 +148,59 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
                 }
             }
         }
-        boundary_count_ = std::count(boundary_.begin(), boundary_.end(), 1);
     }
+    boundary_count_ = std::count(boundary_.begin(), boundary_.end(), 1);
     assembler.reset();
     components_ = vertex_components(F, n);
     timings_.operators = ms_since(t0);
 
     t0 = Clock::now();
-    auto ordering =
-        std::make_shared<const SharedPatternOrdering>(L_, options.backend, &V, options.ordering);
+    const Eigen::SparseMatrix<double>& pattern = intrinsic ? intrinsic->pattern : L_;
+    auto ordering = std::make_shared<const SharedPatternOrdering>(pattern, options.backend, &V,
+                                                                  options.ordering);
     timings_.ordering = ms_since(t0);
     timings_.backend = ordering->backend();
     timings_.factor_nonzeros = ordering->factor_nonzeros();
     timings_.nested_dissection = ordering->nested_dissection();
 
     t0 = Clock::now();
-    const Eigen::Index nnz = L_.nonZeros();
-    const double* Lv = L_.valuePtr();
+    const Eigen::Index nnz = pattern.nonZeros();
+    const std::vector<int>& dg = intrinsic ? intrinsic->diagonal : diag;
     const bool want_neumann = options.boundary != HeatBoundary::dirichlet || !has_boundary();
     const bool want_dirichlet = options.boundary != HeatBoundary::neumann && has_boundary();
-    // Poisson −L + εM: on its own thread (or first) while the heat matrices factorize here.
     const double eps = 1e-10 / t_;
-    auto factor_poisson = [&] {
+    // a·L + b·M in `pattern`, with L and M the intrinsic triangulation's (`heat_method`) or the
+    // input mesh's.
+    auto combine = [&](double a, double b, bool heat_method) {
         std::vector<double> values(static_cast<size_t>(nnz));
-        for (Eigen::Index k = 0; k < nnz; ++k) {
-            values[k] = -Lv[k];
-        }
-        for (Eigen::Index v = 0; v < n; ++v) {
-            values[diag[v]] += eps * mass_[v];
-        }
-        poisson_ = std::make_unique<SharedPatternLdlt>(ordering);
-        poisson_->factorize(values.data());
-    };
-    std::exception_ptr poisson_error;
-    std::thread poisson_thread;
-    if (options.parallel) {
-        poisson_thread = std::thread([&] {
-            try {
-                factor_poisson();
-            } catch (...) {
-                poisson_error = std::current_exception();
+        if (intrinsic) {
+            intrinsic->scatter(L_, a, values.data());
+        } else {
+            const double* Lv = L_.valuePtr();
+            for (Eigen::Index k = 0; k < nnz; ++k) {
+                values[k] = a * Lv[k];
             }
-        });
-    } else {
-        factor_poisson();
-    }
-    try {
-        std::vector<double> values(static_cast<size_t>(nnz));
-        // Heat step M − tL.
-        for (Eigen::Index k = 0; k < nnz; ++k) {
-            values[k] = -t_ * Lv[k];
         }
         for (Eigen::Index v = 0; v < n; ++v) {
-            values[diag[v]] += mass_[v];
+            values[dg[v]] += b * mass_[v];
         }
-        if (want_neumann || options.boundary == HeatBoundary::average) {
-            heat_neumann_ = std::make_unique<SharedPatternLdlt>(ordering);
-            heat_neumann_->factorize(values.data());
+        if (intrinsic && heat_method) {
+            for (const auto& [slot, d] : intrinsic->laplacian_change) {
+                values[slot] += a * d;
+            }
+            for (const auto& [v, d] : intrinsic->mass_change) {
+                values[dg[v]] += b * d;
+            }
         }
-        if (want_dirichlet) {
-            // u = 0 on boundary vertices: their rows and columns become identity-like (diagonal
-            // kept), which keeps the pattern and the symmetry.
-            const int* outer = L_.outerIndexPtr();
-            const int* inner = L_.innerIndexPtr();
+        return values;
+    };
+    // M − tL; Dirichlet: u = 0 on boundary vertices, whose rows and columns become
+    // identity-like (diagonal kept), which keeps the pattern and the symmetry.
+    auto heat_values = [&](bool dirichlet) {
+        std::vector<double> values = combine(-t_, 1.0, true);
+        if (dirichlet) {
+            const int* outer = pattern.outerIndexPtr();
+            const int* inner = pattern.innerIndexPtr();
             for (Eigen::Index j = 0; j < n; ++j) {
                 for (int k = outer[j]; k < outer[j + 1]; ++k) {
                     const int i = inner[k];
@@ -191,20 +209,50 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
                     }
                 }
             }
-            heat_dirichlet_ = std::make_unique<SharedPatternLdlt>(ordering);
-            heat_dirichlet_->factorize(values.data());
         }
-    } catch (...) {
-        if (poisson_thread.joinable()) {
-            poisson_thread.join();
+        return values;
+    };
+    auto factor = [&](std::unique_ptr<SharedPatternLdlt>& out, const std::vector<double>& values) {
+        out = std::make_unique<SharedPatternLdlt>(ordering);
+        out->factorize(values.data());
+    };
+    // The independent factorizations, taken in turn by up to two threads: U's Poisson matrix
+    // (input mesh), the heat step(s), and φ's own Poisson matrix where it is the intrinsic one.
+    std::vector<std::function<void()>> jobs;
+    jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, false)); });
+    if (want_neumann || options.boundary == HeatBoundary::average) {
+        jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false)); });
+    }
+    if (want_dirichlet) {
+        jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true)); });
+    }
+    if (intrinsic && static_cast<double>(intrinsic_faces_.size()) >=
+                         options.intrinsic_poisson_fraction * static_cast<double>(F.rows())) {
+        jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
+    }
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> errors(jobs.size());
+    auto work = [&] {
+        for (size_t j; (j = next.fetch_add(1)) < jobs.size();) {
+            try {
+                jobs[j]();
+            } catch (...) {
+                errors[j] = std::current_exception();
+            }
         }
-        throw;
+    };
+    std::thread helper;
+    if (options.parallel) {
+        helper = std::thread(work);
     }
-    if (poisson_thread.joinable()) {
-        poisson_thread.join();
+    work();
+    if (helper.joinable()) {
+        helper.join();
     }
-    if (poisson_error) {
-        std::rethrow_exception(poisson_error);
+    for (const std::exception_ptr& e : errors) {
+        if (e) {
+            std::rethrow_exception(e);
+        }
     }
     timings_.factorize = ms_since(t0);
 }
@@ -331,9 +379,14 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     for (Eigen::Index v = 0; v < n; ++v) {
         reliable[v] = std::abs(u[v]) > floor ? 1 : 0;
     }
-    // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces.
+    // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces;
+    // faces a flip changed are replaced by their intrinsic faces below.
     Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
+    const bool any_changed = !face_changed_.empty();
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+        if (any_changed && face_changed_[f]) {
+            continue;
+        }
         const int a = F_(f, 0), b = F_(f, 1), c = F_(f, 2);
         if (!reliable[a] && !reliable[b] && !reliable[c]) {
             continue; // underflowed (or noise): no direction to normalize
@@ -352,9 +405,36 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         div[b] -= g1.dot(x);
         div[c] -= g2.dot(x);
     }
+    // An intrinsic face has no embedding, only lengths: with the element stiffness S (S_ab =
+    // −w_k, w_k = ½ cot θ_k on the edge opposite k) the same −A ∇φ_a·X is (S u)_a / |∇u| and
+    // |∇u|² = uᵀSu / A = Σ_edges w (u_i − u_j)² / A.
+    for (const IntrinsicFace& face : intrinsic_faces_) {
+        const int* v = face.v.data();
+        if (!reliable[v[0]] && !reliable[v[1]] && !reliable[v[2]]) {
+            continue;
+        }
+        const double scale = std::max({std::abs(u[v[0]]), std::abs(u[v[1]]), std::abs(u[v[2]])});
+        if (!(scale > 0.0) || !std::isfinite(scale) || !(face.area > 0.0)) {
+            continue;
+        }
+        double d[3], energy = 0.0; // d[k]: u difference along the edge opposite corner k
+        for (int k = 0; k < 3; ++k) {
+            d[k] = (u[v[(k + 1) % 3]] - u[v[(k + 2) % 3]]) / scale;
+            energy += face.weight[k] * d[k] * d[k];
+        }
+        if (!(energy > 0.0)) {
+            continue;
+        }
+        const double inv_norm = std::sqrt(face.area / energy);
+        for (int k = 0; k < 3; ++k) {
+            const double flux = face.weight[k] * d[k] * inv_norm;
+            div[v[(k + 1) % 3]] += flux;
+            div[v[(k + 2) % 3]] -= flux;
+        }
+    }
     solve_timings_.normalize += ms_since(t0);
     t0 = Clock::now();
-    Eigen::VectorXd phi = solve_poisson(div);
+    Eigen::VectorXd phi = (poisson_phi_ ? poisson_phi_ : poisson_)->solve(-div);
     // Other components get +inf; the shift uses the sources' own components.
     const std::vector<int>& comp = components_;
     std::vector<char> reached_comp(static_cast<size_t>(n), 0);

@@ -4,20 +4,38 @@
 //   2. normalize      X = −∇u / |∇u|           per face
 //   3. Poisson        L φ = ∇·X               solved as (−L + εM) φ = −∇·X, ε = 1e-10 / t
 //   4. shift          G = φ − φ(s)            so G(source) = 0
-// with the cotan Laplacian L (NSD), lumped mass M, per-face gradient and integrated divergence of
-// geometry/operators. Meshes with boundary: the heat step is solved with Neumann and with
-// zero-Dirichlet conditions and the two are averaged (the paper's recommendation, Sec. 3.2);
-// a source on the boundary uses the Neumann solution alone. All factorizations are computed once
-// in the constructor (one fill-reducing ordering shared by every matrix; Eigen's simplicial LDLᵀ
-// or, for fill-heavy meshes, nested dissection and CHOLMOD's supernodal LLᵀ —
-// shared_pattern_ldlt.h; the Poisson matrix factorizes on a second thread): each new source costs
-// back-substitutions and O(#F) work only.
+// with the cotan Laplacian L (NSD), lumped mass M, per-face gradient and integrated divergence.
+//
+// Triangulation: with HeatGeodesicOptions::intrinsic_delaunay the heat method runs on the mesh's
+// intrinsic Delaunay triangulation
+// (geometry/operators/intrinsic_delaunay.h; Fisher et al. 2006, Sharp & Crane; CGAL's
+// Heat_method_3 with Intrinsic_Delaunay): the same vertices and surface, edges flipped (from
+// edge lengths only) until every interior edge is Delaunay, so the heat step's L has no negative
+// edge weights and u does not oscillate on needle and obtuse triangles (coronary_tree_closed,
+// smallest angle 0.005°: G from the input triangulation was 32% off with 39 local minima; now
+// 4.0% with the 3 the exact distance has there). Steps 1–3 use its cotan Laplacian and lumped
+// mass, and X and ∇·X per intrinsic face from the intrinsic lengths (a face no flip touched is
+// the input face); h is the mean edge length of the intrinsic triangulation. φ's Poisson matrix
+// is the intrinsic one where flips are dense, the input one where they are scattered
+// (kIntrinsicPoissonFraction). Only the heat method uses the intrinsic triangulation: every
+// accessor below (faces, gradient basis, face areas, mass, laplacian, boundary) and
+// solve_poisson() — so the curvature, the field Z and the Poisson solve for U — are the INPUT
+// mesh's. Boundary edges are never flipped: boundary vertices and conditions are the input's.
+//
+// Meshes with boundary: the heat step is solved with Neumann and with zero-Dirichlet conditions
+// and the two are averaged (the paper's recommendation, Sec. 3.2); a source on the boundary uses
+// the Neumann solution alone. All factorizations are computed once in the constructor (one
+// fill-reducing ordering, on the union of both triangulations' edges, shared by every matrix;
+// Eigen's simplicial LDLᵀ or, for fill-heavy meshes, nested dissection and CHOLMOD's supernodal
+// LLᵀ — shared_pattern_ldlt.h; independent factorizations run on two threads): each new source
+// costs back-substitutions and O(#F) work only.
 //
 // Preconditions: F indices in range; every vertex in some face (clean_mesh guarantees it).
 // Several connected components are allowed: vertices the heat never reaches (other components,
 // or beyond double-precision underflow of u) get G = +inf. ε regularizes the singular −L without
 // pinning a vertex (pinning would tie the factorization to a source); its relative effect on G
 // is about 1e-10·(diameter/h)², negligible below 10^4 edges across.
+#include "geometry/geodesic/intrinsic_heat_operators.h"
 #include "geometry/geodesic/shared_pattern_ldlt.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/operators/cotan_laplacian.h"
@@ -35,8 +53,18 @@ enum class HeatBoundary {
     dirichlet, ///< u = 0 on the boundary
 };
 
+/// Scattered flips change φ's Poisson matrix only around them: where fewer than this fraction of
+/// the faces changed (pulmonary_tree_capped 0.34%, cerebral_tree_open 0.07%), φ's Poisson step
+/// reuses U's factorization of the input L (G's mean error there: 0.629% / 3.20%, intrinsic
+/// 0.629% / 3.21%) instead of a third factorization (+20–30% CPU for the U pipeline on
+/// pulmonary_tree_capped). Where flips are dense it must not: on a flat mesh made only of needles
+/// G is 69% off with the input L and 2.3% with the intrinsic one. The other real meshes with
+/// flips change 4.8–79% of their faces.
+inline constexpr double kIntrinsicPoissonFraction = 0.01;
+
 struct HeatGeodesicOptions {
-    /// t = time_factor · h² (h = mean edge length). 1 is the paper's choice; larger smooths.
+    /// t = time_factor · h² (h = mean edge length of the heat method's triangulation). 1 is the
+    /// paper's choice; larger smooths.
     double time_factor = 1.0;
     HeatBoundary boundary = HeatBoundary::average;
     /// Sparse factorization backend (shared_pattern_ldlt.h); automatic picks from the fill.
@@ -44,8 +72,16 @@ struct HeatGeodesicOptions {
     /// Fill-reducing ordering (shared_pattern_ldlt.h); automatic tries nested dissection on
     /// fill-heavy meshes.
     FillOrdering ordering = FillOrdering::automatic;
-    /// Factorize the Poisson matrix on a second thread while this one factorizes the heat step
-    /// (the factorizations are independent; results are identical either way).
+    /// The heat method on the intrinsic Delaunay triangulation (see above); false = every operator
+    /// on the mesh as given. Off by default for now: with the iDT's G, U's end-point rule
+    /// (u_features) drops one tip of the demo tree as a cancelling maximum pair, so turning it on
+    /// waits for that rule (issue 13).
+    bool intrinsic_delaunay = false;
+    /// φ's Poisson step runs on the intrinsic triangulation (its own factorization) where at
+    /// least this fraction of the faces changed; below it, on the input mesh's L (U's
+    /// factorization, no extra cost). See above; 0 = always intrinsic, as CGAL.
+    double intrinsic_poisson_fraction = kIntrinsicPoissonFraction;
+    /// Run the (independent) factorizations on two threads; results are identical either way.
     bool parallel = true;
 };
 
@@ -57,6 +93,8 @@ struct HeatGeodesicSetupTimings {
     LdltBackend backend = LdltBackend::simplicial; ///< the backend used
     double factor_nonzeros = 0.0;   ///< entries of L below the diagonal (elimination-tree count)
     bool nested_dissection = false; ///< the ordering is nested dissection (else AMD)
+    double intrinsic = 0.0;         ///< of `operators`: intrinsic Delaunay flips and operators
+    long flips = 0;                 ///< edge flips to intrinsic Delaunay (0 when off)
 };
 
 /// Milliseconds of the last distance() call, per step.
@@ -109,7 +147,9 @@ public:
     [[nodiscard]] const Eigen::VectorXd& mass() const { return mass_; }
     /// The cotan Laplacian (#V×#V).
     [[nodiscard]] const Eigen::SparseMatrix<double>& laplacian() const { return L_; }
+    /// Mean edge length h of the input mesh (over the faces' sides).
     [[nodiscard]] double mean_edge_length() const { return h_; }
+    /// t = time_factor · h², h of the heat method's (intrinsic) triangulation.
     [[nodiscard]] double time_step() const { return t_; }
     /// Vertices on a boundary edge (an edge with exactly one face).
     [[nodiscard]] const std::vector<char>& boundary_vertices() const { return boundary_; }
@@ -136,7 +176,12 @@ private:
     HeatGeodesicOptions options_;
     HeatGeodesicSetupTimings timings_;
     mutable HeatGeodesicSolveTimings solve_timings_;
-    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_;
+    // The heat method's factors (intrinsic where flips happened) and U's Poisson factor
+    // (input mesh); poisson_phi_ is null where φ's Poisson matrix is U's.
+    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_, poisson_phi_;
+    // Intrinsic faces that replace input faces in the normalize step (empty: none changed).
+    std::vector<char> face_changed_;
+    std::vector<IntrinsicFace> intrinsic_faces_;
 };
 
 /// One-shot: G from `source` on mesh (builds and discards a HeatGeodesicSolver).

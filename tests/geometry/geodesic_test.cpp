@@ -1,6 +1,7 @@
 // Heat-method geodesics against closed-form distances: plane (Euclidean), sphere (great circle),
-// open and capped cylinder (unrolled), with the error falling under refinement; and against exact
-// polyhedral geodesics (CGAL, ../shared/data/reference) on real meshes.
+// open and capped cylinder (unrolled), with the error falling under refinement (the intrinsic
+// Delaunay triangulation on needle meshes: intrinsic_delaunay_test.cpp; exact polyhedral
+// geodesics on real meshes: geodesic_reference_test.cpp).
 #include "geometry/error.h"
 #include "geometry/geodesic/heat_geodesic.h"
 #include "geometry/shapes/primitives.h"
@@ -167,6 +168,20 @@ TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
     EXPECT_NEAR(a[300], b[5], 0.02 * a[300]);
 }
 
+TEST(HeatGeodesic, IntrinsicDelaunayChangesNothingOnADelaunayMesh) {
+    // A torus of near-square cells and a regular grid are already Delaunay: no flip, and G with
+    // the intrinsic triangulation is G without it, to the bit.
+    for (const Mesh& m : {make_torus(3.0, 1.0, 24, 64), make_plane_patch(2.0, 2.0, 12, 12)}) {
+        HeatGeodesicOptions input, intrinsic;
+        input.intrinsic_delaunay = false;
+        intrinsic.intrinsic_delaunay = true;
+        const HeatGeodesicSolver with(m.V, m.F, intrinsic), without(m.V, m.F, input);
+        EXPECT_EQ(with.setup_timings().flips, 0);
+        EXPECT_EQ(with.time_step(), without.time_step());
+        EXPECT_EQ(with.distance(7), without.distance(7));
+    }
+}
+
 TEST(HeatGeodesic, OtherComponentsAreInfinite) {
     Mesh a = make_icosphere(1.0, 2), b = make_icosphere(1.0, 2);
     Mesh m;
@@ -192,6 +207,11 @@ TEST(HeatGeodesic, RejectsBadInput) {
     extra.V.bottomRows(1).setZero();
     EXPECT_THROW(HeatGeodesicSolver(extra.V, extra.F), InvalidInput);
     EXPECT_THROW(HeatGeodesicSolver(Eigen::MatrixX3d(0, 3), Eigen::MatrixX3i(0, 3)), InvalidInput);
+    HeatGeodesicOptions bad_fraction;
+    bad_fraction.intrinsic_poisson_fraction = -0.5;
+    EXPECT_THROW(HeatGeodesicSolver(m.V, m.F, bad_fraction), InvalidInput);
+    bad_fraction.intrinsic_poisson_fraction = std::nan("");
+    EXPECT_THROW(HeatGeodesicSolver(m.V, m.F, bad_fraction), InvalidInput);
 }
 
 } // namespace
