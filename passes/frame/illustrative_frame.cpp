@@ -134,7 +134,20 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     const passes::PixelScale scale =
         passes::perspective_pixel_scale(2.0f * std::atan(camera.tan_half_fov_y), extent.height);
     FrameOutputs out;
-    const FrameGeometry geometry = add_frame_geometry(graph, kernels, scene, view, style);
+    // The scalar target costs the raster a fourth colour attachment (on lavapipe 3-4x the
+    // mask/depth time at 1920x1080): rasterize it only for the styles that read it.
+    const passes::CompositeParams& sp = style.params;
+    const bool hatching_scalar =
+        (sp.styles & passes::kStyleHatching) != 0 && sp.hatching.scalar_drives_variation;
+    const bool dash_scalar = (sp.styles & passes::kStyleContour) != 0 && sp.contour.dashed &&
+                             sp.contour.dash_follows_scalar;
+    const bool needs_scalar =
+        (sp.styles & passes::kStyleScalar) != 0 || hatching_scalar || dash_scalar;
+    FrameScene raster_scene = scene;
+    if (!needs_scalar) {
+        raster_scene.scalar = VK_NULL_HANDLE;
+    }
+    const FrameGeometry geometry = add_frame_geometry(graph, kernels, raster_scene, view, style);
     out.mask_depth = geometry.mask_depth;
     out.contour = geometry.contour;
     const passes::MaskDepthOutputs& md = out.mask_depth;
@@ -161,9 +174,11 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     params.pixel_offset = scale.offset;
     params.key_depth_ref = jo.key_depth_ref;
     params.key_exponent = jo.key_exponent;
-    out.colour = passes::add_composite_pass(graph, kernels.composite, params,
-                                            {md.normal, md.depth, md.attribute, co.v_depth, out.v.v,
-                                             jo.seeds, jo.keys, md.scalar, co.contour_uv});
+    out.colour = passes::add_composite_pass(
+        graph, kernels.composite, params,
+        {md.normal, md.depth, md.attribute, co.v_depth, out.v.v, jo.seeds, jo.keys,
+         // Unread without a scalar style: any R32F image.
+         needs_scalar ? md.scalar : md.attribute, co.contour_uv});
     return out;
 }
 
