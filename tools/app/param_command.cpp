@@ -69,6 +69,9 @@ int run_param_command(const ParamArgs& args) {
                      static_cast<long>(result.mesh.F.rows()), result.param.roots.front(),
                      result.param.root_source.c_str(), result.load_ms, t.geodesic, t.curvature,
                      t.field, t.poisson, result.total_ms);
+        const geometry::UCriticalPoints& c = result.param.critical;
+        std::fprintf(stderr, "ramus: U critical points: %d minima, %d maxima, %d saddles\n",
+                     c.minima, c.maxima, c.saddles);
     }
     if (!args.out.empty()) {
         geometry::ParamFields fields;
