@@ -30,18 +30,27 @@ void write_png(const std::filesystem::path& path, std::uint32_t width, std::uint
     }
 }
 
-Rgba8Image read_png_rgba(const std::filesystem::path& path) {
-    int w = 0, h = 0, n = 0;
-    stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &n, 4);
-    if (!data) {
-        throw Error("cannot read image " + path.string());
-    }
+namespace {
+
+// Takes over stb's RGBA pixels (and frees them).
+Rgba8Image take_pixels(stbi_uc* data, int w, int h) {
     Rgba8Image image;
     image.width = static_cast<std::uint32_t>(w);
     image.height = static_cast<std::uint32_t>(h);
     image.pixels.assign(data, data + std::size_t(w) * h * 4);
     stbi_image_free(data);
     return image;
+}
+
+} // namespace
+
+Rgba8Image read_png_rgba(const std::filesystem::path& path) {
+    int w = 0, h = 0, n = 0;
+    stbi_uc* data = stbi_load(path.string().c_str(), &w, &h, &n, 4);
+    if (!data) {
+        throw Error("cannot read image " + path.string());
+    }
+    return take_pixels(data, w, h);
 }
 
 Rgba8Image decode_png_rgba(std::span<const std::uint8_t> bytes, const std::string& what) {
@@ -53,12 +62,7 @@ Rgba8Image decode_png_rgba(std::span<const std::uint8_t> bytes, const std::strin
     if (!data) {
         throw Error("cannot decode image " + what);
     }
-    Rgba8Image image;
-    image.width = static_cast<std::uint32_t>(w);
-    image.height = static_cast<std::uint32_t>(h);
-    image.pixels.assign(data, data + std::size_t(w) * h * 4);
-    stbi_image_free(data);
-    return image;
+    return take_pixels(data, w, h);
 }
 
 } // namespace ramus::engine

@@ -3,6 +3,7 @@
 #include "assets/embedded.h"
 #include "engine/core/error.h"
 #include "engine/core/png_io.h"
+#include "engine/vulkan/barriers.h"
 #include "engine/vulkan/context.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/pipeline.h"
@@ -51,17 +52,9 @@ std::vector<std::uint32_t> read_storage_words(engine::Context& context, VkBuffer
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(words),
                            &words);
         vkCmdDispatch(cmd, std::min<std::uint32_t>((words + 63) / 64, 4096), 1, 1);
-        VkMemoryBarrier2 barrier{};
-        barrier.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-        barrier.srcAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-        barrier.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        barrier.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo dep{};
-        dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        dep.memoryBarrierCount = 1;
-        dep.pMemoryBarriers = &barrier;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        engine::cmd_memory_barrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     });
     std::vector<std::uint32_t> out(words);
     std::memcpy(out.data(), dst.mapped(), std::size_t{words} * 4);
@@ -108,12 +101,14 @@ void add_present_pass(engine::RenderGraph& graph, engine::ImageHandle colour,
         },
         [colour, out](engine::PassContext& ctx) {
             const VkExtent2D e = ctx.image_extent(colour);
-            VkImageBlit2 region{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+            VkImageBlit2 region{};
+            region.sType = VK_STRUCTURE_TYPE_IMAGE_BLIT_2;
             region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.srcOffsets[1] = {std::int32_t(e.width), std::int32_t(e.height), 1};
             region.dstOffsets[1] = region.srcOffsets[1];
-            VkBlitImageInfo2 blit{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+            VkBlitImageInfo2 blit{};
+            blit.sType = VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2;
             blit.srcImage = ctx.image(colour);
             blit.srcImageLayout = ctx.image_layout(colour);
             blit.dstImage = ctx.image(out);

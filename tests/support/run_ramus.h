@@ -3,10 +3,13 @@
 // discarded, stderr captured.
 #include "tests/support/shared_data.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
+
+#include <gtest/gtest.h>
 
 namespace ramus::test {
 
@@ -27,6 +30,15 @@ inline RamusOutcome run_ramus(const std::string& args, const std::string& env = 
     }
     const int status = pipe ? pclose(pipe) : -1;
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// The command-line error contract: exit 1 and exactly one `ramus: error: ...` line on stderr,
+/// naming `fragment`.
+inline void expect_one_error_line(const RamusOutcome& o, const std::string& fragment) {
+    EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+    EXPECT_EQ(o.stderr_text.rfind("ramus: error: ", 0), 0u) << o.stderr_text;
+    EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
+    EXPECT_NE(o.stderr_text.find(fragment), std::string::npos) << o.stderr_text;
 }
 
 } // namespace ramus::test

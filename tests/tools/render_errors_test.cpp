@@ -9,15 +9,8 @@
 #include <string>
 
 namespace {
-using Outcome = ramus::test::RamusOutcome;
+using ramus::test::expect_one_error_line;
 using ramus::test::run_ramus;
-
-void expect_one_error_line(const Outcome& o, const std::string& fragment) {
-    EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
-    EXPECT_EQ(o.stderr_text.rfind("ramus: error: ", 0), 0u) << o.stderr_text;
-    EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
-    EXPECT_NE(o.stderr_text.find(fragment), std::string::npos) << o.stderr_text;
-}
 
 std::string out_png() {
     return (ramus::test::binary_dir() / "render_errors_test.png").string();

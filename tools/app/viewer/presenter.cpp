@@ -3,6 +3,7 @@
 #if defined(RAMUS_HAVE_VIEWER)
 
 #include "engine/core/error.h"
+#include "engine/vulkan/barriers.h"
 #include "engine/vulkan/context.h"
 #include "tools/app/viewer/window.h"
 
@@ -14,23 +15,8 @@ namespace {
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-    VkImageMemoryBarrier2 b{};
-    b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
-    b.srcStageMask = src_stage;
-    b.srcAccessMask = src_access;
-    b.dstStageMask = dst_stage;
-    b.dstAccessMask = dst_access;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dep{};
-    dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    engine::cmd_transition(cmd, {image, VK_IMAGE_ASPECT_COLOR_BIT, from, to, src_stage, src_access,
+                                 dst_stage, dst_access});
 }
 
 void copy_swizzled(std::byte* dst, const std::uint8_t* src, std::size_t pixels, bool bgra) {
@@ -253,17 +239,8 @@ void Presenter::record_ui(VkCommandBuffer cmd, const AcquiredImage& acquired,
                       VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
     }
     if (shot != ScreenshotPoint::none) {
-        VkMemoryBarrier2 host{};
-        host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2;
-        host.srcStageMask = kCopy;
-        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo dep{};
-        dep.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO;
-        dep.memoryBarrierCount = 1;
-        dep.pMemoryBarriers = &host;
-        vkCmdPipelineBarrier2(cmd, &dep);
+        engine::cmd_memory_barrier(cmd, kCopy, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                   VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     }
 }
 
