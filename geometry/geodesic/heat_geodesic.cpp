@@ -123,6 +123,20 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
             intrinsic = intrinsic_heat_operators(V, F, L_, T);
             face_changed_ = std::move(intrinsic->face_changed);
             intrinsic_faces_ = std::move(intrinsic->faces);
+            for (Eigen::Index f = 0; f < F.rows(); ++f) {
+                if (face_changed_[f]) {
+                    changed_slots_.push_back(static_cast<int>(f));
+                }
+            }
+            // Chords of the intrinsic faces' edges (solve_potential's ω), edge opposite corner k.
+            intrinsic_chords_.resize(static_cast<Eigen::Index>(3 * intrinsic_faces_.size()), 3);
+            for (size_t i = 0; i < intrinsic_faces_.size(); ++i) {
+                const std::array<int, 3>& v = intrinsic_faces_[i].v;
+                for (int k = 0; k < 3; ++k) {
+                    intrinsic_chords_.row(static_cast<Eigen::Index>(3 * i + k)) =
+                        V.row(v[(k + 2) % 3]) - V.row(v[(k + 1) % 3]);
+                }
+            }
         }
         timings_.intrinsic = ms_since(ti);
     } else {
@@ -219,16 +233,22 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     // The independent factorizations, taken in turn by up to two threads: U's Poisson matrix
     // (input mesh), the heat step(s), and φ's own Poisson matrix where it is the intrinsic one.
     std::vector<std::function<void()>> jobs;
-    jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, false)); });
+    // φ's Poisson matrix: the intrinsic one where flips are dense, the input mesh's where they
+    // are scattered (kIntrinsicPoissonFraction). U's (solve_potential) is the input mesh's unless
+    // intrinsic_potential asks for φ's.
+    const bool phi_intrinsic =
+        intrinsic && static_cast<double>(intrinsic_faces_.size()) >=
+                         options.intrinsic_poisson_fraction * static_cast<double>(F.rows());
+    poisson_intrinsic_ = phi_intrinsic && options.intrinsic_potential;
+    jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, poisson_intrinsic_)); });
+    if (phi_intrinsic && !poisson_intrinsic_) {
+        jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
+    }
     if (want_neumann || options.boundary == HeatBoundary::average) {
         jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false)); });
     }
     if (want_dirichlet) {
         jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true)); });
-    }
-    if (intrinsic && static_cast<double>(intrinsic_faces_.size()) >=
-                         options.intrinsic_poisson_fraction * static_cast<double>(F.rows())) {
-        jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
     }
     std::atomic<size_t> next{0};
     std::vector<std::exception_ptr> errors(jobs.size());
@@ -465,6 +485,62 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
 Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) const {
     if (rhs.size() != vertex_count()) {
         throw InvalidInput("Poisson right-hand side has the wrong length");
+    }
+    return poisson_->solve(-rhs);
+}
+
+Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
+                                                    const std::vector<char>& active) const {
+    const Eigen::Index n = vertex_count();
+    if (Z.rows() != F_.rows() || static_cast<Eigen::Index>(active.size()) != F_.rows()) {
+        throw InvalidInput("potential: field and face mask must have one row per face");
+    }
+    // rhs_a = −A ∇φ_a·z per input face = Σ_b w_ab z·(p_b − p_a) (the cotan identity), i.e. the
+    // normal equations of min Σ_edges w (U_b − U_a − ω_ab)² with ω_ab = z·(p_b − p_a).
+    const bool intrinsic = poisson_intrinsic_ && !face_changed_.empty();
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+        if (!active[f] || (intrinsic && face_changed_[f])) {
+            continue;
+        }
+        const Eigen::RowVector3d x = areas_[f] * Z.row(f);
+        for (int c = 0; c < 3; ++c) {
+            rhs[F_(f, c)] -= basis_.row(3 * f + c).dot(x);
+        }
+    }
+    if (intrinsic) {
+        // An intrinsic face has lengths, no embedding: ω along its edge a→b is the chord
+        // p_b − p_a against the mean of a's and b's fields (the area-weighted mean of the active
+        // input faces around each vertex).
+        Eigen::MatrixX3d vertex_field = Eigen::MatrixX3d::Zero(n, 3);
+        Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
+        for (Eigen::Index f = 0; f < F_.rows(); ++f) {
+            if (active[f]) {
+                for (int c = 0; c < 3; ++c) {
+                    vertex_field.row(F_(f, c)) += areas_[f] * Z.row(f);
+                    weight[F_(f, c)] += areas_[f];
+                }
+            }
+        }
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (weight[v] > 0.0) {
+                vertex_field.row(v) /= weight[v];
+            }
+        }
+        for (size_t i = 0; i < intrinsic_faces_.size(); ++i) {
+            const IntrinsicFace& face = intrinsic_faces_[i];
+            if (!active[static_cast<size_t>(changed_slots_[i])]) {
+                continue;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const int a = face.v[(k + 1) % 3], b = face.v[(k + 2) % 3];
+                const double omega =
+                    0.5 * (vertex_field.row(a) + vertex_field.row(b))
+                              .dot(intrinsic_chords_.row(static_cast<Eigen::Index>(3 * i + k)));
+                rhs[a] += face.weight[k] * omega;
+                rhs[b] -= face.weight[k] * omega;
+            }
+        }
     }
     return poisson_->solve(-rhs);
 }

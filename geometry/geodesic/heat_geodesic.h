@@ -17,10 +17,11 @@
 // mass, and X and ∇·X per intrinsic face from the intrinsic lengths (a face no flip touched is
 // the input face); h is the mean edge length of the intrinsic triangulation. φ's Poisson matrix
 // is the intrinsic one where flips are dense, the input one where they are scattered
-// (kIntrinsicPoissonFraction). Only the heat method uses the intrinsic triangulation: every
-// accessor below (faces, gradient basis, face areas, mass, laplacian, boundary) and
-// solve_poisson() — so the curvature, the field Z and the Poisson solve for U — are the INPUT
-// mesh's. Boundary edges are never flipped: boundary vertices and conditions are the input's.
+// (kIntrinsicPoissonFraction). Only the heat method uses the intrinsic triangulation (unless
+// HeatGeodesicOptions::intrinsic_potential): every accessor below (faces, gradient basis, face
+// areas, mass, laplacian, boundary) and solve_poisson() / solve_potential() — so the curvature,
+// the field Z and the Poisson solve for U — are the INPUT mesh's. Boundary edges are never flipped:
+// boundary vertices and conditions are the input's.
 //
 // Meshes with boundary: the heat step is solved with Neumann and with zero-Dirichlet conditions
 // and the two are averaged (the paper's recommendation, Sec. 3.2); a source on the boundary uses
@@ -53,13 +54,12 @@ enum class HeatBoundary {
     dirichlet, ///< u = 0 on the boundary
 };
 
-/// Scattered flips change φ's Poisson matrix only around them: where fewer than this fraction of
-/// the faces changed (pulmonary_tree_capped 0.34%, cerebral_tree_open 0.07%), φ's Poisson step
-/// reuses U's factorization of the input L (G's mean error there: 0.629% / 3.20%, intrinsic
-/// 0.629% / 3.21%) instead of a third factorization (+20–30% CPU for the U pipeline on
-/// pulmonary_tree_capped). Where flips are dense it must not: on a flat mesh made only of needles
-/// G is 69% off with the input L and 2.3% with the intrinsic one. The other real meshes with
-/// flips change 4.8–79% of their faces.
+/// Scattered flips change the Poisson matrix only around them: where fewer than this fraction of
+/// the faces changed (pulmonary_tree_capped 0.34%, cerebral_tree_open 0.07%), φ and U solve with
+/// the input L (G's mean error there: 0.629% / 3.20%, intrinsic 0.629% / 3.21%), which the
+/// intrinsic heat step's pattern contains anyway. Where flips are dense it must not: on a flat mesh
+/// made only of needles G is 69% off with the input L and 2.3% with the intrinsic one. The other
+/// real meshes with flips change 4.8–79% of their faces.
 inline constexpr double kIntrinsicPoissonFraction = 0.01;
 
 struct HeatGeodesicOptions {
@@ -73,14 +73,19 @@ struct HeatGeodesicOptions {
     /// fill-heavy meshes.
     FillOrdering ordering = FillOrdering::automatic;
     /// The heat method on the intrinsic Delaunay triangulation (see above); false = every operator
-    /// on the mesh as given. Off by default for now: with the iDT's G, U's end-point rule
-    /// (u_features) drops one tip of the demo tree as a cancelling maximum pair, so turning it on
-    /// waits for that rule (issue 13).
+    /// on the mesh as given.
     bool intrinsic_delaunay = false;
-    /// φ's Poisson step runs on the intrinsic triangulation (its own factorization) where at
-    /// least this fraction of the faces changed; below it, on the input mesh's L (U's
-    /// factorization, no extra cost). See above; 0 = always intrinsic, as CGAL.
+    /// φ's Poisson matrix is the intrinsic triangulation's (its own factorization) where at least
+    /// this fraction of the faces changed; below it, the input mesh's L (U's factorization, no
+    /// extra cost). See above; 0 = always intrinsic, as CGAL.
     double intrinsic_poisson_fraction = kIntrinsicPoissonFraction;
+    /// U's potential (solve_potential, solve_poisson) on φ's intrinsic Poisson matrix too (one
+    /// factorization less), with the chord approximation of Z on flipped edges. Off by default:
+    /// with intrinsic_delaunay it removes U's negative values on coronary_tree_closed (from the
+    /// needles' negative cotan weights), but chords across a cap's rim crease give a capped
+    /// tube a split maximum (no U end-point) and a generated binary tree a second minimum; Z's
+    /// 1-form would have to be carried through the flips.
+    bool intrinsic_potential = false;
     /// Run the (independent) factorizations on two threads; results are identical either way.
     bool parallel = true;
 };
@@ -135,8 +140,18 @@ public:
 
     /// Solves L x = rhs in the least-squares sense for a right-hand side with zero sum (as every
     /// integrated divergence has): x = (−L + εM)⁻¹(−rhs), defined up to a constant the caller
-    /// fixes. This reuses the Poisson factorization (the U coordinate's Eq. 2).
+    /// fixes, with U's Poisson matrix (the intrinsic L where poisson_is_intrinsic()).
     [[nodiscard]] Eigen::VectorXd solve_poisson(const Eigen::VectorXd& rhs) const;
+    /// The potential of a face field Z (#F×3, in the face planes): the least-squares x of
+    /// ∇x = Z over the faces with active[f] (U's Eq. 2, ΔU = ∇·Z). On the input mesh that is
+    /// the integrated divergence −Σ A_f ∇φ_a·z_f; on the intrinsic Delaunay triangulation
+    /// (poisson_is_intrinsic()) the faces no flip touched are the same, and a flipped face's edge
+    /// a→b takes Z's line integral along its chord p_b − p_a from the mean of a's and b's
+    /// fields. Up to a constant, as solve_poisson.
+    [[nodiscard]] Eigen::VectorXd solve_potential(const Eigen::MatrixX3d& Z,
+                                                  const std::vector<char>& active) const;
+    /// Whether U's Poisson matrix is the intrinsic triangulation's (intrinsic_potential).
+    [[nodiscard]] bool poisson_is_intrinsic() const { return poisson_intrinsic_; }
 
     [[nodiscard]] Eigen::Index vertex_count() const { return mass_.size(); }
     [[nodiscard]] const Eigen::MatrixX3i& faces() const { return F_; }
@@ -176,12 +191,17 @@ private:
     HeatGeodesicOptions options_;
     HeatGeodesicSetupTimings timings_;
     mutable HeatGeodesicSolveTimings solve_timings_;
-    // The heat method's factors (intrinsic where flips happened) and U's Poisson factor
-    // (input mesh); poisson_phi_ is null where φ's Poisson matrix is U's.
+    // The heat method's factors (intrinsic where flips happened) and the one Poisson factor of
+    // φ and U (intrinsic where poisson_intrinsic_).
+    // poisson_ is U's (solve_poisson, solve_potential) and φ's unless poisson_phi_ is set.
     std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_, poisson_phi_;
-    // Intrinsic faces that replace input faces in the normalize step (empty: none changed).
+    bool poisson_intrinsic_ = false;
+    // Intrinsic faces that replace input faces in the normalize step (empty: none changed), the
+    // input face slot of each, and their edges' chords (3 rows per face, edge opposite corner k).
     std::vector<char> face_changed_;
     std::vector<IntrinsicFace> intrinsic_faces_;
+    std::vector<int> changed_slots_;
+    Eigen::MatrixX3d intrinsic_chords_;
 };
 
 /// One-shot: G from `source` on mesh (builds and discards a HeatGeodesicSolver).

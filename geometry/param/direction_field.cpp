@@ -28,11 +28,10 @@ Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d&
         const double glen = g.norm();
         if (anisotropy != nullptr && glen > 0.0 && std::isfinite(glen)) {
             // Trust C where it is anisotropic and where its sign choice is clear: the sign is
-            // ambiguous where c ⟂ g (the crotch of a junction), and there g decides.
-            // Both factors saturate at 1/2 (an anisotropy of 1/2 is κ_max = 3κ_min; |cos| of 1/2
-            // is 60°), so ordinary tubes and bends keep the pure C.
+            // ambiguous where c ⟂ g (the crotch of a junction), and there g decides. An
+            // anisotropy of 1/2 is κ_max = 3κ_min: ordinary tubes and bends keep the pure C.
             const double a = std::clamp(2.0 * (*anisotropy)[f], 0.0, 1.0) *
-                             std::clamp(2.0 * std::abs(d) / glen, 0.0, 1.0);
+                             std::clamp(std::abs(d) / (glen * kOrientationCosine), 0.0, 1.0);
             const Vec3 blend = a * z + (1.0 - a) * (g / glen);
             const double len = blend.norm();
             z = len > 1e-9 ? Vec3(blend / len) : z;
@@ -40,6 +39,30 @@ Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d&
         Z.row(f) = z;
     }
     return Z;
+}
+
+void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
+                     const Eigen::MatrixX3i& F, const Eigen::VectorXd& G, double radius) {
+    if (Z.rows() != F.rows() || gradient_G.rows() != F.rows()) {
+        throw InvalidInput("field and gradient have different face counts");
+    }
+    if (!(radius > 0.0)) {
+        return;
+    }
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const double gf = (G[F(f, 0)] + G[F(f, 1)] + G[F(f, 2)]) / 3.0;
+        const double w = std::clamp(2.0 - gf / radius, 0.0, 1.0);
+        const Vec3 g = gradient_G.row(f);
+        const double glen = g.norm();
+        if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {
+            continue;
+        }
+        const Vec3 blend = w * (g / glen) + (1.0 - w) * Vec3(Z.row(f));
+        const double len = blend.norm();
+        if (len > 1e-9) {
+            Z.row(f) = blend / len;
+        }
+    }
 }
 
 namespace {

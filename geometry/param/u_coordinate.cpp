@@ -4,12 +4,15 @@
 #include "geometry/error.h"
 #include "geometry/operators/gradient.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace ramus::geometry {
 namespace {
@@ -46,6 +49,7 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
             C_ = face_min_curvature_direction(mesh.V, mesh.F, k, &anisotropy_);
             vertex_normals_ = k.normals;
             mean_curvature_ = k.mean;
+            principal_curvature_ = k.k_min.cwiseAbs().cwiseMax(k.k_max.cwiseAbs());
             setup_.curvature = ms_since(t0);
         } catch (...) {
             curvature_error = std::current_exception();
@@ -78,6 +82,27 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     setup_.total = ms_since(t0);
 }
 
+double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G) const {
+    const double near = kSourceZoneEdges * heat_->mean_edge_length();
+    std::vector<double> k;
+    double max_g = 0.0;
+    for (Eigen::Index v = 0; v < G.size(); ++v) {
+        if (std::isfinite(G[v])) {
+            max_g = std::max(max_g, G[v]);
+            if (G[v] <= near) {
+                k.push_back(principal_curvature_[v]);
+            }
+        }
+    }
+    if (k.empty()) {
+        return near;
+    }
+    std::nth_element(k.begin(), k.begin() + std::ptrdiff_t(k.size() / 2), k.end());
+    const double kappa = k[k.size() / 2];
+    const double radius = kappa > 0.0 ? kSourceZoneRadii / kappa : max_g;
+    return std::max(near, std::min(radius, kSourceZoneMaxFraction * max_g));
+}
+
 UResult UCoordinateSolver::solve(int source) const {
     const auto t_start = Clock::now();
     UResult r;
@@ -96,30 +121,24 @@ UResult UCoordinateSolver::solve(int source) const {
             gradG.row(f).setZero(); // faces of other components
         }
     }
-    const Eigen::MatrixX3d Z0 =
-        orient_field(C_, gradG, options_.isotropic_blend ? &anisotropy_ : nullptr);
+    const Eigen::VectorXd* anisotropy = options_.isotropic_blend ? &anisotropy_ : nullptr;
+    const Eigen::MatrixX3d Z0 = orient_field(C_, gradG, anisotropy);
     r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
                        options_.smoothing_iterations, options_.parallel ? 2 : 1);
+    if (options_.isotropic_blend) {
+        // direction_field.h: the smoothing moved the source; make Z radial around it again.
+        steer_to_source(r.Z, gradG, F, r.G, source_zone_radius(r.G));
+    }
     r.timings.field = ms_since(t0);
 
     t0 = Clock::now();
-    // ∇·Z (geometry/operators/divergence.h), skipping faces outside the source's component:
-    // they carry no field (their U is +inf below).
-    Eigen::VectorXd div = Eigen::VectorXd::Zero(n);
-    {
-        const Eigen::MatrixX3d& basis = heat_->gradient_basis();
-        const Eigen::VectorXd& areas = heat_->face_areas();
-        for (Eigen::Index f = 0; f < F.rows(); ++f) {
-            if (!std::isfinite(r.G[F(f, 0)])) {
-                continue;
-            }
-            const Eigen::RowVector3d x = areas[f] * r.Z.row(f);
-            for (int c = 0; c < 3; ++c) {
-                div[F(f, c)] -= basis.row(3 * f + c).dot(x);
-            }
-        }
+    // Eq. (2) on the faces of the source's component: the others carry no field (their U is
+    // +inf below).
+    std::vector<char> active(static_cast<size_t>(F.rows()));
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        active[static_cast<size_t>(f)] = std::isfinite(r.G[F(f, 0)]) ? 1 : 0;
     }
-    r.U = heat_->solve_poisson(div);
+    r.U = heat_->solve_potential(r.Z, active);
     const double u0 = r.U[source];
     double max_g = 0.0, max_u = -std::numeric_limits<double>::infinity();
     for (Eigen::Index v = 0; v < n; ++v) {

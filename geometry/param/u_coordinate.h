@@ -22,8 +22,9 @@ namespace ramus::geometry {
 struct UOptions {
     HeatGeodesicOptions heat;
     int smoothing_iterations = kDefaultFieldSmoothingIterations;
-    /// Blend C towards ∇G where the curvature is isotropic (orient_field; an extension of the
-    /// paper). false = the paper's Eq. (1) exactly.
+    /// Blend C towards ∇G where the curvature is isotropic or C's sign is unclear, orient the
+    /// smoothed field again and make it radial around the source (direction_field.h; extensions
+    /// of the paper against U's spurious minima). false = the paper's Eq. (1) exactly.
     bool isotropic_blend = true;
     /// Factorize and estimate curvature on two threads (the stages are independent).
     bool parallel = true;
@@ -67,12 +68,16 @@ public:
     [[nodiscard]] const Eigen::VectorXd& mean_curvature() const { return mean_curvature_; }
 
 private:
+    /// steer_to_source's radius for a source with distance G (direction_field.h).
+    [[nodiscard]] double source_zone_radius(const Eigen::VectorXd& G) const;
+
     Eigen::MatrixX3d V_;
     UOptions options_;
     std::unique_ptr<HeatGeodesicSolver> heat_;
     Eigen::MatrixX3d C_, vertex_normals_;
     Eigen::VectorXd anisotropy_;
     Eigen::VectorXd mean_curvature_;
+    Eigen::VectorXd principal_curvature_; ///< per vertex max(|κ_min|, |κ_max|): 1/r on a tube
     UTimings setup_;
 };
 

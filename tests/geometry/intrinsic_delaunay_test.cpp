@@ -326,6 +326,7 @@ TEST(IntrinsicDelaunay, HeatGeodesicEqualsTheSameMethodOnTheRetriangulatedFlatMe
             EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * b.maxCoeff());
         }
         // U's Poisson solve stays on the input mesh: the same as without the flips.
+        EXPECT_FALSE(on_input.poisson_is_intrinsic());
         const Eigen::VectorXd rhs = on_input.laplacian() * a;
         const HeatGeodesicSolver plain(m.V, m.F, input);
         Eigen::VectorXd x = on_input.solve_poisson(rhs), y = plain.solve_poisson(rhs);
@@ -333,6 +334,31 @@ TEST(IntrinsicDelaunay, HeatGeodesicEqualsTheSameMethodOnTheRetriangulatedFlatMe
         y.array() -= y[0];
         EXPECT_LT((x - y).cwiseAbs().maxCoeff(), 1e-9 * y.cwiseAbs().maxCoeff());
     }
+}
+
+TEST(IntrinsicDelaunay, PotentialOfAGradientFieldIsItsFunctionOnBothTriangulations) {
+    // Z = ∇f of a linear f: the least-squares potential is f itself, on the input mesh and on
+    // the intrinsic one (a flat flipped edge's chord is exact), up to the constant.
+    const Mesh m = needle_strips(30, 20, 5, 0.5);
+    const Eigen::Vector3d w(0.8, -0.3, 0.0);
+    Eigen::MatrixX3d Z(m.F.rows(), 3);
+    Z.rowwise() = w.transpose();
+    const std::vector<char> active(static_cast<size_t>(m.F.rows()), 1);
+    for (const bool intrinsic_poisson : {false, true}) {
+        HeatGeodesicOptions opt;
+        opt.intrinsic_delaunay = true;
+        opt.intrinsic_poisson_fraction = 0.0;
+        opt.intrinsic_potential = intrinsic_poisson;
+        const HeatGeodesicSolver solver(m.V, m.F, opt);
+        ASSERT_EQ(solver.poisson_is_intrinsic(), intrinsic_poisson);
+        Eigen::VectorXd x = solver.solve_potential(Z, active);
+        const Eigen::VectorXd f = m.V * w;
+        x.array() += f[0] - x[0];
+        EXPECT_LT((x - f).cwiseAbs().maxCoeff(), 1e-6 * f.cwiseAbs().maxCoeff())
+            << (intrinsic_poisson ? "intrinsic" : "input");
+    }
+    const HeatGeodesicSolver solver(m.V, m.F);
+    EXPECT_THROW((void)solver.solve_potential(Z, std::vector<char>(3, 1)), InvalidInput);
 }
 
 TEST(IntrinsicDelaunay, RealNeedleMeshesBecomeDelaunay) {

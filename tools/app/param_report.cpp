@@ -72,7 +72,7 @@ ParamResult run_param(const ParamRequest& request) {
                                         " is out of range (the mesh has " +
                                         std::to_string(input_vertices) + " vertices)");
         }
-        const int cleaned = r.clean.vertex_map.size() == std::size_t(input_vertices)
+        const int cleaned = std::size_t(r.clean.vertex_map.size()) == std::size_t(input_vertices)
                                 ? r.clean.vertex_map[std::size_t(given)]
                                 : static_cast<int>(given);
         if (cleaned < 0) {
