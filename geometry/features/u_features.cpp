@@ -280,7 +280,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
             }
         }
     }
-    std::vector<double> maximum_reach_kept;
+    std::vector<double> maximum_reach_kept, saddle_reach_kept;
     // Maxima on one boundary loop are the same (open) end.
     std::vector<int> loop_of(static_cast<std::size_t>(n), -1);
     {
@@ -306,7 +306,69 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         return best >= 0 && U[best] - u_min <= 2.0 * edge ? loop_of[static_cast<std::size_t>(best)]
                                                           : -1;
     }();
-    for (const auto& group : cluster(mesh, saddles, saddle_reach)) {
+    // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
+    // a branch length from any junction; a split tip is two maxima and a saddle between them).
+    // Pairs are cancelled as in persistence: candidate (maximum, saddle) pairs within reach, the
+    // least persistent (smallest U difference) first, each maximum and saddle in one pair at
+    // most; both of a pair are dropped. Not a maximum on a boundary loop: the loop is a clipped
+    // end whatever U does next to it (an oblique clip bends the isolines into a spurious saddle
+    // there).
+    std::vector<char> saddle_paired(saddles.size(), 0);
+    {
+        struct Pair {
+            double persistence;
+            std::size_t maximum, saddle;
+        };
+        std::vector<Pair> pairs;
+        std::vector<char> drop(maxima.size(), 0);
+        for (std::size_t i = 0; i < maxima.size(); ++i) {
+            const int loop = loop_of[static_cast<std::size_t>(maxima[i])];
+            if (loop >= 0) {
+                drop[i] = loop == source_loop ? 1 : 0;
+                continue;
+            }
+            for (std::size_t j = 0; j < saddles.size(); ++j) {
+                if ((mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
+                    std::max(maximum_reach[i], saddle_reach[j])) {
+                    pairs.push_back({std::abs(U[maxima[i]] - U[saddles[j]]), i, j});
+                }
+            }
+        }
+        std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+            return x.persistence < y.persistence ||
+                   (x.persistence == y.persistence &&
+                    (x.maximum < y.maximum || (x.maximum == y.maximum && x.saddle < y.saddle)));
+        });
+        for (const Pair& pr : pairs) {
+            if (!drop[pr.maximum] && !saddle_paired[pr.saddle]) {
+                drop[pr.maximum] = 1;
+                saddle_paired[pr.saddle] = 1;
+            }
+        }
+        std::vector<int> kept;
+        std::vector<double> reach;
+        for (std::size_t i = 0; i < maxima.size(); ++i) {
+            if (!drop[i]) {
+                kept.push_back(maxima[i]);
+                reach.push_back(maximum_reach[i]);
+            }
+        }
+        maxima = std::move(kept);
+        maximum_reach_kept = std::move(reach);
+    }
+    {
+        std::vector<int> kept;
+        std::vector<double> reach;
+        for (std::size_t j = 0; j < saddles.size(); ++j) {
+            if (!saddle_paired[j]) {
+                kept.push_back(saddles[j]);
+                reach.push_back(saddle_reach[j]);
+            }
+        }
+        saddles = std::move(kept);
+        saddle_reach_kept = std::move(reach);
+    }
+    for (const auto& group : cluster(mesh, saddles, saddle_reach_kept)) {
         Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();
         for (const int v : group) {
             centroid += mesh.V.row(v);
@@ -322,32 +384,6 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         if (at_rim[static_cast<std::size_t>(best)] == 0) {
             out.branch_points.push_back(best);
         }
-    }
-    // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
-    // a branch length from any junction): dropped. Not a maximum on a boundary loop: the loop
-    // is a clipped end whatever U does next to it (an oblique clip bends the isolines into a
-    // spurious saddle there).
-    {
-        std::vector<int> kept;
-        std::vector<double> reach;
-        for (std::size_t i = 0; i < maxima.size(); ++i) {
-            const int loop = loop_of[static_cast<std::size_t>(maxima[i])];
-            if (loop >= 0 && loop == source_loop) {
-                continue;
-            }
-            bool paired = false;
-            const bool on_loop = loop >= 0;
-            for (std::size_t j = 0; !on_loop && !paired && j < saddles.size(); ++j) {
-                paired = (mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
-                         std::max(maximum_reach[i], saddle_reach[j]);
-            }
-            if (!paired) {
-                kept.push_back(maxima[i]);
-                reach.push_back(maximum_reach[i]);
-            }
-        }
-        maxima = std::move(kept);
-        maximum_reach_kept = std::move(reach);
     }
     for (const auto& group : cluster(mesh, maxima, maximum_reach_kept, &loop_of)) {
         int best = group.front();

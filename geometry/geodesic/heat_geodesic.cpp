@@ -112,7 +112,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     std::optional<IntrinsicHeatOperators> intrinsic;
     if (options.intrinsic_delaunay) {
         const auto ti = Clock::now();
-        const IntrinsicTriangulation T = intrinsic_delaunay(V, F, *assembler);
+        IntrinsicTriangulation T = intrinsic_delaunay(V, F, *assembler);
         timings_.flips = T.flips;
         // t = h² with h the mean edge length of the triangulation the heat runs on (as CGAL's
         // Heat_method_3 on its intrinsic Delaunay triangulation): flips shorten edges.
@@ -128,14 +128,13 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
                     changed_slots_.push_back(static_cast<int>(f));
                 }
             }
-            // Chords of the intrinsic faces' edges (solve_potential's ω), edge opposite corner k.
-            intrinsic_chords_.resize(static_cast<Eigen::Index>(3 * intrinsic_faces_.size()), 3);
-            for (size_t i = 0; i < intrinsic_faces_.size(); ++i) {
-                const std::array<int, 3>& v = intrinsic_faces_[i].v;
-                for (int k = 0; k < 3; ++k) {
-                    intrinsic_chords_.row(static_cast<Eigen::Index>(3 * i + k)) =
-                        V.row(v[(k + 2) % 3]) - V.row(v[(k + 1) % 3]);
-                }
+            if (options.intrinsic_potential) {
+                // What solve_potential needs to carry Z's 1-form through the flips.
+                one_form_.input_edges = std::move(T.input_edges);
+                one_form_.input_tail = std::move(T.input_tail);
+                one_form_.input_head = std::move(T.input_head);
+                one_form_.flip_log = std::move(T.flip_log);
+                positions_ = V;
             }
         }
         timings_.intrinsic = ms_since(ti);
@@ -509,24 +508,29 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         }
     }
     if (intrinsic) {
-        // An intrinsic face has lengths, no embedding: ω along its edge a→b is the chord
-        // p_b − p_a against the mean of a's and b's fields (the area-weighted mean of the active
-        // input faces around each vertex).
-        Eigen::MatrixX3d vertex_field = Eigen::MatrixX3d::Zero(n, 3);
-        Eigen::VectorXd weight = Eigen::VectorXd::Zero(n);
+        // A flipped face's edges are not input edges: Z's line integrals ω along the input edges
+        // (the mean over an edge's active faces of z_f·(p_head − p_tail)) are carried through
+        // the flips (transport_one_form), and each intrinsic edge a→b adds w·ω_ab.
+        const auto& E = one_form_.input_edges;
+        std::vector<double> omega(one_form_.input_tail.size(), 0.0);
+        std::vector<int> uses(omega.size(), 0);
         for (Eigen::Index f = 0; f < F_.rows(); ++f) {
-            if (active[f]) {
-                for (int c = 0; c < 3; ++c) {
-                    vertex_field.row(F_(f, c)) += areas_[f] * Z.row(f);
-                    weight[F_(f, c)] += areas_[f];
-                }
+            if (!active[f]) {
+                continue;
+            }
+            for (int k = 0; k < 3; ++k) {
+                const int e = E(f, k);
+                const int tail = one_form_.input_tail[static_cast<size_t>(e)];
+                const int head = one_form_.input_head[static_cast<size_t>(e)];
+                omega[static_cast<size_t>(e)] +=
+                    Z.row(f).dot(positions_.row(head) - positions_.row(tail));
+                ++uses[static_cast<size_t>(e)];
             }
         }
-        for (Eigen::Index v = 0; v < n; ++v) {
-            if (weight[v] > 0.0) {
-                vertex_field.row(v) /= weight[v];
-            }
+        for (size_t e = 0; e < omega.size(); ++e) {
+            omega[e] = uses[e] > 0 ? omega[e] / uses[e] : 0.0;
         }
+        const EdgeOneForm w = transport_one_form(one_form_, std::move(omega));
         for (size_t i = 0; i < intrinsic_faces_.size(); ++i) {
             const IntrinsicFace& face = intrinsic_faces_[i];
             if (!active[static_cast<size_t>(changed_slots_[i])]) {
@@ -534,11 +538,9 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
             }
             for (int k = 0; k < 3; ++k) {
                 const int a = face.v[(k + 1) % 3], b = face.v[(k + 2) % 3];
-                const double omega =
-                    0.5 * (vertex_field.row(a) + vertex_field.row(b))
-                              .dot(intrinsic_chords_.row(static_cast<Eigen::Index>(3 * i + k)));
-                rhs[a] += face.weight[k] * omega;
-                rhs[b] -= face.weight[k] * omega;
+                const double omega_ab = w.along(face.edge[k], a);
+                rhs[a] += face.weight[k] * omega_ab;
+                rhs[b] -= face.weight[k] * omega_ab;
             }
         }
     }

@@ -74,17 +74,15 @@ struct HeatGeodesicOptions {
     FillOrdering ordering = FillOrdering::automatic;
     /// The heat method on the intrinsic Delaunay triangulation (see above); false = every operator
     /// on the mesh as given.
-    bool intrinsic_delaunay = false;
+    bool intrinsic_delaunay = true;
     /// φ's Poisson matrix is the intrinsic triangulation's (its own factorization) where at least
     /// this fraction of the faces changed; below it, the input mesh's L (U's factorization, no
     /// extra cost). See above; 0 = always intrinsic, as CGAL.
     double intrinsic_poisson_fraction = kIntrinsicPoissonFraction;
     /// U's potential (solve_potential, solve_poisson) on φ's intrinsic Poisson matrix too (one
-    /// factorization less), with the chord approximation of Z on flipped edges. Off by default:
-    /// with intrinsic_delaunay it removes U's negative values on coronary_tree_closed (from the
-    /// needles' negative cotan weights), but chords across a cap's rim crease give a capped
-    /// tube a split maximum (no U end-point) and a generated binary tree a second minimum; Z's
-    /// 1-form would have to be carried through the flips.
+    /// factorization less), Z's line integrals carried through the flips. Off by default: it
+    /// makes U ≥ 0 on coronary_tree_closed (the needles' negative input cotan weights), but on a
+    /// generated binary tree (13% of its faces flipped) U gains a second minimum mid-branch.
     bool intrinsic_potential = false;
     /// Run the (independent) factorizations on two threads; results are identical either way.
     bool parallel = true;
@@ -146,8 +144,8 @@ public:
     /// ∇x = Z over the faces with active[f] (U's Eq. 2, ΔU = ∇·Z). On the input mesh that is
     /// the integrated divergence −Σ A_f ∇φ_a·z_f; on the intrinsic Delaunay triangulation
     /// (poisson_is_intrinsic()) the faces no flip touched are the same, and a flipped face's edge
-    /// a→b takes Z's line integral along its chord p_b − p_a from the mean of a's and b's
-    /// fields. Up to a constant, as solve_poisson.
+    /// takes Z's line integral carried through the flips from the input edges
+    /// (transport_one_form). Up to a constant, as solve_poisson.
     [[nodiscard]] Eigen::VectorXd solve_potential(const Eigen::MatrixX3d& Z,
                                                   const std::vector<char>& active) const;
     /// Whether U's Poisson matrix is the intrinsic triangulation's (intrinsic_potential).
@@ -197,11 +195,13 @@ private:
     std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_, poisson_phi_;
     bool poisson_intrinsic_ = false;
     // Intrinsic faces that replace input faces in the normalize step (empty: none changed), the
-    // input face slot of each, and their edges' chords (3 rows per face, edge opposite corner k).
+    // input face slot of each.
     std::vector<char> face_changed_;
     std::vector<IntrinsicFace> intrinsic_faces_;
     std::vector<int> changed_slots_;
-    Eigen::MatrixX3d intrinsic_chords_;
+    // intrinsic_potential: the flip record (input edges and flip_log only) and the positions.
+    IntrinsicTriangulation one_form_;
+    Eigen::MatrixX3d positions_;
 };
 
 /// One-shot: G from `source` on mesh (builds and discards a HeatGeodesicSolver).

@@ -131,6 +131,7 @@ IntrinsicHeatOperators intrinsic_heat_operators(const Eigen::MatrixX3d& V,
         }
         IntrinsicFace face;
         face.v = {T.F(f, 0), T.F(f, 1), T.F(f, 2)};
+        face.edge = {T.edges(f, 0), T.edges(f, 1), T.edges(f, 2)};
         const Eigen::Vector3d l(T.length(f, 0), T.length(f, 1), T.length(f, 2));
         const double dbl = guarded_double_area_from_lengths(l[0], l[1], l[2]);
         if (dbl > 0.0) {

@@ -20,6 +20,7 @@ namespace ramus::geometry {
 /// A face of the intrinsic triangulation that differs from the input face in its slot.
 struct IntrinsicFace {
     std::array<int, 3> v{};                           ///< vertices, counter-clockwise
+    std::array<int, 3> edge{};                        ///< edge id opposite corner k (in T)
     Eigen::Vector3d weight = Eigen::Vector3d::Zero(); ///< ½ cot of the angle at corner k
     double area = 0.0;                                ///< guarded area
 };

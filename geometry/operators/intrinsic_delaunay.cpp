@@ -88,7 +88,7 @@ struct FlipState {
     }
     // Flips e; returns false (and changes nothing) where the quad is degenerate. The quad:
     // f0 = (v0, v1, v2) with e = v1v2 opposite v0, f1 = (v3, v2, v1) with e opposite v3.
-    bool flip(int e, std::array<int, 4>& outer, double& length_change) {
+    bool flip(int e, std::array<int, 4>& outer, double& length_change, EdgeFlip& record) {
         const int f0 = edge[e].side[0] / 3, k0 = edge[e].side[0] % 3;
         const int f1 = edge[e].side[1] / 3, k1 = edge[e].side[1] % 3;
         int* F0 = F + 3 * f0;
@@ -142,11 +142,34 @@ struct FlipState {
         length_change = 2.0 * (length - a);
         this->length[e] = length;
         outer = {ea, eb, ec, ed};
+        // v0 → v1 → v3 and v0 → v2 → v3.
+        record.edge = e;
+        record.tail = v0;
+        record.head = v3;
+        record.path_edge = {eb, ec, ea, ed};
+        record.path_from = {v0, v1, v0, v2};
         return true;
     }
 };
 
 } // namespace
+
+EdgeOneForm transport_one_form(const IntrinsicTriangulation& T, std::vector<double> input) {
+    if (input.size() != T.input_tail.size()) {
+        throw InvalidInput("one-form: one value per input edge expected");
+    }
+    EdgeOneForm w{std::move(input), T.input_tail, T.input_head};
+    for (const EdgeFlip& flip : T.flip_log) {
+        double sum = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            sum += w.along(flip.path_edge[i], flip.path_from[i]);
+        }
+        w.value[static_cast<size_t>(flip.edge)] = 0.5 * sum;
+        w.tail[static_cast<size_t>(flip.edge)] = flip.tail;
+        w.head[static_cast<size_t>(flip.edge)] = flip.head;
+    }
+    return w;
+}
 
 double guarded_double_area_from_lengths(double a, double b, double c) {
     return std::max(double_area(a, b, c), detail::kNeedleFloor * (a * a + b * b + c * c));
@@ -211,6 +234,14 @@ IntrinsicTriangulation intrinsic_delaunay(const Eigen::MatrixX3d& V, const Eigen
         }
     }
     const int edge_count = static_cast<int>(edge.size());
+    T.input_edges = T.edges;
+    T.input_tail.resize(static_cast<size_t>(edge_count));
+    T.input_head.resize(static_cast<size_t>(edge_count));
+    for (int id = 0; id < edge_count; ++id) {
+        const int s = edge[id].side[0];
+        T.input_tail[id] = f[3 * (s / 3) + kNext[s % 3]];
+        T.input_head[id] = f[3 * (s / 3) + kPrev[s % 3]];
+    }
     // First candidates: interior entries ½(cot α + cot β) of the input Laplacian below the
     // margin, read in one pass over its upper triangle (the lengths decide at the queue).
     std::vector<int> queue;
@@ -237,6 +268,7 @@ IntrinsicTriangulation intrinsic_delaunay(const Eigen::MatrixX3d& V, const Eigen
     const long max_flips = 64L * edge_count;
     std::array<int, 4> outer{};
     double length_change = 0.0;
+    EdgeFlip record;
     while (!queue.empty() && T.flips < max_flips) {
         const int e = queue.back();
         queue.pop_back();
@@ -245,9 +277,10 @@ IntrinsicTriangulation intrinsic_delaunay(const Eigen::MatrixX3d& V, const Eigen
             continue;
         }
         const int f0 = edge[e].side[0] / 3, f1 = edge[e].side[1] / 3;
-        if (!state.flip(e, outer, length_change)) {
+        if (!state.flip(e, outer, length_change, record)) {
             continue;
         }
+        T.flip_log.push_back(record);
         ++T.flips;
         T.side_length_change += length_change;
         T.edge_flipped[e] = 1;

@@ -19,6 +19,7 @@
 // queue starts with the input's non-Delaunay edges; each flip re-queues its quad's four outer edges
 // (typically few flips on good meshes: 370 of 329,334 edges on pulmonary_tree_capped).
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace ramus::geometry {
@@ -28,6 +29,15 @@ class CotanLaplacianAssembler;
 /// Flip while cot α + cot β < −kDelaunayTolerance: a small margin so that round-off on
 /// (near-)co-circular quads cannot flip an edge back and forth.
 inline constexpr double kDelaunayTolerance = 1e-10;
+
+/// One flip, in order: edge `edge` became tail→head (the quad's v0→v3); a 1-form's value on it is
+/// the mean of the two paths around the quad at that moment: path_edge[0..1] (tail→v1→head) and
+/// path_edge[2..3] (tail→v2→head), each walked from path_from[i].
+struct EdgeFlip {
+    int edge = -1, tail = -1, head = -1;
+    std::array<int, 4> path_edge{};
+    std::array<int, 4> path_from{};
+};
 
 struct IntrinsicTriangulation {
     using Faces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -46,6 +56,12 @@ struct IntrinsicTriangulation {
     std::vector<char> face_changed;
     /// Per vertex: on a boundary edge (an edge with one face; never flipped).
     std::vector<char> boundary;
+    /// #F×3: the edge id opposite corner k of each INPUT face (before the flips).
+    Faces input_edges;
+    /// Per edge: its end points in the input (tail = the first side's corner k+1, head = k+2).
+    std::vector<int> input_tail, input_head;
+    /// The flips in the order they were made (transport_one_form replays them).
+    std::vector<EdgeFlip> flip_log;
     long flips = 0;
     /// Σ over the faces' sides of (intrinsic − input) length: the mean edge length h over sides
     /// (as HeatGeodesicSolver's) changes by side_length_change / (3·#F).
@@ -69,6 +85,22 @@ IntrinsicTriangulation intrinsic_delaunay(const Eigen::MatrixX3d& V, const Eigen
 /// method has the assembler anyway). Throws InvalidInput if L is not F's.
 IntrinsicTriangulation intrinsic_delaunay(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
                                           const CotanLaplacianAssembler& L);
+
+/// A 1-form (a value per oriented edge: ∫ z·dl along it) carried from the input edges to the
+/// intrinsic ones: `input` holds each edge's value from input_tail to input_head; each flip in
+/// flip_log gives the new edge the mean of the two paths around its quad (exact for the
+/// differential of a function, i.e. a gradient field). Returns per edge its value and end points
+/// (tail → head) in T. Throws InvalidInput on a length mismatch.
+struct EdgeOneForm {
+    std::vector<double> value;
+    std::vector<int> tail, head;
+    /// The value from vertex a to b on edge e (−value when e runs b → a).
+    [[nodiscard]] double along(int e, int a) const {
+        return tail[static_cast<size_t>(e)] == a ? value[static_cast<size_t>(e)]
+                                                 : -value[static_cast<size_t>(e)];
+    }
+};
+EdgeOneForm transport_one_form(const IntrinsicTriangulation& T, std::vector<double> input);
 
 /// Doubled area of a triangle with edge lengths a, b, c (Kahan's stable Heron formula, 0 where
 /// round-off breaks the triangle inequality), floored by the operators' needle guard

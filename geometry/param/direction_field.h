@@ -12,15 +12,20 @@
 // while keeping bends of tubes a few rings wide. O(iterations · (#V + #F)).
 //
 // U's spurious minima and negative values (issue 13, ../shared/U-MINIMA.md) are sources of Z.
-// One cause is handled here: the smoothing moves the source, and an axial C around a source
-// inside a vessel diverges from the whole cross-section ring, so a neighbour of the source ended
-// up below it (U < 0 on 7 of 10 real meshes) or a second minimum sat on that ring.
-// steer_to_source makes Z = ∇G/|∇G| near the source: U ≥ 0 on every real mesh but
-// coronary_tree_closed. Measured and left for the next step (the closing note of issue 13): the
-// other minima come from Eq. (1)'s sign where c is far from ∇G (blending at |cos| 0.85, or
-// orienting the smoothed field again, removes most of them on the real meshes but costs
-// axis-following in tight bends and end-/branch points on generated trees), and on needle meshes
-// from the input mesh's negative cotan weights (HeatGeodesicOptions::intrinsic_potential).
+// On the real meshes they had these causes, each handled where it arises (UCoordinateSolver
+// runs the steps in this order):
+//   - Eq. (1)'s sign is a guess where c is far from ∇G (a junction's crotch, a bulge, a twisted
+//     stretch of C): neighbouring faces pick opposite signs and Z diverges from the line between
+//     them. orient_field blends towards ∇G where |cos∠(c, ∇G)| < kOrientationCosine.
+//   - Smoothing averages a line field: where orientations disagree it produces directions across
+//     or against ∇G again. orient_field runs a second time, on the smoothed field.
+//   - The smoothing moves the source, and an axial C around a source inside a vessel diverges
+//     from the whole cross-section ring through it: a neighbour of the source ended up below it
+//     (U < 0) or a second minimum sat on that ring. steer_to_source makes Z = ∇G/|∇G| there.
+//   - G itself was not a distance on needle meshes (coronary_tree_closed, octopus): the heat
+//     method now runs on the intrinsic Delaunay triangulation (heat_geodesic.h).
+// Left: needles' negative cotan weights in U's own Poisson solve still give coronary_tree_closed
+// one-ring minima and U down to −0.09% of max U (HeatGeodesicOptions::intrinsic_potential).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -28,7 +33,11 @@
 namespace ramus::geometry {
 
 inline constexpr int kDefaultFieldSmoothingIterations = 8;
-/// orient_field's saturation of |cos∠(c, ∇G)|: C is trusted fully from 60° on.
+/// C is trusted fully (z = ±c) where |cos∠(c, ∇G)| ≥ this (60°); below it z turns towards ∇G
+/// in proportion. Larger values remove a few more minima on the real meshes but let G's corner
+/// cutting into tight bends: at 0.85 a 180° bend of twice the tube radius spreads U over its
+/// rings by 0.25 (G: 0.91; at 0.5: 0.06), at 0.6 a generated binary tree gains a maximum
+/// mid-branch.
 inline constexpr double kOrientationCosine = 0.5;
 /// steer_to_source's zone: Z = ∇G/|∇G| up to kSourceZoneRadii vessel radii from the source
 /// (the radius 1/κ from the median principal curvature max(|κ_min|, |κ_max|) of the vertices

@@ -126,7 +126,8 @@ UResult UCoordinateSolver::solve(int source) const {
     r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
                        options_.smoothing_iterations, options_.parallel ? 2 : 1);
     if (options_.isotropic_blend) {
-        // direction_field.h: the smoothing moved the source; make Z radial around it again.
+        // direction_field.h: the smoothing's sign choices and the source, decided again.
+        r.Z = orient_field(r.Z, gradG, anisotropy);
         steer_to_source(r.Z, gradG, F, r.G, source_zone_radius(r.G));
     }
     r.timings.field = ms_since(t0);

@@ -64,13 +64,12 @@ TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
 INSTANTIATE_TEST_SUITE_P(
     RealMeshes, URealMesh,
     ::testing::Values(
-        UCase{"aorta_bifurcation_closed", 2, 0.5, 1}, UCase{"aorta_bifurcation_open", 1, 0.5, 1},
-        UCase{"aortic_arch_open", 1, 0.5, 1}, UCase{"carotid_bifurcation_open", 2, 0.5, 1},
-        UCase{"cerebral_tree_open", 2, 0.5, 2}, UCase{"coronary_aneurysms_capped", 2, 0.5, 4},
-        UCase{"coronary_tree_closed", 8, 0.0, 0, -0.025}, // measured −0.0217
-        UCase{"fertility", 12, 0.0, 0},
-        UCase{"octopus", 77, 0.0, 0}, // G itself is 28% off (needles)
-        UCase{"pulmonary_tree_capped", 4, 0.5, 5}),
+        UCase{"aorta_bifurcation_closed", 1, 0.5, 1}, UCase{"aorta_bifurcation_open", 2, 0.5, 3},
+        UCase{"aortic_arch_open", 1, 0.5, 1}, UCase{"carotid_bifurcation_open", 1, 0.5, 1},
+        UCase{"cerebral_tree_open", 1, 0.5, 1}, UCase{"coronary_aneurysms_capped", 1, 0.5, 1},
+        UCase{"coronary_tree_closed", 5, 0.0, 0, -0.0012}, // measured −0.0009
+        UCase{"fertility", 1, 0.0, 0}, UCase{"octopus", 2, 0.0, 0},
+        UCase{"pulmonary_tree_capped", 2, 0.5, 2}),
     [](const ::testing::TestParamInfo<UCase>& info) { return std::string(info.param.name); });
 
 } // namespace
