@@ -40,15 +40,15 @@ inline constexpr int kDefaultFieldSmoothingIterations = 8;
 /// mid-branch.
 inline constexpr double kOrientationCosine = 0.5;
 /// steer_to_source's zone: Z = ∇G/|∇G| up to kSourceZoneRadii vessel radii from the source
-/// (the radius 1/κ from the median principal curvature max(|κ_min|, |κ_max|) of the vertices
-/// within kSourceZoneEdges mean edge lengths), at least kSourceZoneEdges edges (the smoothing's
-/// reach, √8 ≈ 3 rings) and at most kSourceZoneMaxFraction of max G, fading to the smoothed Z at
-/// twice that. A source inside a vessel needs the vessel's width: its axial C diverges from the
-/// whole cross-section ring through the source (at 3 edges only, 2 of 5 interior sources kept a
-/// second minimum on that ring).
+/// (the radius 1/κ from the median principal curvature max(|κ_min|, |κ_max|) of the curved
+/// vertices near it, UCoordinateSolver), at least kSourceZoneEdges edges (the smoothing's reach,
+/// √8 ≈ 3 rings) and at most kSourceZoneMaxFraction of max G (a short wide vessel: the aorta's
+/// trunk is 2 radii long), fading to the smoothed Z at twice that. A source inside a vessel needs
+/// the vessel's width: its axial C diverges from the whole cross-section ring through the source
+/// (at 3 edges only, 2 of 5 interior sources kept a second minimum on that ring).
 inline constexpr double kSourceZoneEdges = 3.0;
 inline constexpr double kSourceZoneRadii = 2.0;
-inline constexpr double kSourceZoneMaxFraction = 0.1;
+inline constexpr double kSourceZoneMaxFraction = 0.25;
 
 /// Eq. (1): per face (#F×3), C flipped where it disagrees with ∇G (g_f). Faces with a zero or
 /// non-finite g keep c.

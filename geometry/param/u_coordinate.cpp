@@ -40,6 +40,7 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     if (!mesh.V.allFinite()) {
         throw InvalidInput("mesh has non-finite vertex coordinates");
     }
+    diagonal_ = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     // Curvature does not depend on the source: estimate it while the factorizations run.
     std::exception_ptr curvature_error;
     auto curvature_job = [&] {
@@ -79,27 +80,85 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     if (curvature_error) {
         std::rethrow_exception(curvature_error);
     }
+    // A clipped vessel end's rim has only one-sided curvature estimates: C there is noise (it
+    // gave aorta_bifurcation_open a minimum on an outlet rim), so ∇G takes over (orient_field) —
+    // except on the loop through the source, where ∇G runs along the rim (solve()). Loops are
+    // the components of the boundary vertices joined by the faces' edges.
+    rim_loop_.assign(static_cast<size_t>(mesh.F.rows()), -1);
+    if (heat_->has_boundary()) {
+        const std::vector<char>& rim = heat_->boundary_vertices();
+        vertex_loop_.assign(static_cast<size_t>(mesh.V.rows()), -1);
+        std::vector<int> parent(static_cast<size_t>(mesh.V.rows()));
+        for (size_t v = 0; v < parent.size(); ++v) {
+            parent[v] = static_cast<int>(v);
+        }
+        auto find = [&](int v) {
+            while (parent[static_cast<size_t>(v)] != v) {
+                v = parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[v])];
+            }
+            return v;
+        };
+        for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+            for (int k = 0; k < 3; ++k) {
+                const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
+                if (rim[a] && rim[b]) {
+                    parent[static_cast<size_t>(find(a))] = find(b);
+                }
+            }
+        }
+        for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+            if (rim[v]) {
+                vertex_loop_[static_cast<size_t>(v)] = find(static_cast<int>(v));
+            }
+        }
+        for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+            for (int k = 0; k < 3; ++k) {
+                const int loop = vertex_loop_[static_cast<size_t>(mesh.F(f, k))];
+                if (loop >= 0) {
+                    rim_loop_[static_cast<size_t>(f)] = loop;
+                }
+            }
+        }
+    }
     setup_.total = ms_since(t0);
 }
 
-double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G) const {
+double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G, int source) const {
     const double near = kSourceZoneEdges * heat_->mean_edge_length();
-    std::vector<double> k;
+    if (heat_->boundary_vertices()[static_cast<size_t>(source)]) {
+        return near; // on a clipped end's rim: the rim is the cross-section through the source
+    }
     double max_g = 0.0;
     for (Eigen::Index v = 0; v < G.size(); ++v) {
         if (std::isfinite(G[v])) {
             max_g = std::max(max_g, G[v]);
-            if (G[v] <= near) {
-                k.push_back(principal_curvature_[v]);
+        }
+    }
+    // The vessel radius 1/κ: the median over the curved vertices near the source (a flat cap's
+    // disc, κ below 4 / bounding-box diagonal, says nothing), widening the neighbourhood until a
+    // quarter of it is curved (as u_features does).
+    const double flat = 4.0 / diagonal_;
+    std::vector<double> k;
+    for (double reach = near; reach <= 16.0 * near; reach *= 2.0) {
+        k.clear();
+        long count = 0;
+        for (Eigen::Index v = 0; v < G.size(); ++v) {
+            if (G[v] <= reach) {
+                ++count;
+                if (principal_curvature_[v] > flat) {
+                    k.push_back(principal_curvature_[v]);
+                }
             }
+        }
+        if (4 * static_cast<long>(k.size()) >= count && !k.empty()) {
+            break;
         }
     }
     if (k.empty()) {
-        return near;
+        return std::max(near, kSourceZoneMaxFraction * max_g);
     }
     std::nth_element(k.begin(), k.begin() + std::ptrdiff_t(k.size() / 2), k.end());
-    const double kappa = k[k.size() / 2];
-    const double radius = kappa > 0.0 ? kSourceZoneRadii / kappa : max_g;
+    const double radius = kSourceZoneRadii / k[k.size() / 2];
     return std::max(near, std::min(radius, kSourceZoneMaxFraction * max_g));
 }
 
@@ -121,14 +180,28 @@ UResult UCoordinateSolver::solve(int source) const {
             gradG.row(f).setZero(); // faces of other components
         }
     }
-    const Eigen::VectorXd* anisotropy = options_.isotropic_blend ? &anisotropy_ : nullptr;
+    // Rim faces (clipped ends) trust ∇G, but not on the loop through the source (constructor).
+    const int source_loop = vertex_loop_.empty() ? -1 : vertex_loop_[static_cast<size_t>(source)];
+    Eigen::VectorXd rim_anisotropy;
+    if (!vertex_loop_.empty()) {
+        rim_anisotropy = anisotropy_;
+        for (Eigen::Index f = 0; f < F.rows(); ++f) {
+            const int loop = rim_loop_[static_cast<size_t>(f)];
+            if (loop >= 0 && loop != source_loop) {
+                rim_anisotropy[f] = 0.0;
+            }
+        }
+    }
+    const Eigen::VectorXd* anisotropy = !options_.isotropic_blend ? nullptr
+                                        : vertex_loop_.empty()    ? &anisotropy_
+                                                                  : &rim_anisotropy;
     const Eigen::MatrixX3d Z0 = orient_field(C_, gradG, anisotropy);
     r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
                        options_.smoothing_iterations, options_.parallel ? 2 : 1);
     if (options_.isotropic_blend) {
         // direction_field.h: the smoothing's sign choices and the source, decided again.
         r.Z = orient_field(r.Z, gradG, anisotropy);
-        steer_to_source(r.Z, gradG, F, r.G, source_zone_radius(r.G));
+        steer_to_source(r.Z, gradG, F, r.G, source_zone_radius(r.G, source));
     }
     r.timings.field = ms_since(t0);
 

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 namespace ramus::geometry {
 
@@ -69,15 +70,18 @@ public:
 
 private:
     /// steer_to_source's radius for a source with distance G (direction_field.h).
-    [[nodiscard]] double source_zone_radius(const Eigen::VectorXd& G) const;
+    [[nodiscard]] double source_zone_radius(const Eigen::VectorXd& G, int source) const;
 
     Eigen::MatrixX3d V_;
     UOptions options_;
+    double diagonal_ = 0.0; ///< bounding-box diagonal
     std::unique_ptr<HeatGeodesicSolver> heat_;
     Eigen::MatrixX3d C_, vertex_normals_;
     Eigen::VectorXd anisotropy_;
     Eigen::VectorXd mean_curvature_;
     Eigen::VectorXd principal_curvature_; ///< per vertex max(|κ_min|, |κ_max|): 1/r on a tube
+    std::vector<int> vertex_loop_; ///< per vertex its boundary loop's id, −1 inside (empty: closed)
+    std::vector<int> rim_loop_;    ///< per face the loop of a rim vertex of it, else −1
     UTimings setup_;
 };
 

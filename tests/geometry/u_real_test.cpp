@@ -64,7 +64,7 @@ TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
 INSTANTIATE_TEST_SUITE_P(
     RealMeshes, URealMesh,
     ::testing::Values(
-        UCase{"aorta_bifurcation_closed", 1, 0.5, 1}, UCase{"aorta_bifurcation_open", 2, 0.5, 3},
+        UCase{"aorta_bifurcation_closed", 1, 0.5, 1}, UCase{"aorta_bifurcation_open", 2, 0.5, 1},
         UCase{"aortic_arch_open", 1, 0.5, 1}, UCase{"carotid_bifurcation_open", 1, 0.5, 1},
         UCase{"cerebral_tree_open", 1, 0.5, 1}, UCase{"coronary_aneurysms_capped", 1, 0.5, 1},
         UCase{"coronary_tree_closed", 5, 0.0, 0, -0.0012}, // measured −0.0009
