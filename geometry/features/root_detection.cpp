@@ -449,6 +449,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         ep.radius = radius / static_cast<double>(loop.size());
         ep.position = mesh.V.row(ep.vertex).transpose();
         ep.support = static_cast<int>(loop.size());
+        ep.vertices.assign(loop.begin(), loop.end());
         out.endpoints.push_back(ep);
     }
     for (const FlatCap& cap : caps) {
@@ -465,6 +466,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         ep.radius = cap.radius;
         ep.position = mesh.V.row(ep.vertex).transpose();
         ep.support = static_cast<int>(cap.rim.size());
+        ep.vertices = cap.vertices;
         out.endpoints.push_back(ep);
     }
     out.flat_caps = static_cast<int>(caps.size());

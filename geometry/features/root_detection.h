@@ -61,6 +61,9 @@ struct Endpoint {
     /// Cap: number of sphere-test candidate vertices merged into it. Loop / flat cap: rim vertex
     /// count.
     int support = 0;
+    /// Loop: the loop's vertices (in order); flat cap: every vertex of the cap, rim included
+    /// (sorted); cap: empty (a rounded end has no edge of its own). The end as a heat source.
+    std::vector<int> vertices;
 };
 
 struct RootDetectionOptions {

@@ -54,6 +54,15 @@ UCriticalPoints count_critical_points(const Eigen::MatrixX3i& F, const Eigen::Ve
             continue;
         }
         const auto ring = topo.one_ring(vi);
+        // A plateau vertex (U's zero on a source set, a flat patch) is no saddle: the index
+        // order inside a plateau is arbitrary and made hundreds on a cap's disc.
+        bool on_plateau = false;
+        for (const int w : ring) {
+            on_plateau = on_plateau || f[w] == f[v];
+        }
+        if (on_plateau) {
+            continue;
+        }
         int changes = 0;
         for (std::size_t k = 0; k < ring.size(); ++k) {
             changes += higher(ring[k], vi) != higher(ring[(k + 1) % ring.size()], vi) ? 1 : 0;

@@ -4,7 +4,9 @@
 // its value at every one-ring neighbour; a connected plateau of equal values counts once, as a
 // minimum when every neighbour of the plateau is higher, a maximum when every one is lower.
 // Saddles are counted on the symbolically perturbed function (equal values ordered by vertex
-// index, as extract_u_features does): four or more sign regions around a vertex. On a vessel tree
+// index, as extract_u_features does): four or more sign regions around a vertex that has no
+// neighbour of equal value (inside a plateau, e.g. U's zero on a source set, the index order is
+// arbitrary). On a vessel tree
 // with the source at the root, minima = 1 and maxima = the number of ends.
 #include <Eigen/Core>
 

@@ -239,9 +239,19 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         intrinsic && static_cast<double>(intrinsic_faces_.size()) >=
                          options.intrinsic_poisson_fraction * static_cast<double>(F.rows());
     poisson_intrinsic_ = phi_intrinsic && options.intrinsic_potential;
+    // U's Poisson values and pattern are kept: a source set's Dirichlet variant is a numeric
+    // refactorization on the same ordering (solve_potential).
+    ordering_ = ordering;
+    auto keep = [&](DirichletVariant& variant, bool intrinsic_values) {
+        variant.matrix = pattern;
+        const std::vector<double> values = combine(-1.0, eps, intrinsic_values);
+        std::copy(values.begin(), values.end(), variant.matrix.valuePtr());
+    };
+    keep(dirichlet_u_, poisson_intrinsic_);
     jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, poisson_intrinsic_)); });
     if (phi_intrinsic && !poisson_intrinsic_) {
         jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
+        keep(dirichlet_phi_, true);
     }
     if (want_neumann || options.boundary == HeatBoundary::average) {
         jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false)); });
@@ -303,7 +313,8 @@ Eigen::VectorXd HeatGeodesicSolver::distance(int source) const {
     return distance(std::vector<int>{source});
 }
 
-Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) const {
+Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
+                                             bool zero_on_sources) const {
     const Eigen::Index n = vertex_count();
     if (sources.empty()) {
         throw InvalidInput("heat geodesic needs at least one source vertex");
@@ -316,7 +327,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
     }
     solve_timings_ = {};
     std::vector<char> reliable;
-    Eigen::VectorXd G = distance_pass(sources, reliable);
+    Eigen::VectorXd G = distance_pass(sources, reliable, zero_on_sources);
     if (std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
         return G;
     }
@@ -384,7 +395,8 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources) co
 }
 
 Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& sources,
-                                                  std::vector<char>& reliable) const {
+                                                  std::vector<char>& reliable,
+                                                  bool zero_on_sources) const {
     const Eigen::Index n = vertex_count();
     auto t0 = Clock::now();
     const Eigen::VectorXd u = heat(sources);
@@ -453,7 +465,19 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     }
     solve_timings_.normalize += ms_since(t0);
     t0 = Clock::now();
-    Eigen::VectorXd phi = (poisson_phi_ ? poisson_phi_ : poisson_)->solve(-div);
+    Eigen::VectorXd phi;
+    if (zero_on_sources && sources.size() > 1) {
+        // φ = 0 on the whole set (Dirichlet on φ's Poisson matrix): the distance to the set.
+        std::vector<int> set = sources;
+        std::sort(set.begin(), set.end());
+        set.erase(std::unique(set.begin(), set.end()), set.end());
+        for (const int v : set) {
+            div[v] = 0.0;
+        }
+        phi = dirichlet_factor(set, true).solve(-div);
+    } else {
+        phi = (poisson_phi_ ? poisson_phi_ : poisson_)->solve(-div);
+    }
     // Other components get +inf; the shift uses the sources' own components.
     const std::vector<int>& comp = components_;
     std::vector<char> reached_comp(static_cast<size_t>(n), 0);
@@ -488,8 +512,45 @@ Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) co
     return poisson_->solve(-rhs);
 }
 
+const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<int>& zero,
+                                                              bool phi) const {
+    const DirichletVariant& variant = phi && poisson_phi_ ? dirichlet_phi_ : dirichlet_u_;
+    if (variant.factor && variant.set == zero) {
+        return *variant.factor;
+    }
+    const Eigen::SparseMatrix<double>& matrix = variant.matrix;
+    // The rows and columns of the set become identity-like (diagonal kept): x = 0 there, and the
+    // other rows see no coupling to it (their right-hand side needs no correction for a zero).
+    std::vector<char> in_set(static_cast<size_t>(vertex_count()), 0);
+    for (const int v : zero) {
+        in_set[static_cast<size_t>(v)] = 1;
+    }
+    std::vector<double> values(matrix.valuePtr(), matrix.valuePtr() + matrix.nonZeros());
+    const int* outer = matrix.outerIndexPtr();
+    const int* inner = matrix.innerIndexPtr();
+    for (Eigen::Index j = 0; j < matrix.cols(); ++j) {
+        for (int k = outer[j]; k < outer[j + 1]; ++k) {
+            const int i = inner[k];
+            if (i != j && (in_set[static_cast<size_t>(i)] || in_set[static_cast<size_t>(j)])) {
+                values[static_cast<size_t>(k)] = 0.0;
+            }
+        }
+    }
+    auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
+    factor->factorize(values.data());
+    variant.factor = std::move(factor);
+    variant.set = zero;
+    return *variant.factor;
+}
+
 Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
-                                                    const std::vector<char>& active) const {
+                                                    const std::vector<char>& active,
+                                                    const std::vector<int>& zero) const {
+    for (const int v : zero) {
+        if (v < 0 || v >= vertex_count()) {
+            throw InvalidInput("potential: zero-set vertex " + std::to_string(v) + " out of range");
+        }
+    }
     const Eigen::Index n = vertex_count();
     if (Z.rows() != F_.rows() || static_cast<Eigen::Index>(active.size()) != F_.rows()) {
         throw InvalidInput("potential: field and face mask must have one row per face");
@@ -543,6 +604,15 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
                 rhs[b] -= face.weight[k] * omega_ab;
             }
         }
+    }
+    if (!zero.empty()) {
+        std::vector<int> set = zero;
+        std::sort(set.begin(), set.end());
+        set.erase(std::unique(set.begin(), set.end()), set.end());
+        for (const int v : set) {
+            rhs[v] = 0.0;
+        }
+        return dirichlet_factor(set, false).solve(-rhs);
     }
     return poisson_->solve(-rhs);
 }

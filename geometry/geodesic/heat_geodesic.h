@@ -133,8 +133,12 @@ public:
     /// heat from its vertices, plus the isoline's value): each costs one more heat, normalize
     /// and Poisson step on the same factorizations.
     [[nodiscard]] Eigen::VectorXd distance(int source) const;
-    /// Distance to the nearest of several sources (min over sources is 0).
-    [[nodiscard]] Eigen::VectorXd distance(const std::vector<int>& sources) const;
+    /// Distance to the nearest of several sources (min over sources is 0). With
+    /// `zero_on_sources`, G = 0 on every source: φ's Poisson step takes them as its Dirichlet
+    /// set (a numeric refactorization, cached for the last set; the same one solve_potential
+    /// uses where φ's and U's matrices agree).
+    [[nodiscard]] Eigen::VectorXd distance(const std::vector<int>& sources,
+                                           bool zero_on_sources = false) const;
 
     /// Solves L x = rhs in the least-squares sense for a right-hand side with zero sum (as every
     /// integrated divergence has): x = (−L + εM)⁻¹(−rhs), defined up to a constant the caller
@@ -146,8 +150,13 @@ public:
     /// (poisson_is_intrinsic()) the faces no flip touched are the same, and a flipped face's edge
     /// takes Z's line integral carried through the flips from the input edges
     /// (transport_one_form). Up to a constant, as solve_poisson.
+    /// With `zero` (a source set: a boundary loop, a cap) x = 0 there exactly (Dirichlet) and
+    /// the least-squares potential elsewhere, on a numeric refactorization of the Poisson matrix
+    /// on the kept ordering (~ one factorization; the last set's is cached). Throws InvalidInput
+    /// for a vertex out of range.
     [[nodiscard]] Eigen::VectorXd solve_potential(const Eigen::MatrixX3d& Z,
-                                                  const std::vector<char>& active) const;
+                                                  const std::vector<char>& active,
+                                                  const std::vector<int>& zero = {}) const;
     /// Whether U's Poisson matrix is the intrinsic triangulation's (intrinsic_potential).
     [[nodiscard]] bool poisson_is_intrinsic() const { return poisson_intrinsic_; }
 
@@ -175,8 +184,8 @@ public:
 private:
     Eigen::VectorXd heat(const std::vector<int>& sources) const;
     /// One heat-method pass; `reliable` marks vertices whose heat was above kReliableHeat.
-    Eigen::VectorXd distance_pass(const std::vector<int>& sources,
-                                  std::vector<char>& reliable) const;
+    Eigen::VectorXd distance_pass(const std::vector<int>& sources, std::vector<char>& reliable,
+                                  bool zero_on_sources = false) const;
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;
@@ -199,6 +208,19 @@ private:
     std::vector<char> face_changed_;
     std::vector<IntrinsicFace> intrinsic_faces_;
     std::vector<int> changed_slots_;
+    // U's Poisson matrix (values) and the shared ordering, for the Dirichlet variant of a
+    // source set (cached for the last set; not thread-safe, as distance()).
+    struct DirichletVariant {
+        Eigen::SparseMatrix<double> matrix; ///< the Poisson matrix (values) it is made from
+        mutable std::unique_ptr<SharedPatternLdlt> factor;
+        mutable std::vector<int> set;
+    };
+    /// The Dirichlet variant for `zero` (sorted, unique) of U's Poisson matrix, or of φ's where
+    /// that is its own (`phi`).
+    [[nodiscard]] const SharedPatternLdlt& dirichlet_factor(const std::vector<int>& zero,
+                                                            bool phi) const;
+    std::shared_ptr<const SharedPatternOrdering> ordering_;
+    DirichletVariant dirichlet_u_, dirichlet_phi_;
     // intrinsic_potential: the flip record (input edges and flip_log only) and the positions.
     IntrinsicTriangulation one_form_;
     Eigen::MatrixX3d positions_;

@@ -97,6 +97,9 @@ Parameterization Parameterization::reroot(int vertex, bool features) const {
     out.roots[std::size_t(c)] = vertex;
     if (c == 0) {
         out.root_source = "user";
+        out.source_kind = "vertex";
+        out.source_vertices = 1;
+        out.source_set.clear();
     }
     out.timings = {};
     out.timings.geodesic = u.timings.geodesic;
@@ -178,6 +181,8 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         const float base = float(c) / float(count), span = 1.0f / float(count);
         int root = -1;
         std::string source = "auto";
+        std::vector<int> source_set;
+        std::string set_kind = "vertex";
         if (c == user_component) {
             root = shared->to_part[std::size_t(*options.root)];
             source = "user";
@@ -191,6 +196,15 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
                 p.endpoints.push_back(comp.to_global(e.vertex));
             }
             root = detection.root_vertex;
+            if (detection.root >= 0) {
+                // A clipped root is its whole rim or cap (U's zero, G's source).
+                const Endpoint& end = detection.endpoints[std::size_t(detection.root)];
+                if ((end.kind == EndpointKind::loop || end.kind == EndpointKind::flat_cap) &&
+                    end.vertices.size() > 1) {
+                    source_set = end.vertices;
+                    set_kind = end.kind == EndpointKind::loop ? "loop" : "cap";
+                }
+            }
             if (root < 0) {
                 // The one fallback rule: the vertex farthest from the vertex centroid.
                 Eigen::Index far = 0;
@@ -205,11 +219,17 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         }
         if (c == 0) {
             p.root_source = source;
+            p.source_kind = set_kind;
+            p.source_vertices = source_set.empty() ? 1 : int(source_set.size());
+            for (const int v : source_set) {
+                p.source_set.push_back(comp.to_global(v));
+            }
         }
         report("factorizing", base + 0.45f * span);
         comp.solver = std::make_unique<UCoordinateSolver>(comp.part, options.u);
         report("solving U", base + 0.85f * span);
-        const UResult u = comp.solver->solve(root);
+        const UResult u =
+            source_set.empty() ? comp.solver->solve(root) : comp.solver->solve(source_set);
         for (Eigen::Index v = 0; v < comp.part.V.rows(); ++v) {
             const int g = comp.to_global(int(v));
             p.G[g] = u.G[v];

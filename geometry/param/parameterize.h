@@ -6,6 +6,9 @@
 // `demo`, `bench`, the Python module and the tests all call parameterize(); nothing else picks a
 // root.
 //
+// Source: an automatic root on a boundary loop or a flat cap is that whole loop or cap (G from
+// all of it, U = 0 on all of it: UCoordinateSolver::solve(set)); any other root is one vertex.
+//
 // Fallback rule (a component where root detection finds no end-point, e.g. an octopus' eye or a
 // closed blob): the vertex farthest from the component's vertex centroid, reported in
 // fallback_roots and with root_source "fallback" when it is the first component's root.
@@ -57,8 +60,14 @@ public:
     std::vector<std::uint8_t> feature; ///< #V Feature codes (geometry/io/write_mesh.h)
     std::vector<int> roots;            ///< one per component
     std::string root_source;           ///< "user" | "auto" | "fallback" (of roots.front())
-    std::vector<int> endpoints;        ///< root detection's end-points (components with auto roots)
-    std::vector<int> fallback_roots;   ///< roots chosen by the fallback rule
+    /// The heat source of roots.front()'s component: "loop" (an automatic root on a boundary
+    /// loop: the whole loop), "cap" (on a flat cap: the whole cap) or "vertex" (a user's vertex,
+    /// a rounded end, the fallback), and its vertex count. U = 0 on all of it.
+    std::string source_kind = "vertex";
+    int source_vertices = 1;
+    std::vector<int> source_set;     ///< the loop's or cap's vertices (empty for a vertex source)
+    std::vector<int> endpoints;      ///< root detection's end-points (components with auto roots)
+    std::vector<int> fallback_roots; ///< roots chosen by the fallback rule
     std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1), ascending
     std::vector<int> branch_points;     ///< branch points from U, ascending
     UCriticalPoints critical;           ///< of U, over all components

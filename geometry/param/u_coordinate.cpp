@@ -163,14 +163,26 @@ double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G, int sourc
 }
 
 UResult UCoordinateSolver::solve(int source) const {
+    return solve(std::vector<int>{source});
+}
+
+UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
     const auto t_start = Clock::now();
+    if (sources.empty()) {
+        throw InvalidInput("U needs at least one source vertex");
+    }
     UResult r;
+    const int source = sources.front();
     r.source = source;
+    const bool set = sources.size() > 1;
+    if (set) {
+        r.source_set = sources;
+    }
     const Eigen::MatrixX3i& F = heat_->faces();
     const Eigen::Index n = V_.rows();
 
     auto t0 = Clock::now();
-    r.G = heat_->distance(source); // validates source
+    r.G = set ? heat_->distance(sources, true) : heat_->distance(source); // validates the sources
     r.timings.geodesic = ms_since(t0);
 
     t0 = Clock::now();
@@ -180,8 +192,10 @@ UResult UCoordinateSolver::solve(int source) const {
             gradG.row(f).setZero(); // faces of other components
         }
     }
-    // Rim faces (clipped ends) trust ∇G, but not on the loop through the source (constructor).
-    const int source_loop = vertex_loop_.empty() ? -1 : vertex_loop_[static_cast<size_t>(source)];
+    // Rim faces (clipped ends) trust ∇G, but not on the loop through a source vertex, where ∇G
+    // runs along the rim (constructor). A source set (a whole loop) sends ∇G across its rim.
+    const int source_loop =
+        vertex_loop_.empty() || set ? -1 : vertex_loop_[static_cast<size_t>(source)];
     Eigen::VectorXd rim_anisotropy;
     if (!vertex_loop_.empty()) {
         rim_anisotropy = anisotropy_;
@@ -201,7 +215,10 @@ UResult UCoordinateSolver::solve(int source) const {
     if (options_.isotropic_blend) {
         // direction_field.h: the smoothing's sign choices and the source, decided again.
         r.Z = orient_field(r.Z, gradG, anisotropy);
-        steer_to_source(r.Z, gradG, F, r.G, source_zone_radius(r.G, source));
+        // A set is a vessel end's cross-section (a rim or a cap): only the smoothing's reach.
+        steer_to_source(r.Z, gradG, F, r.G,
+                        set ? kSourceZoneEdges * heat_->mean_edge_length()
+                            : source_zone_radius(r.G, source));
     }
     r.timings.field = ms_since(t0);
 
@@ -212,7 +229,8 @@ UResult UCoordinateSolver::solve(int source) const {
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         active[static_cast<size_t>(f)] = std::isfinite(r.G[F(f, 0)]) ? 1 : 0;
     }
-    r.U = heat_->solve_potential(r.Z, active);
+    // A set is U's zero (Dirichlet); a vertex source fixes the constant.
+    r.U = heat_->solve_potential(r.Z, active, set ? sources : std::vector<int>{});
     const double u0 = r.U[source];
     double max_g = 0.0, max_u = -std::numeric_limits<double>::infinity();
     for (Eigen::Index v = 0; v < n; ++v) {

@@ -43,9 +43,10 @@ struct UTimings {
 };
 
 struct UResult {
-    int source = -1;
-    Eigen::VectorXd G; ///< #V geodesic distance from the source
-    Eigen::VectorXd U; ///< #V, U(source) = 0, max U = max G
+    int source = -1;             ///< the source vertex (a set's first vertex)
+    std::vector<int> source_set; ///< the source set (empty for one vertex)
+    Eigen::VectorXd G;           ///< #V geodesic distance from the source
+    Eigen::VectorXd U;           ///< #V, U(source) = 0, max U = max G
     /// #F×3 minimal-curvature directions (unoriented); compute_u fills it, UCoordinateSolver::solve
     /// leaves it empty (the solver's min_curvature_directions() holds it, without a copy).
     Eigen::MatrixX3d C;
@@ -61,6 +62,11 @@ public:
 
     /// U for `source` (back-substitutions + O(n)). Throws InvalidInput if out of range.
     [[nodiscard]] UResult solve(int source) const;
+    /// U from a source set (a boundary loop or a cap, ../shared/DESIGN.md "source"): G from all
+    /// of it, U = 0 on all of it (HeatGeodesicSolver::solve_potential's Dirichlet variant: one
+    /// numeric refactorization per new set). One vertex is solve(int). Throws InvalidInput for
+    /// an empty set or a vertex out of range.
+    [[nodiscard]] UResult solve(const std::vector<int>& sources) const;
 
     /// Time the constructor spent: geodesic = operators + factorizations, curvature = C.
     [[nodiscard]] const UTimings& setup_timings() const { return setup_; }

@@ -125,3 +125,42 @@ TEST(Parameterize, ABlobGetsTheFallbackRootAndEachComponentItsOwn) {
 }
 
 } // namespace
+
+namespace ramus::geometry {
+namespace {
+
+// The source as a set (issue 13): an automatic root on a boundary loop is that whole loop — U
+// and G are 0 on all of it (constant on the inlet), U has one minimum region and is ≥ 0; a
+// source inside a vessel stays one vertex with one minimum.
+TEST(Parameterize, OpenRootIsItsWholeLoopAndInteriorSourcesOneMinimum) {
+    for (const TubeShape shape : {TubeShape::y, TubeShape::binary3}) {
+        TubeTreeOptions options;
+        options.target_triangles = 10000;
+        options.open_end_indices = {0}; // the root's end is clipped open
+        const TubeTree tree = make_tube_tree(shape, options);
+        const Parameterization p = parameterize(tree.mesh);
+        ASSERT_EQ(p.source_kind, "loop");
+        ASSERT_GT(p.source_vertices, 8);
+        ASSERT_EQ(int(p.source_set.size()), p.source_vertices);
+        for (const int v : p.source_set) {
+            EXPECT_EQ(p.U[v], 0.0);
+            EXPECT_EQ(p.G[v], 0.0);
+        }
+        EXPECT_GE(p.U.minCoeff(), 0.0);
+        EXPECT_EQ(p.critical.minima, 1);
+        EXPECT_EQ(p.critical.maxima, int(tree.tips.size()));
+        EXPECT_EQ(p.feature_endpoints.size(), tree.tips.size());
+        // A source half-way along the tree: one vertex, U = 0 there only, one minimum.
+        Eigen::Index mid = 0;
+        (p.G.array() - 0.4 * p.G.maxCoeff()).abs().minCoeff(&mid);
+        const Parameterization q = p.reroot(int(mid));
+        EXPECT_EQ(q.source_kind, "vertex");
+        EXPECT_TRUE(q.source_set.empty());
+        EXPECT_EQ(q.U[mid], 0.0);
+        EXPECT_GE(q.U.minCoeff(), 0.0);
+        EXPECT_EQ(q.critical.minima, 1) << "interior source " << mid;
+    }
+}
+
+} // namespace
+} // namespace ramus::geometry

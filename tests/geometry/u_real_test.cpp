@@ -44,6 +44,14 @@ TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
     const Parameterization p = parameterize(mesh, options);
     ASSERT_EQ(p.roots.size(), 1u);
     EXPECT_EQ(p.U[p.roots[0]], 0.0);
+    // A clipped root is its whole loop or cap: U = 0 on all of it (issue 13, source as a set).
+    EXPECT_EQ(p.source_vertices, p.source_set.empty() ? 1 : int(p.source_set.size()));
+    for (const int v : p.source_set) {
+        EXPECT_EQ(p.U[v], 0.0) << v;
+        EXPECT_EQ(p.G[v], 0.0) << v;
+    }
+    std::printf("[u-real] %s source %s (%d vertices)\n", c.name, p.source_kind.c_str(),
+                p.source_vertices);
     const double max_u = p.U.maxCoeff();
     EXPECT_GE(p.U.minCoeff(), c.min_u * max_u);
     print_case(c.name, "auto root", p.critical, p.U.minCoeff() / max_u);
@@ -64,12 +72,11 @@ TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
 INSTANTIATE_TEST_SUITE_P(
     RealMeshes, URealMesh,
     ::testing::Values(
-        UCase{"aorta_bifurcation_closed", 1, 0.5, 1}, UCase{"aorta_bifurcation_open", 2, 0.5, 1},
+        UCase{"aorta_bifurcation_closed", 1, 0.5, 1}, UCase{"aorta_bifurcation_open", 1, 0.5, 1},
         UCase{"aortic_arch_open", 1, 0.5, 1}, UCase{"carotid_bifurcation_open", 1, 0.5, 1},
         UCase{"cerebral_tree_open", 1, 0.5, 1}, UCase{"coronary_aneurysms_capped", 1, 0.5, 1},
-        UCase{"coronary_tree_closed", 5, 0.0, 0, -0.0012}, // measured −0.0009
-        UCase{"fertility", 1, 0.0, 0}, UCase{"octopus", 2, 0.0, 0},
-        UCase{"pulmonary_tree_capped", 2, 0.5, 2}),
+        UCase{"coronary_tree_closed", 1, 0.0, 0}, UCase{"fertility", 1, 0.0, 0},
+        UCase{"octopus", 2, 0.0, 0}, UCase{"pulmonary_tree_capped", 2, 0.5, 4}),
     [](const ::testing::TestParamInfo<UCase>& info) { return std::string(info.param.name); });
 
 } // namespace

@@ -102,8 +102,7 @@ nlohmann::json param_report_json(const ParamResult& r) {
     report["root"] = {{"vertex", root},
                       {"position", root >= 0 ? position(root) : json::array()},
                       {"source", p.root_source}};
-    // The heat source is the root vertex (a boundary loop or cap as the source is issue 13's).
-    report["source"] = {{"kind", "vertex"}, {"vertices", 1}};
+    report["source"] = {{"kind", p.source_kind}, {"vertices", p.source_vertices}};
     report["u_critical"] = {{"minima", p.critical.minima},
                             {"maxima", p.critical.maxima},
                             {"saddles", p.critical.saddles}};
