@@ -24,8 +24,10 @@
 //     (U < 0) or a second minimum sat on that ring. steer_to_source makes Z = ∇G/|∇G| there.
 //   - G itself was not a distance on needle meshes (coronary_tree_closed, octopus): the heat
 //     method now runs on the intrinsic Delaunay triangulation (heat_geodesic.h).
-// Left: needles' negative cotan weights in U's own Poisson solve still give coronary_tree_closed
-// one-ring minima and U down to −0.09% of max U (HeatGeodesicOptions::intrinsic_potential).
+//   - A vertex source on an open rim: ∇G runs along the rim; an automatic root there is the
+//     whole loop instead (parameterize.h), and other rims (outlets, one-sided curvature) take ∇G.
+// Left: one weak minimum mid-branch on pulmonary_tree_capped (U = 0.43·max U, its neighbours
+// 0.02–0.17% of max U higher) and one on octopus; interior sources on pulmonary_tree_capped 4.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
