@@ -81,8 +81,7 @@ struct HeatGeodesicOptions {
     double intrinsic_poisson_fraction = kIntrinsicPoissonFraction;
     /// U's potential (solve_potential, solve_poisson) on φ's intrinsic Poisson matrix too (one
     /// factorization less), Z's line integrals carried through the flips. Off by default: on a
-    /// generated binary tree (13% of its faces flipped) U gains a second minimum mid-branch;
-    /// on the real meshes it changes no minimum count.
+    /// generated binary tree (13% of its faces flipped) U gains a second minimum mid-branch.
     bool intrinsic_potential = false;
     /// Run the (independent) factorizations on two threads; results are identical either way.
     bool parallel = true;
