@@ -257,7 +257,8 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     std::vector<int> maxima = out.maxima;
     std::vector<double> saddle_radius;
     const std::vector<double> saddle_reach = keep_far(saddles, &saddle_radius);
-    const std::vector<double> maximum_reach = keep_far(maxima);
+    std::vector<double> maximum_radius;
+    const std::vector<double> maximum_reach = keep_far(maxima, &maximum_radius);
     // A saddle right at an open rim is the rim's doing, not a junction's: an oblique clip bends
     // the isolines into one next to the rim's highest point, and noise on the rim makes more (a
     // real junction lies a tube radius or more from any clip). A saddle is at a rim when nearer
@@ -308,9 +309,10 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     }();
     // A maximum next to a saddle is one of a cancelling pair U's noise creates (a real tip lies
     // a branch length from any junction; a split tip is two maxima and a saddle between them).
-    // Pairs are cancelled as in persistence: candidate (maximum, saddle) pairs within reach, the
-    // least persistent (smallest U difference) first, each maximum and saddle in one pair at
-    // most; both of a pair are dropped. Not a maximum on a boundary loop: the loop is a clipped
+    // Pairs are cancelled as in persistence: candidate (maximum, saddle) pairs within reach whose
+    // U difference is below pair_persistence local radii (a short real branch rises further),
+    // the least persistent first, each maximum and saddle in one pair at most; both of a pair
+    // are dropped. Not a maximum on a boundary loop: the loop is a clipped
     // end whatever U does next to it (an oblique clip bends the isolines into a spurious saddle
     // there).
     std::vector<char> saddle_paired(saddles.size(), 0);
@@ -328,9 +330,11 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                 continue;
             }
             for (std::size_t j = 0; j < saddles.size(); ++j) {
+                const double persistence = std::abs(U[maxima[i]] - U[saddles[j]]);
                 if ((mesh.V.row(maxima[i]) - mesh.V.row(saddles[j])).norm() <=
-                    std::max(maximum_reach[i], saddle_reach[j])) {
-                    pairs.push_back({std::abs(U[maxima[i]] - U[saddles[j]]), i, j});
+                        std::max(maximum_reach[i], saddle_reach[j]) &&
+                    persistence < options.pair_persistence * maximum_radius[i]) {
+                    pairs.push_back({persistence, i, j});
                 }
             }
         }

@@ -24,8 +24,9 @@
 //    the loop through the source (U's minimum) is the root's end and gives no end-point; a
 //    saddle cluster represented by a saddle within rim_exclusion radii of a boundary vertex is
 //    the rim's (an oblique clip, noise along the rim), not a branch point;
-//  - a maximum off the boundary within reach of a saddle is one of a cancelling pair U's noise
-//    creates, and is dropped.
+//  - a maximum off the boundary within reach of a saddle, less than pair_persistence radii
+//    above it, is one of a cancelling pair U's noise creates: the pair is dropped (least
+//    persistent pairs first, each feature in one pair).
 //
 // Input: a manifold triangle mesh (#V×3, #F×3) and U (#V, finite where defined; +inf marks
 // vertices of other components and is ignored).
@@ -48,6 +49,10 @@ struct UFeatureOptions {
     /// Saddles nearer to a boundary vertex than this × local tube radius are dropped: an open
     /// rim (oblique clip, noise along it) makes saddles next to it, a junction lies farther.
     double rim_exclusion = 0.5;
+    /// A maximum and a saddle within reach cancel when U rises less than this × the local tube
+    /// radius between them: noise and split tips rise a fraction of a radius, a short side
+    /// branch its length.
+    double pair_persistence = 1.0;
 };
 
 struct UFeatures {
