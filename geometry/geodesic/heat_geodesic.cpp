@@ -248,10 +248,27 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         std::copy(values.begin(), values.end(), variant.matrix.valuePtr());
     };
     keep(dirichlet_u_, poisson_intrinsic_);
-    jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, poisson_intrinsic_)); });
+    // With a source-set hint the first solve needs only the set's Dirichlet variants: they are
+    // factorized here, and U's Neumann matrix when a vertex source first needs it (poisson()).
+    std::vector<int> hint = options.source_set;
+    std::sort(hint.begin(), hint.end());
+    hint.erase(std::unique(hint.begin(), hint.end()), hint.end());
+    for (const int v : hint) {
+        if (v < 0 || v >= n) {
+            throw InvalidInput("source set vertex " + std::to_string(v) + " out of range");
+        }
+    }
+    if (hint.size() > 1) {
+        jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, false); });
+    } else {
+        jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, poisson_intrinsic_)); });
+    }
     if (phi_intrinsic && !poisson_intrinsic_) {
         jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
         keep(dirichlet_phi_, true);
+        if (hint.size() > 1) {
+            jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, true); });
+        }
     }
     if (want_neumann || options.boundary == HeatBoundary::average) {
         jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false)); });
@@ -476,7 +493,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         }
         phi = dirichlet_factor(set, true).solve(-div);
     } else {
-        phi = (poisson_phi_ ? poisson_phi_ : poisson_)->solve(-div);
+        phi = poisson_phi_ ? poisson_phi_->solve(-div) : poisson().solve(-div);
     }
     // Other components get +inf; the shift uses the sources' own components.
     const std::vector<int>& comp = components_;
@@ -509,12 +526,23 @@ Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) co
     if (rhs.size() != vertex_count()) {
         throw InvalidInput("Poisson right-hand side has the wrong length");
     }
-    return poisson_->solve(-rhs);
+    return poisson().solve(-rhs);
+}
+
+const SharedPatternLdlt& HeatGeodesicSolver::poisson() const {
+    if (!poisson_) {
+        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
+        factor->factorize(dirichlet_u_.matrix.valuePtr());
+        poisson_ = std::move(factor);
+    }
+    return *poisson_;
 }
 
 const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<int>& zero,
                                                               bool phi) const {
-    const DirichletVariant& variant = phi && poisson_phi_ ? dirichlet_phi_ : dirichlet_u_;
+    // (Not poisson_phi_: that one may still be factorizing on the other constructor thread.)
+    const DirichletVariant& variant =
+        phi && dirichlet_phi_.matrix.nonZeros() > 0 ? dirichlet_phi_ : dirichlet_u_;
     if (variant.factor && variant.set == zero) {
         return *variant.factor;
     }
@@ -614,7 +642,7 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         }
         return dirichlet_factor(set, false).solve(-rhs);
     }
-    return poisson_->solve(-rhs);
+    return poisson().solve(-rhs);
 }
 
 Eigen::VectorXd heat_geodesic(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {

@@ -85,6 +85,11 @@ struct HeatGeodesicOptions {
     bool intrinsic_potential = false;
     /// Run the (independent) factorizations on two threads; results are identical either way.
     bool parallel = true;
+    /// The source set the first solve will use (an automatic root's loop or cap): its Dirichlet
+    /// variants are factorized with the others and U's Neumann Poisson matrix only when a vertex
+    /// source first needs it (one factorization less for `ramus param`; the first reroot pays
+    /// it). Results are the same with or without the hint.
+    std::vector<int> source_set;
 };
 
 /// Milliseconds spent in the constructor, per stage.
@@ -200,7 +205,10 @@ private:
     // The heat method's factors (intrinsic where flips happened) and the one Poisson factor of
     // φ and U (intrinsic where poisson_intrinsic_).
     // poisson_ is U's (solve_poisson, solve_potential) and φ's unless poisson_phi_ is set.
-    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_, poisson_phi_;
+    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_phi_;
+    mutable std::unique_ptr<SharedPatternLdlt> poisson_; // factorized by poisson() when deferred
+    /// U's Neumann Poisson factor (factorized on first use after a source-set hint).
+    [[nodiscard]] const SharedPatternLdlt& poisson() const;
     bool poisson_intrinsic_ = false;
     // Intrinsic faces that replace input faces in the normalize step (empty: none changed), the
     // input face slot of each.

@@ -226,7 +226,9 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
             }
         }
         report("factorizing", base + 0.45f * span);
-        comp.solver = std::make_unique<UCoordinateSolver>(comp.part, options.u);
+        UOptions u_options = options.u;
+        u_options.heat.source_set = source_set;
+        comp.solver = std::make_unique<UCoordinateSolver>(comp.part, u_options);
         report("solving U", base + 0.85f * span);
         const UResult u =
             source_set.empty() ? comp.solver->solve(root) : comp.solver->solve(source_set);

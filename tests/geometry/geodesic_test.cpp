@@ -4,11 +4,13 @@
 // geodesics on real meshes: geodesic_reference_test.cpp).
 #include "geometry/error.h"
 #include "geometry/geodesic/heat_geodesic.h"
+#include "geometry/operators/gradient.h"
 #include "geometry/shapes/primitives.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace ramus::geometry {
 namespace {
@@ -153,6 +155,40 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
                                           make_cylinder(r, 1.0, segments, 50, false).F);
     (void)short_solver.distance(0);
     EXPECT_EQ(short_solver.last_solve_timings().passes, 1);
+}
+
+// A source set's distance is 0 on all of it (Dirichlet φ), U's potential with a zero set is 0
+// there; the constructor's source-set hint (factorize the set's variants up front, the Neumann
+// Poisson matrix on first use) changes no value.
+TEST(HeatGeodesic, SourceSetIsZeroAndTheHintChangesNothing) {
+    const Mesh m = make_bent_tube(0.5, 3.0, 1.5, M_PI / 2, 24, false, 4);
+    std::vector<int> ring; // the first open ring: a boundary loop
+    for (int v = 0; v < 24; ++v) {
+        ring.push_back(v);
+    }
+    HeatGeodesicOptions hinted;
+    hinted.source_set = ring;
+    const HeatGeodesicSolver plain(m.V, m.F), with_hint(m.V, m.F, hinted);
+    const Eigen::VectorXd a = plain.distance(ring, true), b = with_hint.distance(ring, true);
+    for (const int v : ring) {
+        EXPECT_EQ(a[v], 0.0);
+    }
+    EXPECT_GT(a.minCoeff(), -1e-12);
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12 * a.maxCoeff());
+    Eigen::MatrixX3d Z = face_gradient_from_basis(plain.gradient_basis(), m.F, a);
+    const std::vector<char> active(static_cast<size_t>(m.F.rows()), 1);
+    const Eigen::VectorXd u = plain.solve_potential(Z, active, ring);
+    const Eigen::VectorXd w = with_hint.solve_potential(Z, active, ring);
+    for (const int v : ring) {
+        EXPECT_EQ(u[v], 0.0);
+    }
+    // The potential of ∇G with G's own zero set is G.
+    EXPECT_LT((u - a).cwiseAbs().maxCoeff(), 1e-6 * a.maxCoeff());
+    EXPECT_LT((u - w).cwiseAbs().maxCoeff(), 1e-12 * a.maxCoeff());
+    // A vertex source afterwards: the deferred Neumann factorization.
+    const Eigen::VectorXd c = plain.distance(100), d = with_hint.distance(100);
+    EXPECT_LT((c - d).cwiseAbs().maxCoeff(), 1e-12 * c.maxCoeff());
+    EXPECT_THROW((void)plain.solve_potential(Z, active, {int(m.V.rows())}), InvalidInput);
 }
 
 TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
