@@ -107,6 +107,30 @@ TEST_F(ParamCli, WritesThePlyAndTheReportOfTheDesign) {
     }
 }
 
+// An automatic root on a flat cap (the tube's fan caps are planar discs) is the whole cap: the
+// report says so and U and G are 0 on exactly that many vertices.
+TEST_F(ParamCli, AutomaticRootOnAFlatCapIsTheWholeCap) {
+    const auto out = dir_ / "auto.ply", report = dir_ / "auto.json";
+    ASSERT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --out " + out.string() +
+                        " --report " + report.string()),
+              0);
+    std::ifstream in(report);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["root"]["source"].get<std::string>(), "auto");
+    EXPECT_EQ(j["source"]["kind"].get<std::string>(), "cap");
+    const int count = j["source"]["vertices"].get<int>();
+    EXPECT_GT(count, 24); // the rim and the centre at least
+    const geometry::Mesh written = geometry::read_mesh(out);
+    const Eigen::VectorXd& U = written.vertex_fields.at("u");
+    const Eigen::VectorXd& G = written.vertex_fields.at("geodesic");
+    EXPECT_EQ((U.array() == 0.0).count(), count);
+    EXPECT_EQ((G.array() == 0.0).count(), count);
+    EXPECT_GE(U.minCoeff(), 0.0);
+    EXPECT_EQ(j["u_critical"]["minima"].get<int>(), 1);
+    EXPECT_EQ(j["u_critical"]["maxima"].get<int>(), 1);
+    EXPECT_EQ(j["features"]["endpoints"].size(), 1u);
+}
+
 TEST_F(ParamCli, BadRootIsOneErrorLine) {
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root abc"), 1);
