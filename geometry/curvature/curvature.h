@@ -16,6 +16,11 @@
 
 namespace ramus::geometry {
 
+/// A vertex whose larger absolute principal curvature is below kPlanarCurvature / (bounding-box
+/// diagonal) — flatter than a tube a quarter of the mesh wide, e.g. a flat cap's disc — says
+/// nothing about the local tube radius (u_features, the U source zone).
+inline constexpr double kPlanarCurvature = 4.0;
+
 struct Curvature {
     Eigen::VectorXd k_min, k_max; ///< #V, principal curvatures, k_min ≤ k_max
     Eigen::MatrixX3d dir_min;     ///< #V×3 unit tangent direction of k_min

@@ -182,7 +182,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         // wide) say nothing about the tube: they are skipped, and the neighbourhood doubles
         // (up to 16×) until enough wall vertices are in it — a wide flat cap's centre is many
         // edges from its wall.
-        const double kappa_floor = 4.0 / diagonal;
+        const double kappa_floor = kPlanarCurvature / diagonal;
         for (const int v : features) {
             double hood = options.curvature_neighbourhood * edge;
             for (int grow = 0;; ++grow, hood *= 2.0) {
@@ -315,14 +315,13 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     // are dropped. Not a maximum on a boundary loop: the loop is a clipped
     // end whatever U does next to it (an oblique clip bends the isolines into a spurious saddle
     // there).
-    std::vector<char> saddle_paired(saddles.size(), 0);
     {
         struct Pair {
             double persistence;
             std::size_t maximum, saddle;
         };
         std::vector<Pair> pairs;
-        std::vector<char> drop(maxima.size(), 0);
+        std::vector<char> drop(maxima.size(), 0), saddle_paired(saddles.size(), 0);
         for (std::size_t i = 0; i < maxima.size(); ++i) {
             const int loop = loop_of[static_cast<std::size_t>(maxima[i])];
             if (loop >= 0) {
@@ -349,28 +348,20 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                 saddle_paired[pr.saddle] = 1;
             }
         }
-        std::vector<int> kept;
-        std::vector<double> reach;
-        for (std::size_t i = 0; i < maxima.size(); ++i) {
-            if (!drop[i]) {
-                kept.push_back(maxima[i]);
-                reach.push_back(maximum_reach[i]);
+        // The unpaired features and their reach.
+        auto unpaired = [](std::vector<int>& features, const std::vector<double>& reach,
+                           const std::vector<char>& paired, std::vector<double>& kept_reach) {
+            std::vector<int> kept;
+            for (std::size_t i = 0; i < features.size(); ++i) {
+                if (!paired[i]) {
+                    kept.push_back(features[i]);
+                    kept_reach.push_back(reach[i]);
+                }
             }
-        }
-        maxima = std::move(kept);
-        maximum_reach_kept = std::move(reach);
-    }
-    {
-        std::vector<int> kept;
-        std::vector<double> reach;
-        for (std::size_t j = 0; j < saddles.size(); ++j) {
-            if (!saddle_paired[j]) {
-                kept.push_back(saddles[j]);
-                reach.push_back(saddle_reach[j]);
-            }
-        }
-        saddles = std::move(kept);
-        saddle_reach_kept = std::move(reach);
+            features = std::move(kept);
+        };
+        unpaired(maxima, maximum_reach, drop, maximum_reach_kept);
+        unpaired(saddles, saddle_reach, saddle_paired, saddle_reach_kept);
     }
     for (const auto& group : cluster(mesh, saddles, saddle_reach_kept)) {
         Eigen::RowVector3d centroid = Eigen::RowVector3d::Zero();

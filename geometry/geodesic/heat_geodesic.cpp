@@ -22,6 +22,13 @@ namespace ramus::geometry {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// A vertex set as the Dirichlet caches key it.
+std::vector<int> sorted_unique(std::vector<int> v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return v;
+}
+
 double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -123,13 +130,13 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
             intrinsic = intrinsic_heat_operators(V, F, L_, T);
             face_changed_ = std::move(intrinsic->face_changed);
             intrinsic_faces_ = std::move(intrinsic->faces);
-            for (Eigen::Index f = 0; f < F.rows(); ++f) {
-                if (face_changed_[f]) {
-                    changed_slots_.push_back(static_cast<int>(f));
-                }
-            }
             if (options.intrinsic_potential) {
                 // What solve_potential needs to carry Z's 1-form through the flips.
+                for (Eigen::Index f = 0; f < F.rows(); ++f) {
+                    if (face_changed_[f]) {
+                        changed_slots_.push_back(static_cast<int>(f));
+                    }
+                }
                 one_form_.input_edges = std::move(T.input_edges);
                 one_form_.input_tail = std::move(T.input_tail);
                 one_form_.input_head = std::move(T.input_head);
@@ -225,9 +232,9 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         }
         return values;
     };
-    auto factor = [&](std::unique_ptr<SharedPatternLdlt>& out, const std::vector<double>& values) {
+    auto factor = [&](std::unique_ptr<SharedPatternLdlt>& out, const double* values) {
         out = std::make_unique<SharedPatternLdlt>(ordering);
-        out->factorize(values.data());
+        out->factorize(values);
     };
     // The independent factorizations, taken in turn by up to two threads: U's Poisson matrix
     // (input mesh), the heat step(s), and φ's own Poisson matrix where it is the intrinsic one.
@@ -248,11 +255,12 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         std::copy(values.begin(), values.end(), variant.matrix.valuePtr());
     };
     keep(dirichlet_u_, poisson_intrinsic_);
+    if (phi_intrinsic && !poisson_intrinsic_) {
+        keep(dirichlet_phi_, true);
+    }
     // With a source-set hint the first solve needs only the set's Dirichlet variants: they are
     // factorized here, and U's Neumann matrix when a vertex source first needs it (poisson()).
-    std::vector<int> hint = options.source_set;
-    std::sort(hint.begin(), hint.end());
-    hint.erase(std::unique(hint.begin(), hint.end()), hint.end());
+    const std::vector<int> hint = sorted_unique(options.source_set);
     for (const int v : hint) {
         if (v < 0 || v >= n) {
             throw InvalidInput("source set vertex " + std::to_string(v) + " out of range");
@@ -261,20 +269,19 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     if (hint.size() > 1) {
         jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, false); });
     } else {
-        jobs.emplace_back([&] { factor(poisson_, combine(-1.0, eps, poisson_intrinsic_)); });
+        jobs.emplace_back([this] { (void)poisson(); });
     }
     if (phi_intrinsic && !poisson_intrinsic_) {
-        jobs.emplace_back([&] { factor(poisson_phi_, combine(-1.0, eps, true)); });
-        keep(dirichlet_phi_, true);
+        jobs.emplace_back([&] { factor(poisson_phi_, dirichlet_phi_.matrix.valuePtr()); });
         if (hint.size() > 1) {
             jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, true); });
         }
     }
     if (want_neumann || options.boundary == HeatBoundary::average) {
-        jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false)); });
+        jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false).data()); });
     }
     if (want_dirichlet) {
-        jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true)); });
+        jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true).data()); });
     }
     std::atomic<size_t> next{0};
     std::vector<std::exception_ptr> errors(jobs.size());
@@ -485,9 +492,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     Eigen::VectorXd phi;
     if (zero_on_sources && sources.size() > 1) {
         // φ = 0 on the whole set (Dirichlet on φ's Poisson matrix): the distance to the set.
-        std::vector<int> set = sources;
-        std::sort(set.begin(), set.end());
-        set.erase(std::unique(set.begin(), set.end()), set.end());
+        const std::vector<int> set = sorted_unique(sources);
         for (const int v : set) {
             div[v] = 0.0;
         }
@@ -634,9 +639,7 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         }
     }
     if (!zero.empty()) {
-        std::vector<int> set = zero;
-        std::sort(set.begin(), set.end());
-        set.erase(std::unique(set.begin(), set.end()), set.end());
+        const std::vector<int> set = sorted_unique(zero);
         for (const int v : set) {
             rhs[v] = 0.0;
         }

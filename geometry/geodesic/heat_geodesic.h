@@ -210,8 +210,8 @@ private:
     /// U's Neumann Poisson factor (factorized on first use after a source-set hint).
     [[nodiscard]] const SharedPatternLdlt& poisson() const;
     bool poisson_intrinsic_ = false;
-    // Intrinsic faces that replace input faces in the normalize step (empty: none changed), the
-    // input face slot of each.
+    // Intrinsic faces that replace input faces in the normalize step (empty: none changed) and,
+    // with intrinsic_potential, the input face slot of each.
     std::vector<char> face_changed_;
     std::vector<IntrinsicFace> intrinsic_faces_;
     std::vector<int> changed_slots_;

@@ -98,7 +98,6 @@ Parameterization Parameterization::reroot(int vertex, bool features) const {
     if (c == 0) {
         out.root_source = "user";
         out.source_kind = "vertex";
-        out.source_vertices = 1;
         out.source_set.clear();
     }
     out.timings = {};
@@ -220,7 +219,6 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         if (c == 0) {
             p.root_source = source;
             p.source_kind = set_kind;
-            p.source_vertices = source_set.empty() ? 1 : int(source_set.size());
             for (const int v : source_set) {
                 p.source_set.push_back(comp.to_global(v));
             }

@@ -62,9 +62,8 @@ public:
     std::string root_source;           ///< "user" | "auto" | "fallback" (of roots.front())
     /// The heat source of roots.front()'s component: "loop" (an automatic root on a boundary
     /// loop: the whole loop), "cap" (on a flat cap: the whole cap) or "vertex" (a user's vertex,
-    /// a rounded end, the fallback), and its vertex count. U = 0 on all of it.
+    /// a rounded end, the fallback). U = 0 on all of it.
     std::string source_kind = "vertex";
-    int source_vertices = 1;
     std::vector<int> source_set;     ///< the loop's or cap's vertices (empty for a vertex source)
     std::vector<int> endpoints;      ///< root detection's end-points (components with auto roots)
     std::vector<int> fallback_roots; ///< roots chosen by the fallback rule
@@ -73,6 +72,10 @@ public:
     UCriticalPoints critical;           ///< of U, over all components
     ParameterizeTimings timings;
 
+    /// The source's vertex count (1 for a vertex source).
+    [[nodiscard]] int source_vertices() const {
+        return source_set.empty() ? 1 : static_cast<int>(source_set.size());
+    }
     /// U and G from a new source vertex: the vertex's component is solved again on its kept
     /// factorizations (others are unchanged), its features recomputed when `features`. Throws
     /// InvalidInput for a vertex out of range.

@@ -2,12 +2,12 @@
 
 #include "geometry/curvature/curvature.h"
 #include "geometry/error.h"
+#include "geometry/mesh/topology.h"
 #include "geometry/operators/gradient.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <string>
@@ -82,33 +82,15 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     }
     // A clipped vessel end's rim has only one-sided curvature estimates: C there is noise (it
     // gave aorta_bifurcation_open a minimum on an outlet rim), so ∇G takes over (orient_field) —
-    // except on the loop through the source, where ∇G runs along the rim (solve()). Loops are
-    // the components of the boundary vertices joined by the faces' edges.
+    // except on the loop through the source, where ∇G runs along the rim (solve()).
     rim_loop_.assign(static_cast<size_t>(mesh.F.rows()), -1);
     if (heat_->has_boundary()) {
-        const std::vector<char>& rim = heat_->boundary_vertices();
+        const Topology topology(mesh.F, mesh.V.rows());
         vertex_loop_.assign(static_cast<size_t>(mesh.V.rows()), -1);
-        std::vector<int> parent(static_cast<size_t>(mesh.V.rows()));
-        for (size_t v = 0; v < parent.size(); ++v) {
-            parent[v] = static_cast<int>(v);
-        }
-        auto find = [&](int v) {
-            while (parent[static_cast<size_t>(v)] != v) {
-                v = parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[v])];
-            }
-            return v;
-        };
-        for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-            for (int k = 0; k < 3; ++k) {
-                const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-                if (rim[a] && rim[b]) {
-                    parent[static_cast<size_t>(find(a))] = find(b);
-                }
-            }
-        }
-        for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
-            if (rim[v]) {
-                vertex_loop_[static_cast<size_t>(v)] = find(static_cast<int>(v));
+        const auto& loops = topology.boundary_loops();
+        for (size_t l = 0; l < loops.size(); ++l) {
+            for (const int v : loops[l]) {
+                vertex_loop_[static_cast<size_t>(v)] = static_cast<int>(l);
             }
         }
         for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
@@ -135,9 +117,9 @@ double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G, int sourc
         }
     }
     // The vessel radius 1/κ: the median over the curved vertices near the source (a flat cap's
-    // disc, κ below 4 / bounding-box diagonal, says nothing), widening the neighbourhood until a
-    // quarter of it is curved (as u_features does).
-    const double flat = 4.0 / diagonal_;
+    // disc says nothing: kPlanarCurvature), widening the neighbourhood until a quarter of it is
+    // curved (as u_features does).
+    const double flat = kPlanarCurvature / diagonal_;
     std::vector<double> k;
     for (double reach = near; reach <= 16.0 * near; reach *= 2.0) {
         k.clear();

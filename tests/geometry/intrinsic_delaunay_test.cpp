@@ -158,6 +158,17 @@ void expect_flat_lengths(const Mesh& m, const IntrinsicTriangulation& T) {
     EXPECT_GT(unflipped_checked, 0);
 }
 
+// A flat mesh's intrinsic Delaunay triangulation: Delaunay everywhere, straight edges, the
+// input's area. Returns the report (for the flip figures the tests print).
+DelaunayReport expect_flat_and_delaunay(const Mesh& m, const IntrinsicTriangulation& T) {
+    const DelaunayReport r = check_delaunay(T);
+    EXPECT_EQ(r.violations, 0);
+    expect_flat_lengths(m, T);
+    const double area = face_areas(m.V, m.F).sum();
+    EXPECT_NEAR(total_area(T), area, 1e-10 * area);
+    return r;
+}
+
 double mean_relative_error_to_euclidean(const Mesh& m, int source, bool intrinsic) {
     HeatGeodesicOptions opt;
     opt.intrinsic_delaunay = intrinsic;
@@ -221,14 +232,10 @@ TEST(IntrinsicDelaunay, ShearedLatticeBecomesDelaunayWithStraightEdgesAndTheSame
 TEST(IntrinsicDelaunay, NeedlesInAJitteredPlaneAreFlippedAway) {
     const Mesh m = plane_with_needles();
     const IntrinsicTriangulation T = intrinsic_delaunay(m.V, m.F);
-    const DelaunayReport r = check_delaunay(T);
+    const DelaunayReport r = expect_flat_and_delaunay(m, T);
     std::printf("[idt] jittered plane with needles: %ld flips, worst α+β−π %.3g\n", T.flips,
                 r.worst);
     EXPECT_GT(T.flips, 20);
-    EXPECT_EQ(r.violations, 0);
-    expect_flat_lengths(m, T);
-    const double area = face_areas(m.V, m.F).sum();
-    EXPECT_NEAR(total_area(T), area, 1e-10 * area);
 }
 
 TEST(IntrinsicDelaunay, BoundaryEdgesAreNeverFlippedAndADelaunayMeshIsKept) {
@@ -279,14 +286,10 @@ TEST(IntrinsicDelaunay, ClosedCurvedMeshKeepsItsAreaAndEveryVertex) {
 TEST(IntrinsicDelaunay, NeedleStripsBecomeDelaunay) {
     const Mesh m = needle_strips(40, 40, 6, 0.5);
     const IntrinsicTriangulation T = intrinsic_delaunay(m.V, m.F);
-    const DelaunayReport r = check_delaunay(T);
+    const DelaunayReport r = expect_flat_and_delaunay(m, T);
     std::printf("[idt] needle strips: %ld flips, %ld interior edges, worst α+β−π %.3g\n", T.flips,
                 r.interior, r.worst);
     EXPECT_GT(T.flips, 1000);
-    EXPECT_EQ(r.violations, 0);
-    expect_flat_lengths(m, T);
-    const double area = face_areas(m.V, m.F).sum();
-    EXPECT_NEAR(total_area(T), area, 1e-10 * area);
 }
 
 TEST(IntrinsicDelaunay, HeatGeodesicOnAFlatNeedleMeshIsEuclideanOnlyWithIt) {

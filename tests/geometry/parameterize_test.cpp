@@ -140,8 +140,8 @@ TEST(Parameterize, OpenRootIsItsWholeLoopAndInteriorSourcesOneMinimum) {
         const TubeTree tree = make_tube_tree(shape, options);
         const Parameterization p = parameterize(tree.mesh);
         ASSERT_EQ(p.source_kind, "loop");
-        ASSERT_GT(p.source_vertices, 8);
-        ASSERT_EQ(int(p.source_set.size()), p.source_vertices);
+        ASSERT_GT(p.source_vertices(), 8);
+        ASSERT_EQ(int(p.source_set.size()), p.source_vertices());
         for (const int v : p.source_set) {
             EXPECT_EQ(p.U[v], 0.0);
             EXPECT_EQ(p.G[v], 0.0);

@@ -45,13 +45,13 @@ TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
     ASSERT_EQ(p.roots.size(), 1u);
     EXPECT_EQ(p.U[p.roots[0]], 0.0);
     // A clipped root is its whole loop or cap: U = 0 on all of it (issue 13, source as a set).
-    EXPECT_EQ(p.source_vertices, p.source_set.empty() ? 1 : int(p.source_set.size()));
+    EXPECT_EQ(p.source_vertices(), p.source_set.empty() ? 1 : int(p.source_set.size()));
     for (const int v : p.source_set) {
         EXPECT_EQ(p.U[v], 0.0) << v;
         EXPECT_EQ(p.G[v], 0.0) << v;
     }
     std::printf("[u-real] %s source %s (%d vertices)\n", c.name, p.source_kind.c_str(),
-                p.source_vertices);
+                p.source_vertices());
     const double max_u = p.U.maxCoeff();
     EXPECT_GE(p.U.minCoeff(), c.min_u * max_u);
     print_case(c.name, "auto root", p.critical, p.U.minCoeff() / max_u);

@@ -102,7 +102,7 @@ nlohmann::json param_report_json(const ParamResult& r) {
     report["root"] = {{"vertex", root},
                       {"position", root >= 0 ? position(root) : json::array()},
                       {"source", p.root_source}};
-    report["source"] = {{"kind", p.source_kind}, {"vertices", p.source_vertices}};
+    report["source"] = {{"kind", p.source_kind}, {"vertices", p.source_vertices()}};
     report["u_critical"] = {{"minima", p.critical.minima},
                             {"maxima", p.critical.maxima},
                             {"saddles", p.critical.saddles}};
