@@ -169,12 +169,13 @@ void validate_composite_params(const CompositeParams& p) {
 CompositeKernels::CompositeKernels(engine::Context& context) : context_(&context) {
     sampler_ = engine::create_sampler(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
     engine::DescriptorLayoutBuilder lb;
-    for (std::uint32_t i = 0; i < 9; ++i) {
+    for (std::uint32_t i = 0; i < kCompositeInputImages; ++i) {
         lb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
     }
-    lb.binding(9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
-    lb.binding(10, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
-    lb.binding(11, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    lb.binding(kTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+               VK_SHADER_STAGE_COMPUTE_BIT);
+    lb.binding(kOutputBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
+    lb.binding(kUniformBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
     layout_ = lb.build(context);
     composite_ = engine::ComputePipelineBuilder()
                      .shader("composite.comp")
@@ -215,18 +216,19 @@ void CompositeKernels::begin_frame() {
     pools_[frame_].reset();
 }
 
-VkDescriptorSet CompositeKernels::composite_set(const std::array<VkImageView, 10>& views,
-                                                const void* uniforms, std::size_t bytes) {
+VkDescriptorSet
+CompositeKernels::composite_set(const std::array<VkImageView, kCompositeInputImages + 1>& views,
+                                const void* uniforms, std::size_t bytes) {
     engine::Buffer& ub = uniforms_[frame_];
     std::memcpy(ub.mapped(), uniforms, bytes);
     const VkDescriptorSet set = pools_[frame_].allocate(layout_.get());
     engine::DescriptorWriter w;
-    for (std::uint32_t i = 0; i < 9; ++i) {
+    for (std::uint32_t i = 0; i < kCompositeInputImages; ++i) {
         w.storage_image(i, views[i]);
     }
-    w.sampled_image(9, texture_.view(), sampler_.get());
-    w.storage_image(10, views[9]);
-    w.uniform_buffer(11, ub.handle());
+    w.sampled_image(kTextureBinding, texture_.view(), sampler_.get());
+    w.storage_image(kOutputBinding, views[kCompositeInputImages]);
+    w.uniform_buffer(kUniformBinding, ub.handle());
     w.update(*context_, set);
     return set;
 }
@@ -245,14 +247,15 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
         graph.create_image("composite", engine::ImageDesc::frame_relative(kCompositeFormat));
     const CompositeUniforms uniforms = pack(params);
     struct Data {
-        std::array<ImageHandle, 9> in;
+        std::array<ImageHandle, kCompositeInputImages> in;
         ImageHandle out;
     };
     const Data& data = graph.add_pass<Data>(
         "composite", engine::PassKind::Compute,
         [&](engine::PassBuilder& b, Data& d) {
-            const std::array<ImageHandle, 9> in = {
-                inputs.normal, inputs.depth, inputs.u,      inputs.v_depth,   inputs.v,
+            // The order of composite.comp's bindings 0..7.
+            const std::array<ImageHandle, kCompositeInputImages> in = {
+                inputs.normal, inputs.depth, inputs.u,      inputs.v_depth,
                 inputs.seeds,  inputs.keys,  inputs.scalar, inputs.contour_uv};
             for (std::size_t i = 0; i < in.size(); ++i) {
                 d.in[i] = b.read(in[i], Access::StorageRead);
@@ -262,11 +265,11 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
         [uniforms, &kernels](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             kernels.begin_frame();
-            std::array<VkImageView, 10> views{};
+            std::array<VkImageView, kCompositeInputImages + 1> views{};
             for (std::size_t i = 0; i < d.in.size(); ++i) {
                 views[i] = ctx.image_view(d.in[i]);
             }
-            views[9] = ctx.image_view(d.out);
+            views[kCompositeInputImages] = ctx.image_view(d.out);
             const VkDescriptorSet set = kernels.composite_set(views, &uniforms, sizeof(uniforms));
             const auto& p = kernels.composite();
             p.bind(cmd);

@@ -6,7 +6,8 @@
 //
 // add_composite_pass ("composite", compute, composite.comp, 64x1 workgroups):
 //   Reads:  normal, depth, U attribute, scalar (mask_depth_pass), v_depth, contour_uv
-//           (contour_pass), v (v_resolve_pass), seeds + keys (jfa_pass); all storage
+//           (contour_pass), seeds + keys (jfa_pass); all storage. V is computed from the seed and
+//           its key as v_resolve_pass computes it (the V image is for dumps and other readers).
 //   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
 //           on the structure, the background alpha elsewhere, raised by the glow)
 // The texture (RGBA8, sampled with repeat) is owned by CompositeKernels, not by the graph.
@@ -141,6 +142,11 @@ std::uint32_t legend_label_codes(float value);
 /// layers outside 1..8, ...).
 void validate_composite_params(const CompositeParams& params);
 
+/// composite.comp's bindings: the storage images it reads (0..7, CompositeInputs' order), then
+/// the texture, the output and the uniforms.
+inline constexpr std::uint32_t kCompositeInputImages = 8;
+inline constexpr std::uint32_t kTextureBinding = 8, kOutputBinding = 9, kUniformBinding = 10;
+
 /// Pipelines, the uniform ring, the texture and descriptor pools; created once per Context and
 /// outliving the graphs that use it. At most kFramesInFlight recorded frames may be pending.
 class CompositeKernels {
@@ -156,8 +162,8 @@ public:
 
     // Used by the pass callbacks.
     void begin_frame();
-    VkDescriptorSet composite_set(const std::array<VkImageView, 10>& views, const void* uniforms,
-                                  std::size_t bytes);
+    VkDescriptorSet composite_set(const std::array<VkImageView, kCompositeInputImages + 1>& views,
+                                  const void* uniforms, std::size_t bytes);
     const engine::Pipeline& composite() const { return composite_; }
 
 private:
@@ -174,7 +180,6 @@ private:
 struct CompositeInputs {
     engine::ImageHandle normal, depth, u; ///< MaskDepthOutputs normal, depth, attribute
     engine::ImageHandle v_depth;          ///< ContourOutputs::v_depth
-    engine::ImageHandle v;                ///< VResolveOutputs::v
     engine::ImageHandle seeds, keys;      ///< JfaOutputs
     engine::ImageHandle scalar;           ///< MaskDepthOutputs::scalar (required: raster with one)
     engine::ImageHandle contour_uv;       ///< ContourOutputs::contour_uv

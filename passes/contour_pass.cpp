@@ -14,9 +14,13 @@ using engine::Access;
 using engine::BufferHandle;
 using engine::ImageHandle;
 
-struct ExtractPush {
+struct FacingPush {
     float eye[4];
     float view_dir[4];
+    std::uint32_t vertex_count;
+};
+
+struct ExtractPush {
     std::uint32_t triangle_count;
     std::uint32_t capacity;
     float extrusion;
@@ -51,10 +55,19 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
     : context_(&context) {
     sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
     engine::DescriptorLayoutBuilder eb;
-    for (std::uint32_t i = 0; i < 4; ++i) {
+    for (std::uint32_t i = 0; i < 5; ++i) {
         eb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
     }
     extract_layout_ = eb.build(context);
+    facing_layout_ = engine::DescriptorLayoutBuilder()
+                         .binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
+                         .binding(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
+                         .build(context);
+    facing_ = engine::ComputePipelineBuilder()
+                  .shader("contour_facing.comp")
+                  .set_layout(facing_layout_.get())
+                  .push_constants(sizeof(FacingPush))
+                  .build(context);
     fullscreen_layout_ =
         engine::DescriptorLayoutBuilder()
             .binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
@@ -81,7 +94,7 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
                  .build(context);
     for (auto& pool : pools_) {
         pool = engine::DescriptorPool(context, 4,
-                                      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8},
+                                      {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
     }
 }
@@ -91,14 +104,24 @@ void ContourKernels::begin_frame() {
     pools_[frame_].reset();
 }
 
+VkDescriptorSet ContourKernels::facing_set(VkBuffer vertices, VkBuffer facing) {
+    VkDescriptorSet set = pools_[frame_].allocate(facing_layout_.get());
+    engine::DescriptorWriter()
+        .storage_buffer(0, vertices)
+        .storage_buffer(1, facing)
+        .update(*context_, set);
+    return set;
+}
+
 VkDescriptorSet ContourKernels::extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads,
-                                            VkBuffer args) {
+                                            VkBuffer args, VkBuffer facing) {
     VkDescriptorSet set = pools_[frame_].allocate(extract_layout_.get());
     engine::DescriptorWriter()
         .storage_buffer(0, vertices)
         .storage_buffer(1, indices)
         .storage_buffer(2, quads)
         .storage_buffer(3, args)
+        .storage_buffer(4, facing)
         .update(*context_, set);
     return set;
 }
@@ -114,7 +137,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     if (params.extent.width == 0 || params.extent.height == 0) {
         throw engine::Error("contour: frame extent must be non-zero");
     }
-    if (params.triangle_count == 0) {
+    if (params.triangle_count == 0 || params.vertex_count == 0) {
         throw engine::Error("contour: the mesh has no triangles");
     }
     if (!(params.extrusion > 0.0f) || !std::isfinite(params.extrusion)) {
@@ -130,6 +153,8 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
         params.max_quads ? params.max_quads : std::min<std::uint32_t>(params.triangle_count, 65536);
     const std::uint32_t capacity = 6 * max_quads;
     ContourOutputs out;
+    out.facing =
+        graph.create_buffer("contour.facing", {4 * VkDeviceSize(params.vertex_count), 0, 0});
     out.quads = graph.create_buffer("contour.quads", {capacity * kQuadVertexBytes, 0, 0});
     out.args = graph.create_buffer("contour.args", {kArgsBytes, 0, 0});
     out.mask = graph.create_image("mask", engine::ImageDesc::frame_relative(kMaskFormat));
@@ -146,15 +171,39 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(args), 0, sizeof(init), init);
         });
 
-    ExtractPush ep{};
-    ep.eye[0] = params.eye.x;
-    ep.eye[1] = params.eye.y;
-    ep.eye[2] = params.eye.z;
-    ep.eye[3] = params.orthographic ? 0.0f : 1.0f;
+    FacingPush fp{};
+    fp.eye[0] = params.eye.x;
+    fp.eye[1] = params.eye.y;
+    fp.eye[2] = params.eye.z;
+    fp.eye[3] = params.orthographic ? 0.0f : 1.0f;
     const glm::vec3 dir = glm::normalize(params.view_dir);
-    ep.view_dir[0] = dir.x;
-    ep.view_dir[1] = dir.y;
-    ep.view_dir[2] = dir.z;
+    fp.view_dir[0] = dir.x;
+    fp.view_dir[1] = dir.y;
+    fp.view_dir[2] = dir.z;
+    fp.vertex_count = params.vertex_count;
+    struct FacingData {
+        BufferHandle vertices, facing;
+    };
+    const FacingData& fd = graph.add_pass<FacingData>(
+        "contour.facing", engine::PassKind::Compute,
+        [&](engine::PassBuilder& b, FacingData& d) {
+            d.vertices = b.read(inputs.vertices, Access::StorageRead);
+            d.facing = b.write(out.facing, Access::StorageWrite);
+        },
+        [fp, &kernels](engine::PassContext& ctx, const FacingData& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkDescriptorSet set =
+                kernels.facing_set(ctx.buffer(d.vertices), ctx.buffer(d.facing));
+            const auto& p = kernels.facing();
+            p.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
+                                    nullptr);
+            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(fp), &fp);
+            vkCmdDispatch(cmd, (fp.vertex_count + 63) / 64, 1, 1);
+        });
+    out.facing = fd.facing;
+
+    ExtractPush ep{};
     ep.triangle_count = params.triangle_count;
     ep.capacity = capacity;
     ep.extrusion = params.extrusion;
@@ -165,13 +214,14 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     ep.pixel_scale = params.pixel_scale;
     ep.pixel_offset = params.pixel_offset;
     struct ExtractData {
-        BufferHandle vertices, indices, quads, args;
+        BufferHandle vertices, indices, facing, quads, args;
     };
     const ExtractData& ed = graph.add_pass<ExtractData>(
         "contour.extract", engine::PassKind::Compute,
         [&](engine::PassBuilder& b, ExtractData& d) {
             d.vertices = b.read(inputs.vertices, Access::StorageRead);
             d.indices = b.read(inputs.indices, Access::StorageRead);
+            d.facing = b.read(out.facing, Access::StorageRead);
             d.quads = b.write(out.quads, Access::StorageWrite);
             d.args = b.write(out.args, Access::StorageReadWrite);
         },
@@ -179,7 +229,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkDescriptorSet set =
                 kernels.extract_set(ctx.buffer(d.vertices), ctx.buffer(d.indices),
-                                    ctx.buffer(d.quads), ctx.buffer(d.args));
+                                    ctx.buffer(d.quads), ctx.buffer(d.args), ctx.buffer(d.facing));
             const auto& p = kernels.extract();
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,

@@ -13,8 +13,9 @@
 // Writes: "contour.quads" (storage then vertex: 6 vertices of vec3 position + vec2 (U, V) per
 //         quad), "contour.args" (VkDrawIndirectCommand + a counter), "mask" (R8_UNORM colour),
 //         "v_depth" (R32_SFLOAT colour), "contour_uv" (R32G32_SFLOAT colour: (U, max(V, 0)) of
-//         the visible quads, (0, -1) elsewhere)
-// Queues: transfer (argument reset), compute (contour_extract.comp), graphics
+//         the visible quads, (0, -1) elsewhere), "contour.facing" (storage: s = <n, v_cam> per
+//         vertex, float)
+// Queues: transfer (argument reset), compute (contour_facing.comp, contour_extract.comp), graphics
 //         (contour_fullscreen.{vert,frag}, contour.{vert,frag}).
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
@@ -54,6 +55,7 @@ struct ContourParams {
     float min_extrusion_px = 0.0f;
     float pixel_scale = 0.0f, pixel_offset = 0.0f;
     std::uint32_t triangle_count = 0;
+    std::uint32_t vertex_count = 0;
     /// Quads the vertex buffer holds; crossings beyond are dropped. 0: one per triangle up to
     /// 65536.
     std::uint32_t max_quads = 0;
@@ -71,6 +73,7 @@ struct ContourOutputs {
     engine::ImageHandle v_depth; ///< linear depth with contour pixels at the contour's depth
     /// (U, V >= 0) of the margin geometry on contour-quad pixels, (0, -1) elsewhere.
     engine::ImageHandle contour_uv;
+    engine::BufferHandle facing; ///< s = <n, v_cam> per vertex (float)
     engine::BufferHandle quads;
     engine::BufferHandle args;
 };
@@ -85,8 +88,11 @@ public:
     ContourKernels& operator=(const ContourKernels&) = delete;
 
     void begin_frame();
-    VkDescriptorSet extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads, VkBuffer args);
+    VkDescriptorSet facing_set(VkBuffer vertices, VkBuffer facing);
+    VkDescriptorSet extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads, VkBuffer args,
+                                VkBuffer facing);
     VkDescriptorSet fullscreen_set(VkImageView depth);
+    const engine::Pipeline& facing() const { return facing_; }
     const engine::Pipeline& extract() const { return extract_; }
     const engine::Pipeline& fullscreen() const { return fullscreen_; }
     const engine::Pipeline& quads() const { return quads_; }
@@ -94,8 +100,8 @@ public:
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
-    engine::UniqueDescriptorSetLayout extract_layout_, fullscreen_layout_;
-    engine::Pipeline extract_, fullscreen_, quads_;
+    engine::UniqueDescriptorSetLayout facing_layout_, extract_layout_, fullscreen_layout_;
+    engine::Pipeline facing_, extract_, fullscreen_, quads_;
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::uint32_t frame_ = 0;
 };

@@ -1,7 +1,8 @@
 #version 460
 // Illustrative compositing (passes/composite_pass.*; DESIGN.md frame step 6; paper 4.2-4.4):
 // every style of a render in one pass over the frame, from the G-buffer (normal, depth, U), the
-// screen-space V and the depth-aware JFA seeds, the scalar and the contour margin's (U, V).
+// depth-aware JFA seeds (V from the seed and its depth, as v_resolve.comp), the scalar and the
+// contour margin's (U, V).
 // Order on the surface: albedo (base | U | V | UV | scalar map | texture) -> headlight
 // Blinn-Phong (unless off or the scalar map, which stays unshaded) -> stipple -> decals ->
 // isolines -> hatching -> contour margin. Background: colour -> glow -> isolines of the glow
@@ -26,16 +27,13 @@ layout(set = 0, binding = 0, rgba16f) uniform readonly image2D normal_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D depth_image;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D u_image;
 layout(set = 0, binding = 3, r32f) uniform readonly image2D v_depth_image;
-layout(set = 0, binding = 4, r32f) uniform readonly image2D v_image;
-layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D seed_image;
-layout(set = 0, binding = 6, r32f) uniform readonly image2D key_image;
-layout(set = 0, binding = 7, r32f) uniform readonly image2D scalar_image;
-layout(set = 0, binding = 8, rg32f) uniform readonly image2D contour_uv_image;
-layout(set = 0, binding = 9) uniform sampler2D texture_image;
-layout(set = 0, binding = 10, rgba8) uniform writeonly image2D out_image;
-
-// Mirrors CompositeUniforms in passes/composite_pass.cpp (std140, vec4 slots only).
-layout(set = 0, binding = 11, std140) uniform Params {
+layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D seed_image;
+layout(set = 0, binding = 5, r32f) uniform readonly image2D key_image;
+layout(set = 0, binding = 6, r32f) uniform readonly image2D scalar_image;
+layout(set = 0, binding = 7, rg32f) uniform readonly image2D contour_uv_image;
+layout(set = 0, binding = 8) uniform sampler2D texture_image;
+layout(set = 0, binding = 9, rgba8) uniform writeonly image2D out_image;
+layout(set = 0, binding = 10, std140) uniform Params {
     uvec4 flags;        // styles, shading on, colour map, contour flags (common/style_bits.h)
     vec4 base_colour;   // rgb linear, a ambient
     vec4 background;    // rgb linear, a alpha
@@ -213,9 +211,10 @@ void main() {
     if (surface) {
         const float z = imageLoad(depth_image, p).r;
         const float u = imageLoad(u_image, p).r;
-        const float v = has_seed ? imageLoad(v_image, p).r : 0.0;
         const float s_t = scalar_t(imageLoad(scalar_image, p).r);
         const float dp = pixel_size(has_seed ? z_seed : z);
+        // V (paper Eq. 4) as v_resolve.comp computes it, from the same seed and key.
+        const float v = has_seed ? d_c * dp : 0.0;
         bool unshaded = P.flags.y == 0u;
         vec3 albedo = P.base_colour.rgb;
         if (on(RAMUS_STYLE_U)) {

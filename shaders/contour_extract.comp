@@ -2,7 +2,8 @@
 // Contour geometry (paper Section 5 "Contour generation", Fig. 13; DESIGN.md frame step 2) as a
 // compute pass instead of a geometry shader: per triangle, s_i = <n_i, v_cam(p_i)> at its three
 // vertices (v_cam: unit vector from the vertex to the eye, or the constant view direction for an
-// orthographic camera); where s changes sign along two edges, one quad is emitted: the two
+// orthographic camera; contour_facing.comp computes it per vertex); where s changes sign along two
+// edges, one quad is emitted: the two
 // crossing points (V = 0) and the same points extruded by d along the interpolated normal
 // (V = d; d is at least min_extrusion_px pixels at the crossing's depth), with U interpolated. Quads go to a vertex buffer as two triangles (6 vertices of
 // vec3 position + vec2 (U, V)); the indirect draw's vertexCount grows by atomicMax so it never
@@ -13,6 +14,7 @@ layout(local_size_x = 64) in;
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { float vertices[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Indices { uint indices[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Quads { float quads[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Facing { float facing[]; };
 layout(std430, set = 0, binding = 3) buffer Args {
     uint vertex_count; // VkDrawIndirectCommand
     uint instance_count;
@@ -22,8 +24,6 @@ layout(std430, set = 0, binding = 3) buffer Args {
 } args;
 
 layout(push_constant) uniform Push {
-    vec4 eye;       // xyz: eye position (perspective); w: 1 perspective, 0 orthographic
-    vec4 view_dir;  // xyz: unit direction from the scene towards the eye (orthographic)
     uint triangle_count;
     uint capacity;  // quad vertices the buffer holds
     float extrusion; // d, world units
@@ -56,20 +56,22 @@ void main() {
     if (t >= pc.triangle_count) {
         return;
     }
-    uint id[3] = uint[3](indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
+    const uint id[3] = uint[3](indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
+    const float s[3] = float[3](facing[id[0]], facing[id[1]], facing[id[2]]);
+    // s == 0 counts as positive (below): most triangles have no crossing and stop here.
+    if ((s[0] >= 0.0) == (s[1] >= 0.0) && (s[1] >= 0.0) == (s[2] >= 0.0)) {
+        return;
+    }
     vec3 p[3];
     vec3 n[3];
     float a[3];
-    float s[3];
     for (int i = 0; i < 3; ++i) {
         p[i] = position(id[i]);
         n[i] = normal(id[i]);
         a[i] = attribute_of(id[i]);
-        const vec3 to_eye = pc.eye.w > 0.5 ? normalize(pc.eye.xyz - p[i]) : pc.view_dir.xyz;
-        s[i] = dot(n[i], to_eye);
     }
-    // Crossings on edges (0,1), (1,2), (2,0); s == 0 counts as positive so each vertex sits on
-    // exactly one side and a triangle has zero or two crossings.
+    // Crossings on edges (0,1), (1,2), (2,0): each vertex sits on exactly one side, so a triangle
+    // has zero or two crossings.
     vec3 cp[2];
     vec3 cn[2];
     float cu[2];

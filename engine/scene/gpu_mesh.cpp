@@ -15,7 +15,8 @@ float Bounds::radius() const {
 }
 
 GpuMesh::GpuMesh(Context& context, std::span<const MeshVertex> vertices,
-                 std::span<const std::uint32_t> indices) {
+                 std::span<const std::uint32_t> indices, Closure closure)
+    : closure_(closure) {
     if (vertices.empty()) {
         throw Error("mesh has no vertices");
     }

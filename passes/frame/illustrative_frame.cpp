@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ramus::frame {
@@ -117,6 +118,7 @@ FrameGeometry add_frame_geometry(engine::RenderGraph& graph, FrameKernels& kerne
     cp.pixel_scale = scale.scale;
     cp.pixel_offset = scale.offset;
     cp.triangle_count = mesh.index_count() / 3;
+    cp.vertex_count = mesh.vertex_count();
     out.contour = passes::add_contour_pass(
         graph, kernels.contour, cp,
         {out.mesh.vertices, out.mesh.indices, out.mask_depth.depth, out.mask_depth.depth_buffer});
@@ -156,6 +158,8 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     passes::JfaParams jp;
     jp.extent = extent;
     jp.depth_ref = camera.center_depth;
+    if (const char* e = std::getenv("RAMUS_JFA_CAP"))
+        jp.max_distance_px = std::atoi(e);
     // Without the glow only surface and contour pixels read the seeds, and every seed lies in
     // the mesh's projection: the JFA covers that rectangle only (exact for those pixels).
     if ((style.params.styles & passes::kStyleGlow) == 0) {
@@ -176,7 +180,7 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     params.key_exponent = jo.key_exponent;
     out.colour = passes::add_composite_pass(
         graph, kernels.composite, params,
-        {md.normal, md.depth, md.attribute, co.v_depth, out.v.v, jo.seeds, jo.keys,
+        {md.normal, md.depth, md.attribute, co.v_depth, jo.seeds, jo.keys,
          // Unread without a scalar style: any R32F image.
          needs_scalar ? md.scalar : md.attribute, co.contour_uv});
     return out;

@@ -70,6 +70,8 @@ struct FrameOutputs {
     passes::MaskDepthOutputs mask_depth;
     passes::ContourOutputs contour;
     passes::JfaOutputs jfa;
+    /// The V image: the composite computes V from the seeds itself, so the graph culls this pass
+    /// unless a later pass reads it (a dump, a reader of V).
     passes::VResolveOutputs v;
 };
 

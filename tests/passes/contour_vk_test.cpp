@@ -85,6 +85,7 @@ ContourFrame render_cylinder(ramus::test::VRunner& runner) {
     cp.eye = eye;
     cp.extrusion = kExtrusion;
     cp.triangle_count = mesh.index_count() / 3;
+    cp.vertex_count = mesh.vertex_count();
     const auto co = ramus::passes::add_contour_pass(
         g, contour_kernels, cp, {mi.vertices, mi.indices, md.depth, md.depth_buffer});
     ramus::passes::JfaParams jp;
