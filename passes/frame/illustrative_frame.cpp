@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace ramus::frame {
@@ -158,8 +157,6 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     passes::JfaParams jp;
     jp.extent = extent;
     jp.depth_ref = camera.center_depth;
-    if (const char* e = std::getenv("RAMUS_JFA_CAP"))
-        jp.max_distance_px = std::atoi(e);
     // Without the glow only surface and contour pixels read the seeds, and every seed lies in
     // the mesh's projection: the JFA covers that rectangle only (exact for those pixels).
     if ((style.params.styles & passes::kStyleGlow) == 0) {
