@@ -1,6 +1,7 @@
 #include "geometry/mesh/clean.h"
 
 #include "geometry/error.h"
+#include "geometry/mesh/split_non_manifold.h"
 #include "geometry/mesh/topology.h"
 #include "geometry/mesh/validate_mesh.h"
 
@@ -285,12 +286,12 @@ std::vector<double> patch_volumes(const RowPoints& V, const FaceMatrix& F, const
 CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
     validate_mesh(mesh, "mesh");
     CleanReport report;
-    const Eigen::Index nv = mesh.V.rows();
+    Eigen::Index nv = mesh.V.rows();
     report.vertices_in = nv;
     report.faces_in = mesh.F.rows();
 
     // 1. Weld.
-    const RowPoints P = mesh.V;
+    RowPoints P = mesh.V;
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     report.weld_distance =
         options.weld_tolerance > 0.0 ? options.weld_tolerance * diagonal : options.weld_tolerance;
@@ -335,10 +336,43 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
                             std::to_string(report.faces_in) + " were degenerate or duplicates)");
     }
 
-    // 3. Non-manifold elements and components.
+    // 3. Non-manifold elements (split: one vertex copy per fan) and components.
     auto topology = std::make_unique<Topology>(F, nv);
     report.non_manifold_edges = topology->non_manifold_edge_count();
     report.non_manifold_vertices = topology->non_manifold_vertex_count();
+    std::vector<int> copy_of(static_cast<std::size_t>(nv));
+    std::iota(copy_of.begin(), copy_of.end(), 0);
+    if (options.split_non_manifold &&
+        (report.non_manifold_edges > 0 || report.non_manifold_vertices > 0)) {
+        ManifoldSplit split = split_non_manifold(F, nv);
+        if (split.non_manifold_edges_left > 0) {
+            throw TopologyError("mesh has " + std::to_string(split.non_manifold_edges_left) +
+                                " non-manifold edges that splitting its vertices cannot resolve");
+        }
+        report.vertices_split = split.vertices_split;
+        report.vertices_added = split.vertices_added;
+        F = std::move(split.F);
+        copy_of = std::move(split.origin);
+        const auto n_out = static_cast<Eigen::Index>(copy_of.size());
+        // Copies carry their vertex's position and fields.
+        Eigen::MatrixX3d V(n_out, 3);
+        RowPoints Q(n_out, 3);
+        for (Eigen::Index i = 0; i < n_out; ++i) {
+            V.row(i) = mesh.V.row(copy_of[static_cast<std::size_t>(i)]);
+            Q.row(i) = P.row(copy_of[static_cast<std::size_t>(i)]);
+        }
+        for (auto& [name, values] : mesh.vertex_fields) {
+            Eigen::VectorXd grown(n_out);
+            for (Eigen::Index i = 0; i < n_out; ++i) {
+                grown[i] = values[copy_of[static_cast<std::size_t>(i)]];
+            }
+            values = std::move(grown);
+        }
+        mesh.V = std::move(V);
+        P = std::move(Q);
+        nv = n_out;
+        topology = std::make_unique<Topology>(F, nv);
+    }
     report.components = topology->component_count();
     report.components_kept = report.components;
     if (options.components == ComponentSelection::largest && report.components > 1) {
@@ -456,7 +490,8 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
             index = count++;
         }
     }
-    report.vertices_removed_unreferenced = nv - report.vertices_welded - count;
+    report.vertices_removed_unreferenced =
+        report.vertices_in + report.vertices_added - report.vertices_welded - count;
     Eigen::MatrixX3d V(count, 3);
     for (Eigen::Index i = 0; i < nv; ++i) {
         if (new_index[static_cast<std::size_t>(i)] >= 0) {
@@ -477,10 +512,18 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
             F(f, k) = new_index[static_cast<std::size_t>(F(f, k))];
         }
     }
-    report.vertex_map.resize(nv);
-    for (Eigen::Index i = 0; i < nv; ++i) {
+    report.vertex_map.resize(report.vertices_in);
+    for (Eigen::Index i = 0; i < report.vertices_in; ++i) {
         report.vertex_map[i] =
             new_index[static_cast<std::size_t>(target[static_cast<std::size_t>(i)])];
+    }
+    // A weld target is the lowest-numbered vertex of its cluster, so it names its own input.
+    report.input_vertex.resize(count);
+    for (Eigen::Index i = 0; i < nv; ++i) {
+        if (new_index[static_cast<std::size_t>(i)] >= 0) {
+            report.input_vertex[new_index[static_cast<std::size_t>(i)]] =
+                copy_of[static_cast<std::size_t>(i)];
+        }
     }
     mesh.V = std::move(V);
     mesh.F = F;
@@ -498,7 +541,8 @@ std::string CleanReport::to_string() const {
       << faces_removed_duplicate << " duplicate, " << faces_removed_components
       << " in dropped components\n";
     s << "non-manifold: " << non_manifold_edges << " edges, " << non_manifold_vertices
-      << " vertices\n";
+      << " vertices; " << vertices_split << " vertices split into "
+      << vertices_split + vertices_added << " copies\n";
     s << "components: " << components << " found, " << components_kept << " kept\n";
     s << "orientation: " << faces_flipped << " triangles flipped for consistency, "
       << orientation_conflicts << " conflicts, " << flipped_to_outward << " patches ("

@@ -1,7 +1,8 @@
 #pragma once
 // Mesh cleaning before any computation (issue 3, "Mesh input and cleaning"): weld duplicate
-// vertices, drop degenerate and duplicate triangles, detect non-manifold edges and vertices,
-// select connected components, orient every triangle consistently and outward. Lengths are
+// vertices, drop degenerate and duplicate triangles, split non-manifold edges and vertices (one
+// copy per fan, split_non_manifold.h), select connected components, orient every triangle
+// consistently and outward. Lengths are
 // relative to the bounding-box diagonal, so files in metres, millimetres or micrometres behave
 // the same. Vertex fields follow their vertices through welding and removal.
 #include "geometry/mesh/mesh.h"
@@ -27,6 +28,9 @@ struct CleanOptions {
     /// Orient triangles consistently (breadth-first over manifold edges) and outward (positive
     /// enclosed volume; open patches are closed with centroid fans over their boundary loops).
     bool orient = true;
+    /// Split non-manifold vertices, one copy per fan (split_non_manifold.h); off: they stay and
+    /// the report counts them.
+    bool split_non_manifold = true;
 };
 
 struct CleanReport {
@@ -39,6 +43,8 @@ struct CleanReport {
     long faces_removed_components = 0; ///< in components that were not kept
     long non_manifold_edges = 0;       ///< edges with more than two faces
     long non_manifold_vertices = 0;    ///< vertices with more than one fan (bowties)
+    long vertices_split = 0;           ///< (welded) input vertices split into one copy per fan
+    long vertices_added = 0;           ///< copies the split added
     long components = 0;               ///< connected components found
     long components_kept = 0;
     long boundary_loops = 0;        ///< in the output mesh
@@ -49,15 +55,19 @@ struct CleanReport {
     long faces_flipped_to_outward = 0;
     double signed_volume = 0.0; ///< of the output (open boundaries closed by centroid fans)
     double weld_distance = 0.0; ///< absolute welding distance used
-    /// #V_in: the output index of every input vertex (its weld target's), -1 if removed.
+    /// #V_in: the output index of every input vertex (its weld target's; of a split vertex the
+    /// copy of its first fan), -1 if removed.
     Eigen::VectorXi vertex_map;
+    /// #V_out: the input vertex every output vertex stands for (the lowest-numbered of those
+    /// welded into it); split copies name the vertex they were split from.
+    Eigen::VectorXi input_vertex;
 
     /// Multi-line human-readable summary (for --verbose).
     [[nodiscard]] std::string to_string() const;
 };
 
 /// Cleans `mesh` in place. Throws InvalidInput for unusable input (see validate_mesh) and
-/// TopologyError when no triangle survives.
+/// TopologyError when no triangle survives or an edge stays on three or more faces.
 CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options = {});
 
 } // namespace ramus::geometry

@@ -158,11 +158,21 @@ TEST(MeshClean, BowtieVertexIsReported) {
     m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0;
     m.F.resize(2, 3);
     m.F << 0, 1, 2, 0, 3, 4;
-    const CleanReport r = clean_mesh(m);
+    Mesh kept = m;
+    CleanOptions no_split;
+    no_split.split_non_manifold = false;
+    const CleanReport r = clean_mesh(kept, no_split);
     EXPECT_EQ(r.non_manifold_vertices, 1);
     EXPECT_EQ(r.non_manifold_edges, 0);
     EXPECT_EQ(r.components, 1);
     EXPECT_EQ(r.boundary_loops, 2);
+    // Split (the default): two triangles apart, the largest (the first on a tie) kept.
+    const CleanReport s = clean_mesh(m);
+    EXPECT_EQ(s.non_manifold_vertices, 1);
+    EXPECT_EQ(s.vertices_split, 1);
+    EXPECT_EQ(s.components, 2);
+    EXPECT_EQ(m.F.rows(), 1);
+    EXPECT_EQ(s.boundary_loops, 1);
 }
 
 TEST(MeshClean, NonManifoldEdgeIsReported) {
@@ -171,10 +181,22 @@ TEST(MeshClean, NonManifoldEdgeIsReported) {
     m.V.row(6) << 1.0, 1.0, 1.0;
     m.F.conservativeResize(9, 3);
     m.F.row(8) << 0, 2, 6; // a fin on edge (0, 2), which already has two faces
+    Mesh all = m;
     const CleanReport r = clean_mesh(m);
     EXPECT_EQ(r.non_manifold_edges, 1);
     EXPECT_EQ(r.non_manifold_vertices, 0);
-    EXPECT_EQ(m.F.rows(), 9);
+    // The fin comes off (vertices 0 and 2 get a copy each); the octahedron stays closed.
+    EXPECT_EQ(r.vertices_split, 2);
+    EXPECT_EQ(r.vertices_added, 2);
+    EXPECT_EQ(r.components, 2);
+    EXPECT_EQ(m.F.rows(), 8);
+    EXPECT_EQ(r.boundary_edges, 0);
+    CleanOptions every;
+    every.components = ComponentSelection::all;
+    const CleanReport a = clean_mesh(all, every);
+    EXPECT_EQ(all.F.rows(), 9);
+    EXPECT_EQ(all.V.rows(), 9);
+    EXPECT_EQ(a.boundary_edges, 3);
 }
 
 TEST(MeshClean, LargestComponentIsKeptUnlessAllAreRequested) {

@@ -131,6 +131,41 @@ TEST_F(ParamCli, AutomaticRootOnAFlatCapIsTheWholeCap) {
     EXPECT_EQ(j["features"]["endpoints"].size(), 1u);
 }
 
+// Two closed tubes touching along a line (non-manifold edges after welding): `param
+// --component all` splits the contact vertices, reports the copies with the input vertex each
+// stands for, and G and U are non-negative with one minimum per tube.
+TEST_F(ParamCli, TouchingTubesAreSplitAndReported) {
+    const geometry::Mesh a = geometry::make_cylinder(1.0, 5.0, 32, 20, true);
+    geometry::Mesh both;
+    both.V.resize(2 * a.V.rows(), 3);
+    both.V << a.V, a.V;
+    both.V.bottomRows(a.V.rows()).col(0).array() += 2.0;
+    both.F.resize(2 * a.F.rows(), 3);
+    both.F << a.F, a.F.array() + int(a.V.rows());
+    geometry::write_mesh(dir_ / "touching.ply", both);
+    const auto out = dir_ / "touching_out.ply", report = dir_ / "touching.json";
+    ASSERT_EQ(run_ramus("param " + (dir_ / "touching.ply").string() + " --component all --out " +
+                        out.string() + " --report " + report.string()),
+              0);
+    std::ifstream in(report);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& c = j["cleaning"];
+    EXPECT_EQ(c["non_manifold_edges"].get<int>(), 20);
+    EXPECT_EQ(c["vertices_split"].get<int>(), 21);
+    EXPECT_EQ(c["vertices_added"].get<int>(), 21);
+    EXPECT_EQ(j["mesh"]["components"].get<int>(), 2);
+    EXPECT_EQ(j["mesh"]["vertices"].get<long>(), 2 * a.V.rows() - 21 + 21);
+    const geometry::Mesh written = geometry::read_mesh(out);
+    ASSERT_EQ(c["split_copies"].size(), 21u);
+    for (const auto& pair : c["split_copies"]) {
+        const int copy = pair[0].get<int>(), input = pair[1].get<int>();
+        EXPECT_EQ((written.V.row(copy) - both.V.row(input)).norm(), 0.0);
+    }
+    EXPECT_GE(written.vertex_fields.at("geodesic").minCoeff(), 0.0);
+    EXPECT_GE(written.vertex_fields.at("u").minCoeff(), 0.0);
+    EXPECT_EQ(j["u_critical"]["minima"].get<int>(), 2);
+}
+
 TEST_F(ParamCli, BadRootIsOneErrorLine) {
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root abc"), 1);

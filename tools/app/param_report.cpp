@@ -141,10 +141,22 @@ nlohmann::json param_report_json(const ParamResult& r) {
                           {"triangles_removed_components", c.faces_removed_components},
                           {"non_manifold_edges", c.non_manifold_edges},
                           {"non_manifold_vertices", c.non_manifold_vertices},
+                          {"vertices_split", c.vertices_split},
+                          {"vertices_added", c.vertices_added},
                           {"components_found", c.components},
                           {"triangles_flipped", c.faces_flipped},
                           {"triangles_flipped_to_outward", c.faces_flipped_to_outward},
                           {"boundary_edges", c.boundary_edges}};
+    // The copies a non-manifold split added, each with the input vertex it stands for (the
+    // other written vertices keep a one-to-one relation to cleaned input vertices).
+    json copies = json::array();
+    for (Eigen::Index v = 0; v < c.input_vertex.size(); ++v) {
+        const int in = c.input_vertex[v];
+        if (in >= 0 && in < c.vertex_map.size() && c.vertex_map[in] != v) {
+            copies.push_back(json::array({v, in}));
+        }
+    }
+    report["cleaning"]["split_copies"] = copies;
     return report;
 }
 
