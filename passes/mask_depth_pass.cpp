@@ -35,28 +35,11 @@ engine::GraphicsPipelineBuilder raster_builder() {
         .vertex_attribute(1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(engine::MeshVertex, normal))
         .vertex_attribute(2, 0, VK_FORMAT_R32_SFLOAT, offsetof(engine::MeshVertex, attribute))
         .depth(kDepthBufferFormat, true, true, VK_COMPARE_OP_LESS)
-        .cull(VK_CULL_MODE_NONE, VK_FRONT_FACE_COUNTER_CLOCKWISE)
-        .dynamic_cull_mode()
         .push_constants(VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                         sizeof(RasterPush));
     return b;
 }
 } // namespace
-
-VkCullModeFlags cull_mode_for(const engine::GpuMesh& mesh, const engine::CameraMatrices& camera) {
-    if (mesh.closure() == engine::Closure::open) {
-        return VK_CULL_MODE_NONE;
-    }
-    // Outside the bounds by more than the near plane: no face on the far side of the surface
-    // can be the nearest, and the near plane cuts nothing open.
-    const engine::Bounds& b = mesh.bounds();
-    const glm::vec3 outside = glm::max(glm::max(b.min - camera.eye, camera.eye - b.max), 0.0f);
-    if (!(glm::length(outside) > camera.near_plane)) {
-        return VK_CULL_MODE_NONE;
-    }
-    return mesh.closure() == engine::Closure::outward ? VK_CULL_MODE_BACK_BIT
-                                                      : VK_CULL_MODE_FRONT_BIT;
-}
 
 MaskDepthKernels::MaskDepthKernels(engine::Context& context)
     : pipeline_(raster_builder()
@@ -121,7 +104,6 @@ MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepth
         graph.create_image("depth_buffer", ImageDesc::frame_relative(kDepthBufferFormat));
 
     const RasterPush push{params.camera.view, params.camera.projection};
-    const VkCullModeFlags cull = cull_mode_for(*inputs.mesh, params.camera);
     const engine::GpuMesh* mesh = inputs.mesh;
     const engine::Pipeline* pipeline =
         with_scalar ? &kernels.scalar_pipeline() : &kernels.pipeline();
@@ -141,7 +123,7 @@ MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepth
             }
             out.depth_buffer = b.write(out.depth_buffer, Access::DepthAttachment);
         },
-        [out, inputs, push, mesh, pipeline, with_scalar, cull](engine::PassContext& ctx) {
+        [out, inputs, push, mesh, pipeline, with_scalar](engine::PassContext& ctx) {
             const VkCommandBuffer cmd = ctx.command_buffer();
             if (with_scalar && ctx.buffer_size(inputs.scalar) <
                                    VkDeviceSize{mesh->vertex_count()} * sizeof(float)) {
@@ -181,7 +163,6 @@ MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepth
             const VkRect2D scissor{{0, 0}, extent};
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
-            vkCmdSetCullMode(cmd, cull);
             vkCmdPushConstants(cmd, pipeline->layout(),
                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(push), &push);

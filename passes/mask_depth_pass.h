@@ -14,9 +14,7 @@
 //         depth_buffer (depth attachment, D32_SFLOAT, cleared to 1; LESS test)
 // All frame-relative transients of the graph. Queue: graphics. Shaders: mesh.{vert,frag}, with a
 // scalar mesh_scalar.{vert,frag} (one raster feeds the composite's scalar: no second pass).
-// Back faces are culled only where no pixel can show them: a closed, consistently oriented mesh
-// (engine::Closure) seen from outside its bounds (cull_mode_for); open tubes show their inside.
-// No multisampling, so the result is deterministic.
+// No culling (open tubes show their inside); no multisampling, so the result is deterministic.
 #include "engine/graph/render_graph.h"
 #include "engine/scene/orbit_camera.h"
 #include "engine/vulkan/buffer.h"
@@ -58,10 +56,6 @@ struct MaskDepthInputs {
     /// the pass also writes the "scalar" target.
     engine::BufferHandle scalar;
 };
-
-/// VK_CULL_MODE_NONE, or the side the camera cannot see: the inward side of a closed mesh
-/// (engine::Closure) when the eye is farther than the near plane outside the mesh's bounds.
-VkCullModeFlags cull_mode_for(const engine::GpuMesh& mesh, const engine::CameraMatrices& camera);
 
 struct MaskDepthParams {
     engine::CameraMatrices camera;

@@ -15,8 +15,7 @@ float Bounds::radius() const {
 }
 
 GpuMesh::GpuMesh(Context& context, std::span<const MeshVertex> vertices,
-                 std::span<const std::uint32_t> indices, Closure closure)
-    : closure_(closure) {
+                 std::span<const std::uint32_t> indices) {
     if (vertices.empty()) {
         throw Error("mesh has no vertices");
     }

@@ -31,21 +31,12 @@ struct Bounds {
     float radius() const;
 };
 
-/// Whether the triangles bound a solid: every edge has exactly two faces that traverse it in
-/// opposite directions (closed and consistently oriented). Then a camera outside the bounds sees
-/// only the faces on the outward side, and the raster may cull the others.
-enum class Closure {
-    open,    ///< a boundary, a non-manifold edge or inconsistent winding (or not known)
-    outward, ///< closed; counter-clockwise faces (the index order) face outwards
-    inward,  ///< closed; clockwise faces face outwards (negative signed volume)
-};
-
 class GpuMesh {
 public:
     /// Throws Error for no vertices, no triangles (indices.size() not a positive multiple of 3),
     /// an index out of range or a non-finite position.
     GpuMesh(Context& context, std::span<const MeshVertex> vertices,
-            std::span<const std::uint32_t> indices, Closure closure = Closure::open);
+            std::span<const std::uint32_t> indices);
 
     const Buffer& vertex_buffer() const noexcept { return vertices_; }
     const Buffer& index_buffer() const noexcept { return indices_; }
@@ -55,7 +46,6 @@ public:
     /// Range of the attribute over all vertices.
     float attribute_min() const noexcept { return attribute_min_; }
     float attribute_max() const noexcept { return attribute_max_; }
-    Closure closure() const noexcept { return closure_; }
 
 private:
     Buffer vertices_;
@@ -65,7 +55,6 @@ private:
     Bounds bounds_;
     float attribute_min_ = 0.0f;
     float attribute_max_ = 0.0f;
-    Closure closure_ = Closure::open;
 };
 
 } // namespace ramus::engine

@@ -67,10 +67,6 @@ GraphicsPipelineBuilder& GraphicsPipelineBuilder::cull(VkCullModeFlags mode, VkF
     front_ = front;
     return *this;
 }
-GraphicsPipelineBuilder& GraphicsPipelineBuilder::dynamic_cull_mode() {
-    dynamic_cull_ = true;
-    return *this;
-}
 GraphicsPipelineBuilder& GraphicsPipelineBuilder::color_formats(std::vector<VkFormat> formats) {
     color_formats_ = std::move(formats);
     return *this;
@@ -168,10 +164,9 @@ Pipeline GraphicsPipelineBuilder::build(Context& context) const {
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<std::uint32_t>(blends.size());
     blend.pAttachments = blends.data();
-    const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                             VK_DYNAMIC_STATE_CULL_MODE};
+    const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = dynamic_cull_ ? 3 : 2;
+    dynamic.dynamicStateCount = 2;
     dynamic.pDynamicStates = dynamic_states;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = static_cast<std::uint32_t>(color_formats_.size());

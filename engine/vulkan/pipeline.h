@@ -52,8 +52,6 @@ public:
                                               VkFormat format, std::uint32_t offset);
     GraphicsPipelineBuilder& topology(VkPrimitiveTopology topology);
     GraphicsPipelineBuilder& cull(VkCullModeFlags mode, VkFrontFace front);
-    /// The cull mode is dynamic state (vkCmdSetCullMode before drawing); the front face stays.
-    GraphicsPipelineBuilder& dynamic_cull_mode();
     GraphicsPipelineBuilder& color_formats(std::vector<VkFormat> formats);
     /// Depth attachment format, test and write enables, compare op.
     GraphicsPipelineBuilder& depth(VkFormat format, bool test, bool write,
@@ -72,7 +70,6 @@ private:
     VkPrimitiveTopology topology_ = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkCullModeFlags cull_ = VK_CULL_MODE_NONE;
     VkFrontFace front_ = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    bool dynamic_cull_ = false;
     std::vector<VkFormat> color_formats_;
     VkFormat depth_format_ = VK_FORMAT_UNDEFINED;
     bool depth_test_ = false, depth_write_ = false;

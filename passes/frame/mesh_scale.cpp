@@ -12,16 +12,6 @@ double det3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vec
     return a.dot(b.cross(c));
 }
 
-/// Face f has the half-edge a -> b (a then b in its index order, cyclically).
-bool traverses(const Eigen::MatrixX3i& F, int f, int a, int b) {
-    for (int k = 0; k < 3; ++k) {
-        if (F(f, k) == a && F(f, (k + 1) % 3) == b) {
-            return true;
-        }
-    }
-    return false;
-}
-
 } // namespace
 
 MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
@@ -56,13 +46,6 @@ MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
             const Eigen::Vector3d b = V.row(loop[(i + 1) % loop.size()]).transpose() - o;
             m.volume += det3(b, a, c) / 6.0;
         }
-    }
-    m.closed_oriented = m.boundary_loops == 0;
-    for (int e = 0; e < topology.edge_count() && m.closed_oriented; ++e) {
-        const std::span<const int> faces = topology.edge_faces(e);
-        const int a = topology.edges()(e, 0), b = topology.edges()(e, 1);
-        m.closed_oriented =
-            faces.size() == 2 && traverses(F, faces[0], a, b) != traverses(F, faces[1], a, b);
     }
     const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
     m.radius = m.area > 0.0 && m.volume != 0.0 ? 2.0 * std::abs(m.volume) / m.area : 0.0;

@@ -1,7 +1,5 @@
 #pragma once
 // The size of a vessel mesh that every world-unit style default scales with.
-#include "engine/scene/gpu_mesh.h"
-
 #include <Eigen/Core>
 
 namespace ramus::frame {
@@ -17,17 +15,10 @@ struct MeshScale {
     double volume = 0.0;      ///< signed volume of the capped surface (< 0: normals inward)
     double open_volume = 0.0; ///< signed volume without the caps, about the vertex centroid
     int boundary_loops = 0;
-    /// Every edge has exactly two faces traversing it in opposite directions (engine::Closure).
-    bool closed_oriented = false;
     /// r̄ = 2 |volume| / area; for a degenerate surface (no area or volume) a tenth of the
     /// bounding-sphere radius.
     double radius = 0.0;
     bool inward() const { return volume < 0.0; }
-    engine::Closure closure() const {
-        return !closed_oriented || volume == 0.0 ? engine::Closure::open
-               : inward()                        ? engine::Closure::inward
-                                                 : engine::Closure::outward;
-    }
 };
 
 /// Measures a triangle mesh (positions #V×3, faces #F×3, indices valid). Degenerate faces count

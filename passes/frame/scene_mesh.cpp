@@ -33,12 +33,6 @@ Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::M
 
 std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
                                               const std::string& attribute_field) {
-    return mesh_vertices(mesh, attribute_field, measure_mesh(mesh.V, mesh.F));
-}
-
-std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
-                                              const std::string& attribute_field,
-                                              const MeshScale& scale) {
     const Eigen::Index n = mesh.V.rows();
     const Eigen::VectorXd* attribute = nullptr;
     if (!attribute_field.empty()) {
@@ -61,7 +55,7 @@ std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
         }
     }
     Eigen::MatrixX3d N = area_weighted_normals(mesh.V, mesh.F);
-    if (scale.inward()) {
+    if (measure_mesh(mesh.V, mesh.F).inward()) {
         N = -N;
     }
     std::vector<engine::MeshVertex> out(static_cast<std::size_t>(n));
@@ -92,10 +86,9 @@ std::vector<std::uint32_t> mesh_indices(const geometry::Mesh& mesh) {
 
 engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh,
                             const std::string& attribute_field) {
-    const MeshScale scale = measure_mesh(mesh.V, mesh.F);
-    const std::vector<engine::MeshVertex> vertices = mesh_vertices(mesh, attribute_field, scale);
+    const std::vector<engine::MeshVertex> vertices = mesh_vertices(mesh, attribute_field);
     const std::vector<std::uint32_t> indices = mesh_indices(mesh);
-    return engine::GpuMesh(context, vertices, indices, scale.closure());
+    return engine::GpuMesh(context, vertices, indices);
 }
 
 std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::string& spec) {

@@ -3,7 +3,6 @@
 // one attribute (U), 32-bit indices, and the per-vertex scalar of the `scalar` style.
 #include "engine/scene/gpu_mesh.h"
 #include "geometry/mesh/mesh.h"
-#include "passes/frame/mesh_scale.h"
 
 #include <cstdint>
 #include <string>
@@ -24,14 +23,10 @@ Eigen::MatrixX3d area_weighted_normals(const Eigen::MatrixX3d& V, const Eigen::M
 /// Throws std::invalid_argument for an unknown field.
 std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
                                               const std::string& attribute_field = {});
-/// The same with the mesh's measure_mesh() already taken (its orientation flips the normals).
-std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
-                                              const std::string& attribute_field,
-                                              const MeshScale& scale);
 /// F as 32-bit indices (throws std::invalid_argument for negative indices).
 std::vector<std::uint32_t> mesh_indices(const geometry::Mesh& mesh);
 
-/// Uploads a mesh with its engine::Closure (throws engine::Error for an empty mesh).
+/// Uploads a mesh (throws engine::Error for an empty mesh).
 engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh,
                             const std::string& attribute_field = {});
 

@@ -62,31 +62,6 @@ TEST(MeshScale, ScalesLinearlyAndDetectsInwardWinding) {
     }
 }
 
-// Closure (engine::Closure, what lets the raster cull): closed and consistently wound only.
-TEST(MeshScale, ClosureNeedsEveryEdgeTwiceInOppositeDirections) {
-    using ramus::engine::Closure;
-    const auto closed = ramus::geometry::make_cylinder(1.0, 6.0, 32, 12, true);
-    EXPECT_EQ(measure_mesh(closed.V, closed.F).closure(), Closure::outward);
-    auto inward = closed;
-    inward.F.col(1).swap(inward.F.col(2));
-    EXPECT_EQ(measure_mesh(inward.V, inward.F).closure(), Closure::inward);
-    // One face wound against its neighbours: closed, but not consistently oriented.
-    auto flipped = closed;
-    std::swap(flipped.F(5, 1), flipped.F(5, 2));
-    EXPECT_FALSE(measure_mesh(flipped.V, flipped.F).closed_oriented);
-    EXPECT_EQ(measure_mesh(flipped.V, flipped.F).closure(), Closure::open);
-    const auto open = ramus::geometry::make_cylinder(1.0, 6.0, 32, 12, false);
-    EXPECT_EQ(measure_mesh(open.V, open.F).closure(), Closure::open);
-    // A face repeated: its edges have three faces (non-manifold).
-    auto doubled = closed;
-    doubled.F.conservativeResize(closed.F.rows() + 1, 3);
-    doubled.F.row(closed.F.rows()) = closed.F.row(0);
-    EXPECT_EQ(measure_mesh(doubled.V, doubled.F).closure(), Closure::open);
-    // The demo vessel tree (capped tubes) is closed and wound outwards.
-    const auto tree = ramus::geometry::make_demo_vessel_tree();
-    EXPECT_EQ(measure_mesh(tree.mesh.V, tree.mesh.F).closure(), Closure::outward);
-}
-
 TEST(MeshScale, DemoTreeIsTheAreaWeightedRadius) {
     const auto tree = ramus::geometry::make_demo_vessel_tree();
     const MeshScale m = measure_mesh(tree.mesh.V, tree.mesh.F);

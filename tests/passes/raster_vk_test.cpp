@@ -70,11 +70,10 @@ protected:
     Readback render(const ramus::engine::CameraMatrices& camera,
                     const std::vector<ramus::engine::MeshVertex>& vertices = square(),
                     const std::vector<std::uint32_t>& indices = {0, 1, 2, 0, 2, 3},
-                    const std::optional<std::vector<float>>& scalar = std::nullopt,
-                    ramus::engine::Closure closure = ramus::engine::Closure::open) {
+                    const std::optional<std::vector<float>>& scalar = std::nullopt) {
         using namespace ramus;
         release_resources(); // a previous render's graph goes before its backend
-        mesh_ = std::make_unique<engine::GpuMesh>(context(), vertices, indices, closure);
+        mesh_ = std::make_unique<engine::GpuMesh>(context(), vertices, indices);
         backend_ = std::make_unique<engine::VulkanGraphBackend>(context());
         graph_ = std::make_unique<engine::RenderGraph>(*backend_);
         passes::MaskDepthKernels raster(context());
@@ -144,22 +143,6 @@ protected:
             std::memcpy(out.scalar.data(), host[4].mapped(), pixels * 4);
         }
         return out;
-    }
-
-    /// The cube [-1,1]^3, counter-clockwise faces outwards (normals: the corner directions).
-    static std::vector<ramus::engine::MeshVertex> cube_vertices() {
-        std::vector<ramus::engine::MeshVertex> v;
-        for (int i = 0; i < 8; ++i) {
-            const float x = (i & 1) ? 1.0f : -1.0f, y = (i & 2) ? 1.0f : -1.0f,
-                        z = (i & 4) ? 1.0f : -1.0f;
-            const float n = 1.0f / std::sqrt(3.0f);
-            v.push_back({{x, y, z}, {x * n, y * n, z * n}, x});
-        }
-        return v;
-    }
-    static std::vector<std::uint32_t> cube_indices() {
-        return {0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
-                2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5};
     }
 
     static ramus::engine::CameraMatrices head_on() {
@@ -363,42 +346,4 @@ TEST_F(Raster, ScalarBufferShorterThanTheMeshThrowsWhenRecorded) {
         EXPECT_NE(std::string(e.what()).find("scalar buffer"), std::string::npos) << e.what();
     }
     EXPECT_THROW(passes::upload_vertex_scalar(context(), {}), engine::Error);
-}
-
-// Culling is exact: a closed mesh seen from outside renders the same with its hidden side culled;
-// declaring the wrong side culls what is visible (so the comparison can fail); an eye inside the
-// bounds, or an open mesh, culls nothing.
-TEST_F(Raster, ClosedMeshFromOutsideCullsOnlyWhatIsHidden) {
-    using ramus::engine::Closure;
-    ramus::engine::OrbitCameraSpec spec;
-    spec.azimuth_deg = 30.0f;
-    spec.elevation_deg = 25.0f;
-    const ramus::engine::Bounds bounds{{-1, -1, -1}, {1, 1, 1}};
-    const auto camera = ramus::engine::orbit_camera(spec, bounds, 1.0f);
-    const Readback all = render(camera, cube_vertices(), cube_indices(), std::nullopt);
-    EXPECT_EQ(ramus::passes::cull_mode_for(*mesh_, camera), VkCullModeFlags(VK_CULL_MODE_NONE));
-    const Readback culled =
-        render(camera, cube_vertices(), cube_indices(), std::nullopt, Closure::outward);
-    EXPECT_EQ(ramus::passes::cull_mode_for(*mesh_, camera), VkCullModeFlags(VK_CULL_MODE_BACK_BIT));
-    int covered = 0;
-    for (std::size_t i = 0; i < all.depth.size(); ++i) {
-        covered += all.normal[4 * i + 3] > 0.5f;
-        ASSERT_EQ(all.depth[i], culled.depth[i]) << i;
-        ASSERT_EQ(all.attribute[i], culled.attribute[i]) << i;
-    }
-    EXPECT_EQ(all.shaded, culled.shaded);
-    EXPECT_GT(covered, 200);
-    const Readback wrong =
-        render(camera, cube_vertices(), cube_indices(), std::nullopt, Closure::inward);
-    EXPECT_EQ(ramus::passes::cull_mode_for(*mesh_, camera),
-              VkCullModeFlags(VK_CULL_MODE_FRONT_BIT));
-    int differ = 0;
-    for (std::size_t i = 0; i < all.depth.size(); ++i) {
-        differ += all.depth[i] != wrong.depth[i];
-    }
-    EXPECT_GT(differ, covered / 4); // the far faces show instead of the near ones
-    // The eye inside the bounds sees the inside: nothing is culled.
-    ramus::engine::CameraMatrices inside = camera;
-    inside.eye = glm::vec3(0.2f, 0.1f, 0.3f);
-    EXPECT_EQ(ramus::passes::cull_mode_for(*mesh_, inside), VkCullModeFlags(VK_CULL_MODE_NONE));
 }

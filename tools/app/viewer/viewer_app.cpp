@@ -279,7 +279,6 @@ private:
     std::shared_ptr<const geometry::Mesh> mesh_; // the mesh on screen
     std::unique_ptr<engine::GpuMesh> gpu_mesh_;
     std::vector<engine::MeshVertex> vertices_; // of mesh_ (kept for attribute-only updates)
-    engine::Closure closure_ = engine::Closure::open;
     std::vector<std::uint32_t> indices_;
     bool mesh_parameterized_ = false; // mesh_ is the worker's (cleaned) mesh
     engine::CameraMatrices last_camera_;
@@ -343,9 +342,7 @@ void Viewer::upload(std::shared_ptr<const geometry::Mesh> mesh) {
         (mesh_->F.array() == mesh->F.array()).all() &&
         (!mesh->vertex_fields.count("u") || mesh->vertex_fields.at("u").size() == mesh->V.rows());
     if (!same_geometry) {
-        const MeshScale scale = measure_mesh(mesh->V, mesh->F);
-        vertices_ = mesh_vertices(*mesh, {}, scale);
-        closure_ = scale.closure();
+        vertices_ = mesh_vertices(*mesh);
         indices_ = mesh_indices(*mesh);
     } else {
         const auto u = mesh->vertex_fields.find("u");
@@ -355,7 +352,7 @@ void Viewer::upload(std::shared_ptr<const geometry::Mesh> mesh) {
                                          : static_cast<float>(u->second(Eigen::Index(v)));
         }
     }
-    auto gpu = std::make_unique<engine::GpuMesh>(*context_, vertices_, indices_, closure_);
+    auto gpu = std::make_unique<engine::GpuMesh>(*context_, vertices_, indices_);
     context_->wait_idle(); // the previous mesh may still be read by a frame in flight
     gpu_mesh_ = std::move(gpu);
     mesh_ = std::move(mesh);
