@@ -2,6 +2,7 @@
 
 #include "geometry/error.h"
 #include "geometry/io/detail/file_bytes.h"
+#include "geometry/io/detail/input_limits.h"
 #include "geometry/mesh/validate_mesh.h"
 
 #include <Eigen/Geometry>
@@ -166,6 +167,7 @@ struct Collector {
     std::map<std::string, std::vector<double>> fields;
     std::map<std::string, int> field_primitives; // how many appended primitives had each field
     int primitives = 0;
+    std::int64_t node_visits = 0;
 
     void add_mesh(int mesh_index, const Eigen::Matrix4d& transform) {
         if (mesh_index < 0 || mesh_index >= static_cast<int>(model.meshes.size())) {
@@ -188,8 +190,10 @@ struct Collector {
             }
             const std::size_t count = p.size() / 3;
             const std::size_t base = positions.size() / 3;
-            if (base + count > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-                throw InvalidInput(name + ": more than 2^31-1 vertices");
+            if (base + count > static_cast<std::size_t>(io_detail::kMaxVertices)) {
+                throw InvalidInput(name + ": the scene instantiates more than " +
+                                   std::to_string(io_detail::kMaxVertices) +
+                                   " vertices (the reader's limit)");
             }
             for (std::size_t i = 0; i < count; ++i) {
                 const Eigen::Vector4d w =
@@ -198,6 +202,18 @@ struct Collector {
             }
             std::vector<double> index_values;
             if (primitive.indices >= 0) {
+                if (primitive.indices >= static_cast<int>(model.accessors.size())) {
+                    throw IoError(name + ": glTF primitive references a missing index accessor");
+                }
+                const int type =
+                    model.accessors[static_cast<std::size_t>(primitive.indices)].componentType;
+                if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                    type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                    type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
+                    throw InvalidInput(name + ": glTF index accessor has component type " +
+                                       std::to_string(type) +
+                                       " (indices must be unsigned byte, short or int)");
+                }
                 int index_components = 0;
                 index_values = reader.read(primitive.indices, index_components, "indices");
                 if (index_components != 1) {
@@ -208,6 +224,12 @@ struct Collector {
                 for (std::size_t i = 0; i < count; ++i) {
                     index_values[i] = static_cast<double>(i);
                 }
+            }
+            if (triangles.size() / 3 + index_values.size() / 3 >
+                static_cast<std::size_t>(io_detail::kMaxTriangles)) {
+                throw InvalidInput(name + ": the scene instantiates more than " +
+                                   std::to_string(io_detail::kMaxTriangles) +
+                                   " triangles (the reader's limit)");
             }
             for (std::size_t t = 0; t + 2 < index_values.size(); t += 3) {
                 int corner[3];
@@ -252,6 +274,11 @@ struct Collector {
         if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()) || depth > 64) {
             throw IoError(name + ": glTF node hierarchy is invalid (missing node or cycle)");
         }
+        if (++node_visits > io_detail::kMaxGltfNodeVisits) {
+            throw InvalidInput(name + ": the glTF scene visits more than " +
+                               std::to_string(io_detail::kMaxGltfNodeVisits) +
+                               " nodes (shared children multiply; the reader's limit)");
+        }
         const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(node_index)];
         const Eigen::Matrix4d world = parent * local_transform(node);
         if (node.mesh >= 0) {
@@ -287,7 +314,7 @@ Mesh read_gltf(const std::filesystem::path& path, bool binary) {
                       (err.empty() ? std::string() : ": " + first_line(err)));
     }
 
-    Collector collector{model, AccessorReader(model, name), name, {}, {}, {}, {}, 0};
+    Collector collector{model, AccessorReader(model, name), name, {}, {}, {}, {}, 0, 0};
     const Eigen::Matrix4d identity = Eigen::Matrix4d::Identity();
     if (!model.scenes.empty()) {
         const int scene =

@@ -133,6 +133,7 @@ Mesh parse_obj(std::string_view text, std::string_view name_view) {
             if (polygon.size() < 3) {
                 throw fail("face with fewer than 3 corners");
             }
+            io_detail::MeshBuilder::check_polygon_size(polygon.size(), name);
             for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
                 builder.add_triangle(polygon[0], polygon[k], polygon[k + 1]);
                 corner_vt.push_back(polygon_vt[0]);

@@ -114,7 +114,7 @@ Mesh parse_off(std::string_view text, std::string_view name_view) {
             }
             polygon.push_back(static_cast<int>(v));
         }
-        builder.add_polygon(polygon.data(), polygon.size());
+        builder.add_polygon(polygon.data(), polygon.size(), name);
     }
     Mesh mesh = builder.to_mesh();
     validate_mesh(mesh, name);

@@ -397,7 +397,7 @@ Mesh parse_ply(std::string_view bytes, std::string_view name_view) {
                         }
                         polygon.push_back(static_cast<int>(v));
                     }
-                    builder.add_polygon(polygon.data(), polygon.size());
+                    builder.add_polygon(polygon.data(), polygon.size(), name);
                     break;
                 }
                 }

@@ -7,6 +7,7 @@
 #include "geometry/io/detail/text_scanner.h"
 #include "geometry/mesh/validate_mesh.h"
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -207,10 +208,14 @@ Mesh parse_vtk(std::string_view bytes, std::string_view name_view) {
                                            std::to_string(static_cast<long long>(v)) +
                                            " out of range");
                     }
+                    if (v != std::floor(v)) {
+                        throw InvalidInput(name + ": VTK cell has a non-integral vertex index (" +
+                                           std::to_string(v) + ")");
+                    }
                     cell.push_back(static_cast<int>(v));
                 }
                 if (keyword == "POLYGONS") {
-                    builder.add_polygon(cell.data(), cell.size());
+                    builder.add_polygon(cell.data(), cell.size(), name);
                 } else if (keyword == "TRIANGLE_STRIPS") {
                     for (std::size_t k = 0; k + 2 < cell.size(); ++k) {
                         if (k % 2 == 0) {

@@ -5,9 +5,41 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace ramus::geometry {
+
+namespace {
+
+/// PLY, VTK, GLB and STL store float32: a value beyond its range would be written as inf.
+void require_float32(const std::filesystem::path& path, const Mesh& mesh) {
+    const auto fail = [&](const std::string& what, Eigen::Index v, double x) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%.6g", x);
+        throw InvalidInput(io_detail::display_name(path) + ": cannot write " + what +
+                           " of vertex " + std::to_string(v) + " (" + value +
+                           ") as float32 (|x| <= 3.4e38): rescale the mesh");
+    };
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+        for (int k = 0; k < 3; ++k) {
+            if (!(std::abs(mesh.V(v, k)) <= double(FLT_MAX))) {
+                fail(std::string("coordinate ") + "xyz"[k], v, mesh.V(v, k));
+            }
+        }
+    }
+    for (const auto& [name, values] : mesh.vertex_fields) {
+        for (Eigen::Index v = 0; v < values.size(); ++v) {
+            if (!(std::abs(values[v]) <= double(FLT_MAX))) {
+                fail("'" + name + "'", v, values[v]);
+            }
+        }
+    }
+}
+
+} // namespace
 
 Mesh with_param_fields(Mesh mesh, const ParamFields& fields) {
     const Eigen::Index nv = mesh.V.rows();
@@ -41,6 +73,9 @@ void write_mesh(const std::filesystem::path& path, const Mesh& mesh, const Write
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".ply" || ext == ".vtk" || ext == ".glb" || ext == ".stl") {
+        require_float32(path, mesh);
+    }
     if (ext == ".ply") {
         write_ply(path, mesh, options);
     } else if (ext == ".vtk") {

@@ -47,7 +47,8 @@ struct WriteOptions {
 Mesh with_param_fields(Mesh mesh, const ParamFields& fields);
 
 /// Writes by extension (.ply .vtk .glb .obj .off .stl). Throws IoError (cannot write, unknown
-/// extension) or InvalidInput (field of the wrong length, mesh with more than 2^31 elements).
+/// extension) or InvalidInput (field of the wrong length, mesh with more than 2^31 elements, a
+/// coordinate or field beyond float32 for .ply .vtk .glb .stl).
 void write_mesh(const std::filesystem::path& path, const Mesh& mesh,
                 const WriteOptions& options = {});
 

@@ -2,10 +2,22 @@
 
 #include "geometry/error.h"
 
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace ramus::geometry {
+
+namespace {
+
+std::string number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
+} // namespace
 
 void validate_mesh(const Mesh& mesh, std::string_view name) {
     const std::string prefix = std::string(name) + ": ";
@@ -23,7 +35,17 @@ void validate_mesh(const Mesh& mesh, std::string_view name) {
                                    "xyz"[k] + " coordinate (" + (std::isnan(x) ? "nan" : "inf") +
                                    ")");
             }
+            // Positions go to the GPU and into the outputs as float32.
+            if (std::abs(x) > double(FLT_MAX)) {
+                throw InvalidInput(prefix + "vertex " + std::to_string(i) + " has " + "xyz"[k] +
+                                   " = " + number(x) + ", outside the float32 range (|x| <= " +
+                                   number(double(FLT_MAX)) + "): rescale the mesh");
+            }
         }
+    }
+    if ((mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm() == 0.0) {
+        throw InvalidInput(prefix + "all " + std::to_string(mesh.V.rows()) +
+                           " vertices coincide (the mesh has no extent)");
     }
     const Eigen::Index nv = mesh.V.rows();
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
@@ -41,6 +63,13 @@ void validate_mesh(const Mesh& mesh, std::string_view name) {
             throw InvalidInput(prefix + "vertex field '" + field + "' has " +
                                std::to_string(values.size()) + " values for " + std::to_string(nv) +
                                " vertices");
+        }
+        for (Eigen::Index i = 0; i < nv; ++i) {
+            if (!std::isfinite(values[i])) {
+                throw InvalidInput(prefix + "vertex field '" + field + "' is " +
+                                   (std::isnan(values[i]) ? "nan" : "inf") + " at vertex " +
+                                   std::to_string(i) + " (the first non-finite value)");
+            }
         }
     }
 }

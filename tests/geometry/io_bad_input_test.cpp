@@ -7,9 +7,11 @@
 #include "geometry/io/write_mesh.h"
 #include "io_test_support.h"
 
+#include <cmath>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
+#include <sstream>
 
 namespace ramus::geometry {
 namespace {
@@ -118,10 +120,18 @@ TEST(IoBadInput, NonFiniteCoordinates) {
                                                     "vertex 0 0 0\nvertex NaN 0 0\n"
                                                     "vertex 0 1 0\nendloop\nendfacet\n"
                                                     "endsolid s\n"));
+    // A binary PLY holding an inf coordinate (the writer refuses to write one: patch the bytes).
     Mesh m = test::octahedron();
-    m.V(3, 2) = std::numeric_limits<double>::infinity();
-    write_mesh(dir.file("inf.ply"), m);
-    expect_error<InvalidInput>(dir.file("inf.ply"));
+    m.V(3, 2) = 12345.0;
+    write_mesh(dir.file("finite.ply"), m);
+    std::string bytes = slurp(dir.file("finite.ply"));
+    std::string finite, inf;
+    io_detail::store(finite, 12345.0f, false);
+    io_detail::store(inf, std::numeric_limits<float>::infinity(), false);
+    const std::size_t at = bytes.find(finite);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at, 4, inf);
+    expect_error<InvalidInput>(dir.write("inf.ply", bytes));
 }
 
 TEST(IoBadInput, IndicesOutOfRange) {
@@ -150,6 +160,116 @@ TEST(IoBadInput, IndicesOutOfRange) {
     const std::size_t first_index = bin + 6 * 12; // after 6 float3 positions
     glb.replace(first_index, 4, std::string("\x40\x00\x00\x00", 4));
     expect_error<InvalidInput>(dir.write("bad_index.glb", glb));
+}
+
+// The message must also carry `needle` (what is wrong, the limit or the vertex).
+template <typename E>
+void expect_error_saying(const std::filesystem::path& path, const std::string& needle) {
+    expect_error<E>(path);
+    try {
+        (void)read_mesh(path);
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+            << "expected '" << needle << "' in: " << e.what();
+    }
+}
+
+// Float overflow: coordinates beyond float32 (the GPU's and the outputs' type) are rejected at
+// reading, in every text format that can spell them.
+TEST(IoBadInput, CoordinatesBeyondFloat32) {
+    TempDir dir;
+    expect_error_saying<InvalidInput>(dir.write("big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\n"
+                                                           "f 1 2 3\n"),
+                                      "float32");
+    expect_error_saying<InvalidInput>(dir.write("big.off", "OFF\n3 1 0\n0 0 0\n1 -4e38 0\n"
+                                                           "0 1 0\n3 0 1 2\n"),
+                                      "vertex 1");
+    expect_error_saying<InvalidInput>(dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\n"
+                                                           "ASCII\nDATASET POLYDATA\n"
+                                                           "POINTS 3 double\n0 0 0 1 0 0 0 0 "
+                                                           "5e300\nPOLYGONS 1 4\n3 0 1 2\n"),
+                                      "float32");
+}
+
+// Non-finite attributes: a field holding NaN or inf names itself and the first bad vertex.
+TEST(IoBadInput, NonFiniteVertexFields) {
+    TempDir dir;
+    const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                               "property float y\nproperty float z\nproperty float u\n"
+                               "element face 1\nproperty list uchar int vertex_indices\n"
+                               "end_header\n";
+    expect_error_saying<InvalidInput>(
+        dir.write("nan_u.ply", header + "0 0 0 0\n1 0 0 1\n0 1 0 nan\n3 0 1 2\n"),
+        "'u' is nan at vertex 2");
+    expect_error_saying<InvalidInput>(
+        dir.write("inf_u.ply", header + "0 0 0 0\n1 0 0 inf\n0 1 0 1\n3 0 1 2\n"),
+        "'u' is inf at vertex 1");
+}
+
+// Degenerate scenes: every vertex at one point is an error, not a blank picture.
+TEST(IoBadInput, AllVerticesCoincide) {
+    TempDir dir;
+    expect_error_saying<InvalidInput>(dir.write("point.obj", "v 2 2 2\nv 2 2 2\nv 2 2 2\n"
+                                                             "v 2 2 2\nf 1 2 3\nf 1 3 4\n"),
+                                      "coincide");
+}
+
+// Wrong numbers: fractional VTK indices are rejected, not truncated.
+TEST(IoBadInput, NonIntegralIndices) {
+    TempDir dir;
+    expect_error_saying<InvalidInput>(dir.write("frac.vtk", "# vtk DataFile Version 3.0\nt\n"
+                                                            "ASCII\nDATASET POLYDATA\n"
+                                                            "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+                                                            "POLYGONS 1 4\n3 0 1 1.5\n"),
+                                      "non-integral");
+}
+
+// Resource blow-up: one polygon with more corners than the limit (its fan would give one vertex
+// that valence) is an error naming the limit, in every polygon format.
+TEST(IoBadInput, PolygonsAboveTheCornerLimit) {
+    TempDir dir;
+    const int n = 5000;
+    std::ostringstream obj, off, face;
+    off << "OFF\n" << n << " 1 0\n";
+    face << n;
+    obj << std::fixed;
+    off << std::fixed;
+    for (int i = 0; i < n; ++i) {
+        const double x = std::cos(0.001 * i), y = std::sin(0.001 * i);
+        obj << "v " << x << " " << y << " 0\n";
+        off << x << " " << y << " 0\n";
+        face << " " << i;
+    }
+    obj << "f";
+    for (int i = 1; i <= n; ++i) {
+        obj << " " << i;
+    }
+    obj << "\n";
+    off << face.str() << "\n";
+    expect_error_saying<InvalidInput>(dir.write("fan.obj", obj.str()), "limit of 4096");
+    expect_error_saying<InvalidInput>(dir.write("fan.off", off.str()), "limit of 4096");
+}
+
+// Float overflow at writing: a field beyond float32 is an error, and nothing is written.
+TEST(IoBadInput, WritingValuesBeyondFloat32) {
+    TempDir dir;
+    Mesh m = test::octahedron();
+    m.vertex_fields["geodesic"] = Eigen::VectorXd::Constant(m.V.rows(), 1.0);
+    m.vertex_fields["geodesic"][4] = 1e39;
+    for (const char* ext : {".ply", ".vtk", ".glb", ".stl"}) {
+        const auto path = dir.file(std::string("big") + ext);
+        if (std::string(ext) == ".stl") {
+            m.vertex_fields.clear();
+            m.V(2, 0) = -5e38;
+        }
+        try {
+            write_mesh(path, m);
+            ADD_FAILURE() << ext << ": no error";
+        } catch (const InvalidInput& e) {
+            EXPECT_NE(std::string(e.what()).find("float32"), std::string::npos) << e.what();
+        }
+        EXPECT_FALSE(std::filesystem::exists(path)) << ext;
+    }
 }
 
 TEST(IoBadInput, NoTriangles) {

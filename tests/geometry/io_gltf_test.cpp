@@ -88,6 +88,70 @@ TEST(IoGltf, DefaultSceneWithTransformsAndPrimitives) {
     EXPECT_LT(m.V.col(0).maxCoeff(), 50.0);             // scene 1 is not the default
 }
 
+// One triangle mesh under a chain of `depth` nodes, each with two children that are the same
+// next node: a DAG of 2^depth paths from a file of a few hundred bytes.
+std::string shared_children_document(int depth, bool float_indices) {
+    std::string buffer;
+    for (const float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) {
+        io_detail::store(buffer, x, false);
+    }
+    if (float_indices) {
+        for (const float v : {0.f, 1.f, 2.f}) {
+            io_detail::store(buffer, v, false);
+        }
+    } else {
+        for (const int v : {0, 1, 2, 0}) {
+            io_detail::store(buffer, static_cast<std::uint16_t>(v), false);
+        }
+    }
+    std::string nodes;
+    for (int i = 0; i < depth; ++i) {
+        nodes += "{\"children\": [" + std::to_string(i + 1) + ", " + std::to_string(i + 1) + "]},";
+    }
+    nodes += "{\"mesh\": 0}";
+    const int index_bytes = float_indices ? 12 : 6;
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [)" +
+           nodes +
+           R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "buffers": [{"byteLength": )" +
+           std::to_string(buffer.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+           base64(buffer) + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": )" +
+           std::to_string(index_bytes) + R"(}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": )" +
+           std::string(float_indices ? "5126" : "5123") + R"(, "count": 3, "type": "SCALAR"}]})";
+}
+
+// Resource blow-up: shared children are walked per path, so the walk is capped (and the error
+// names the limit) instead of growing to gigabytes; a modest DAG still reads.
+TEST(IoGltf, SharedChildrenAreCappedByNodeVisits) {
+    test::TempDir dir;
+    const Mesh small = read_mesh(dir.write("dag8.gltf", shared_children_document(8, false)));
+    EXPECT_EQ(small.F.rows(), 256); // 2^8 instances
+    try {
+        (void)read_mesh(dir.write("dag40.gltf", shared_children_document(40, false)));
+        ADD_FAILURE() << "no error";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("1048576"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("dag40.gltf"), std::string::npos) << e.what();
+    }
+}
+
+// Wrong numbers: float indices are rejected, not truncated.
+TEST(IoGltf, FloatIndicesAreInvalidInput) {
+    test::TempDir dir;
+    try {
+        (void)read_mesh(dir.write("float.gltf", shared_children_document(0, true)));
+        ADD_FAILURE() << "no error";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("component type 5126"), std::string::npos) << e.what();
+    }
+}
+
 TEST(IoGltf, IndexOutOfRangeIsInvalidInput) {
     test::TempDir dir;
     const auto path = dir.write("bad.gltf", gltf_document(7));

@@ -1,6 +1,17 @@
 #include "geometry/io/detail/mesh_builder.h"
 
+#include "geometry/error.h"
+#include "geometry/io/detail/input_limits.h"
+
 namespace ramus::geometry::io_detail {
+
+void MeshBuilder::check_polygon_size(std::size_t count, std::string_view file) {
+    if (count > static_cast<std::size_t>(kMaxPolygonCorners)) {
+        throw InvalidInput(std::string(file) + ": a polygon has " + std::to_string(count) +
+                           " corners, above the limit of " + std::to_string(kMaxPolygonCorners) +
+                           " per polygon (triangulate it first)");
+    }
+}
 
 Mesh MeshBuilder::to_mesh() {
     Mesh mesh;

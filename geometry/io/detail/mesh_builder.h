@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ramus::geometry::io_detail {
@@ -26,12 +27,14 @@ struct MeshBuilder {
         triangles.push_back(c);
     }
     /// Fan-triangulates polygon (i0, i1, ..., in-1) as (i0, ik, ik+1); fewer than 3 corners
-    /// add nothing.
-    void add_polygon(const int* corners, std::size_t count) {
+    /// add nothing. Throws InvalidInput "<file>: ..." above kMaxPolygonCorners corners.
+    void add_polygon(const int* corners, std::size_t count, std::string_view file) {
+        check_polygon_size(count, file);
         for (std::size_t k = 1; k + 1 < count; ++k) {
             add_triangle(corners[0], corners[k], corners[k + 1]);
         }
     }
+    static void check_polygon_size(std::size_t count, std::string_view file);
     /// Moves the lists into a Mesh (fields are added by the caller).
     Mesh to_mesh();
 };
