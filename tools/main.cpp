@@ -26,8 +26,13 @@ int main(int argc, char** argv) {
         app.exit(e);
         return 2;
     }
+    // Exit codes (DESIGN.md): 0 success, 1 bad input or failed work, 2 bad usage. Option values
+    // are checked where they are used and throw std::invalid_argument: bad usage too.
     try {
         return run ? run() : 2;
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "ramus: error: %s\n", e.what());
+        return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "ramus: error: %s\n", e.what());
         return 1;

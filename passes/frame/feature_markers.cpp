@@ -1,4 +1,5 @@
 #include "passes/frame/feature_markers.h"
+#include "engine/core/error.h"
 
 #include "geometry/io/write_mesh.h"
 
@@ -207,7 +208,7 @@ std::array<std::uint8_t, 3> marker_colour(MarkerKind kind) {
 std::vector<FeatureMarker> markers_from_feature_field(const geometry::Mesh& mesh) {
     const auto it = mesh.vertex_fields.find(geometry::kFeatureField);
     if (it == mesh.vertex_fields.end()) {
-        throw std::invalid_argument(
+        throw engine::Error(
             "--features: the mesh has no 'feature' vertex field (write one with ramus param "
             "--out FILE.ply)");
     }
@@ -216,9 +217,8 @@ std::vector<FeatureMarker> markers_from_feature_field(const geometry::Mesh& mesh
     for (Eigen::Index v = 0; v < flags.size() && v < mesh.V.rows(); ++v) {
         const double value = flags[v];
         if (!(value == 0.0 || value == 1.0 || value == 2.0 || value == 3.0)) {
-            throw std::invalid_argument("--features: vertex " + std::to_string(v) +
-                                        " has feature value " + std::to_string(value) +
-                                        " (expected 0..3)");
+            throw engine::Error("--features: vertex " + std::to_string(v) + " has feature value " +
+                                std::to_string(value) + " (expected 0..3)");
         }
         if (value == 0.0) {
             continue;

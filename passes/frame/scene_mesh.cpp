@@ -1,4 +1,5 @@
 #include "passes/frame/scene_mesh.h"
+#include "engine/core/error.h"
 
 #include "passes/frame/mesh_scale.h"
 
@@ -45,12 +46,12 @@ std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
         attribute = &it->second;
     }
     if (attribute && attribute->size() != n) {
-        throw std::invalid_argument("vertex field length does not match the vertex count");
+        throw engine::Error("vertex field length does not match the vertex count");
     }
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
         for (int k = 0; k < 3; ++k) {
             if (mesh.F(f, k) < 0 || mesh.F(f, k) >= n) {
-                throw std::invalid_argument("mesh face index out of range");
+                throw engine::Error("mesh face index out of range");
             }
         }
     }
@@ -76,7 +77,7 @@ std::vector<std::uint32_t> mesh_indices(const geometry::Mesh& mesh) {
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
         for (int k = 0; k < 3; ++k) {
             if (mesh.F(f, k) < 0) {
-                throw std::invalid_argument("mesh has a negative face index");
+                throw engine::Error("mesh has a negative face index");
             }
             out.push_back(static_cast<std::uint32_t>(mesh.F(f, k)));
         }
@@ -95,7 +96,7 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
     const auto n = static_cast<std::size_t>(mesh.V.rows());
     const auto from_field = [&](const Eigen::VectorXd& f) {
         if (static_cast<std::size_t>(f.size()) != n) {
-            throw std::invalid_argument("scalar field length does not match the vertex count");
+            throw engine::Error("scalar field length does not match the vertex count");
         }
         std::vector<float> out(n);
         for (std::size_t i = 0; i < n; ++i) {
@@ -120,23 +121,23 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
     }
     std::ifstream in(spec);
     if (!in) {
-        throw std::invalid_argument("--scalar: '" + spec +
-                                    "' is neither a vertex field of the mesh nor a readable file");
+        throw engine::Error("--scalar: '" + spec +
+                            "' is neither a vertex field of the mesh nor a readable file");
     }
     std::vector<float> out;
     double x = 0.0;
     while (out.size() <= n && in >> x) {
         if (!std::isfinite(x)) {
-            throw std::invalid_argument("--scalar: " + spec + " holds a non-finite value");
+            throw engine::Error("--scalar: " + spec + " holds a non-finite value");
         }
         out.push_back(static_cast<float>(x));
     }
     if (!in.eof() && out.size() <= n) {
-        throw std::invalid_argument("--scalar: " + spec + " holds a value that is not a number");
+        throw engine::Error("--scalar: " + spec + " holds a value that is not a number");
     }
     if (out.size() != n) {
-        throw std::invalid_argument("--scalar: " + spec + " must hold one value per vertex (" +
-                                    std::to_string(n) + ")");
+        throw engine::Error("--scalar: " + spec + " must hold one value per vertex (" +
+                            std::to_string(n) + ")");
     }
     return out;
 }

@@ -539,23 +539,23 @@ read_style_file(const std::filesystem::path& path) {
     const std::string where = "style file " + path.string();
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        throw std::invalid_argument("cannot read " + where);
+        throw engine::Error("cannot read " + where);
     }
     nlohmann::ordered_json j;
     try {
         j = nlohmann::ordered_json::parse(in);
     } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(where + ": invalid JSON (" + std::string(e.what()) + ")");
+        throw engine::Error(where + ": invalid JSON (" + std::string(e.what()) + ")");
     }
     if (!j.is_object()) {
-        throw std::invalid_argument(where + ": expected a JSON object");
+        throw engine::Error(where + ": expected a JSON object");
     }
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [key, value] : j.items()) {
         try {
             out.emplace_back(key, style_value_text(nlohmann::json(value), key));
         } catch (const std::invalid_argument& e) {
-            throw std::invalid_argument(where + ": " + e.what());
+            throw engine::Error(where + ": " + e.what());
         }
     }
     return out;
@@ -566,7 +566,7 @@ void load_style_file(const std::filesystem::path& path, StyleSettings& settings)
         try {
             set_style_parameter(settings, key, text);
         } catch (const std::invalid_argument& e) {
-            throw std::invalid_argument("style file " + path.string() + ": " + e.what());
+            throw engine::Error("style file " + path.string() + ": " + e.what());
         }
     }
 }

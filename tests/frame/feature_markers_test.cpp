@@ -1,6 +1,7 @@
 // Feature markers over a frame (passes/frame/feature_markers.h): projection with the frame's
 // camera, markers at the projected pixel of known points, hidden markers drawn hollow, the PLY
 // flags.
+#include "engine/core/error.h"
 #include "passes/frame/feature_markers.h"
 
 #include "engine/scene/orbit_camera.h"
@@ -169,7 +170,7 @@ TEST(FeatureOverlay, MarkersFromTheParamFeatureField) {
     mesh.V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 3, 0, 0, 4, 0, 0;
     mesh.F.resize(1, 3);
     mesh.F << 0, 1, 2;
-    EXPECT_THROW((void)markers_from_feature_field(mesh), std::invalid_argument);
+    EXPECT_THROW((void)markers_from_feature_field(mesh), ramus::engine::Error);
     Eigen::VectorXd flags(5);
     flags << 0, 1, 2, 3, 1;
     mesh.vertex_fields[geometry::kFeatureField] = flags;
@@ -183,7 +184,7 @@ TEST(FeatureOverlay, MarkersFromTheParamFeatureField) {
     EXPECT_EQ(m[3].kind, MarkerKind::end_point);
     flags[0] = 7;
     mesh.vertex_fields[geometry::kFeatureField] = flags;
-    EXPECT_THROW((void)markers_from_feature_field(mesh), std::invalid_argument);
+    EXPECT_THROW((void)markers_from_feature_field(mesh), ramus::engine::Error);
 }
 
 TEST(FeatureOverlay, TextUsesTheFont) {

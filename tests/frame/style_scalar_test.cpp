@@ -1,5 +1,6 @@
 // --scalar NAME|FILE (passes/frame/frame_renderer.h resolve_vertex_scalar): a vertex field, a text
 // file with one value per vertex, the documented default, and one-line errors.
+#include "engine/core/error.h"
 #include "passes/frame/demo_scene.h"
 #include "passes/frame/frame_renderer.h"
 #include "passes/frame/scene_mesh.h"
@@ -34,12 +35,12 @@ TEST(StyleScalar, FieldFileAndDefault) {
     EXPECT_EQ(ramus::frame::resolve_vertex_scalar(m, path.string()),
               (std::vector<float>{0.5f, -1.0f, 20.0f}));
     std::ofstream(path) << "1 2\n";
-    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), std::invalid_argument);
+    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), ramus::engine::Error);
     std::ofstream(path) << "1 2 3 4\n";
-    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), std::invalid_argument);
+    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), ramus::engine::Error);
     std::ofstream(path) << "1 x 3\n";
-    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), std::invalid_argument);
+    EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, path.string()), ramus::engine::Error);
     std::filesystem::remove(path);
     EXPECT_THROW(ramus::frame::resolve_vertex_scalar(m, "/nonexistent/field"),
-                 std::invalid_argument);
+                 ramus::engine::Error);
 }

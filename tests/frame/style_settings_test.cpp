@@ -1,5 +1,6 @@
 // Style options: every parameter parses from a flag and from a JSON style file, with the
 // documented defaults and precedence (defaults < file < flags); bad values are one-line errors.
+#include "engine/core/error.h"
 #include "passes/frame/style_presets.h"
 #include "passes/frame/style_settings.h"
 
@@ -136,14 +137,13 @@ TEST(StyleSettings, BadStyleFilesAreOneLineErrors) {
         try {
             ramus::frame::load_style_file(path, o);
             ADD_FAILURE() << text << " accepted";
-        } catch (const std::invalid_argument& e) {
+        } catch (const ramus::engine::Error& e) {
             EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
         }
         std::filesystem::remove(path);
     }
     StyleSettings o;
-    EXPECT_THROW(ramus::frame::load_style_file("/nonexistent/style.json", o),
-                 std::invalid_argument);
+    EXPECT_THROW(ramus::frame::load_style_file("/nonexistent/style.json", o), ramus::engine::Error);
 }
 
 TEST(StyleSettings, LengthDefaultsScaleWithTheVesselRadiusAndKeepSetKeys) {

@@ -34,8 +34,10 @@ inline RamusOutcome run_ramus(const std::string& args, const std::string& env = 
 
 /// The command-line error contract: exit 1 and exactly one `ramus: error: ...` line on stderr,
 /// naming `fragment`.
-inline void expect_one_error_line(const RamusOutcome& o, const std::string& fragment) {
-    EXPECT_EQ(o.exit_code, 1) << o.stderr_text;
+/// exit_code: 1 for bad input or failed work, 2 for bad usage (a bad option value included).
+inline void expect_one_error_line(const RamusOutcome& o, const std::string& fragment,
+                                  int exit_code = 1) {
+    EXPECT_EQ(o.exit_code, exit_code) << o.stderr_text;
     EXPECT_EQ(o.stderr_text.rfind("ramus: error: ", 0), 0u) << o.stderr_text;
     EXPECT_EQ(std::count(o.stderr_text.begin(), o.stderr_text.end(), '\n'), 1) << o.stderr_text;
     EXPECT_NE(o.stderr_text.find(fragment), std::string::npos) << o.stderr_text;

@@ -13,16 +13,16 @@ using ramus::test::run_ramus;
 } // namespace
 
 TEST(BenchFrameErrors, BadSizes) {
-    expect_one_error_line(run_ramus("bench frame demo --sizes 0x0"), "0x0");
-    expect_one_error_line(run_ramus("bench frame demo --sizes 160x120,12x"), "12x");
-    expect_one_error_line(run_ramus("bench frame --sizes 100000x100000"), "too large");
+    expect_one_error_line(run_ramus("bench frame demo --sizes 0x0"), "0x0", 2);
+    expect_one_error_line(run_ramus("bench frame demo --sizes 160x120,12x"), "12x", 2);
+    expect_one_error_line(run_ramus("bench frame --sizes 100000x100000"), "too large", 2);
 }
 
 TEST(BenchFrameErrors, BadStyles) {
-    expect_one_error_line(run_ramus("bench frame demo --styles sparkles"), "sparkles");
+    expect_one_error_line(run_ramus("bench frame demo --styles sparkles"), "sparkles", 2);
     expect_one_error_line(run_ramus("bench frame demo --styles 'hatching;contour,sparkles'"),
-                          "sparkles");
-    expect_one_error_line(run_ramus("bench frame demo --styles 'hatching;;contour'"), "empty");
+                          "sparkles", 2);
+    expect_one_error_line(run_ramus("bench frame demo --styles 'hatching;;contour'"), "empty", 2);
 }
 
 TEST(BenchFrameErrors, MissingMesh) {
@@ -32,9 +32,9 @@ TEST(BenchFrameErrors, MissingMesh) {
 }
 
 TEST(BenchFrameErrors, BadFramesUpAndCamera) {
-    expect_one_error_line(run_ramus("bench frame demo --frames 0"), "--frames");
-    expect_one_error_line(run_ramus("bench frame demo --up x"), "x");
-    expect_one_error_line(run_ramus("bench frame demo --camera 1,2,-3"), "distance");
+    expect_one_error_line(run_ramus("bench frame demo --frames 0"), "--frames", 2);
+    expect_one_error_line(run_ramus("bench frame demo --up x"), "x", 2);
+    expect_one_error_line(run_ramus("bench frame demo --camera 1,2,-3"), "distance", 2);
 }
 
 TEST(BenchFrameErrors, UsageErrorsExitTwo) {

@@ -168,7 +168,8 @@ TEST_F(ParamCli, TouchingTubesAreSplitAndReported) {
 
 TEST_F(ParamCli, BadRootIsOneErrorLine) {
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
-    EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root abc"), 1);
+    // A malformed option value is bad usage (2); a vertex the mesh lacks is bad input (1).
+    EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root abc"), 2);
     EXPECT_EQ(run_ramus("param " + (dir_ / "missing.ply").string() + " --root 0"), 1);
 }
 

@@ -1,5 +1,6 @@
-// `ramus render` / `ramus demo` bad input: one `ramus: error:` line on stderr and exit code 1,
-// never a crash, hang or huge allocation. None of these cases needs a Vulkan device.
+// `ramus render` / `ramus demo` bad input: one `ramus: error:` line on stderr and exit code 1
+// (2 for a bad option value), never a crash, hang or huge allocation. None of these cases needs a
+// Vulkan device.
 #include "tests/support/run_ramus.h"
 
 #include <array>
@@ -24,24 +25,25 @@ TEST(RenderErrors, MissingFile) {
 
 TEST(RenderErrors, ZeroSize) {
     expect_one_error_line(run_ramus("render /nonexistent/mesh.obj --size 0x0 --out " + out_png()),
-                          "0x0");
+                          "0x0", 2);
 }
 
 TEST(RenderErrors, AbsurdSize) {
     expect_one_error_line(
         run_ramus("render /nonexistent/mesh.obj --size 100000x100000 --out " + out_png()),
-        "too large");
+        "too large", 2);
     // Within the per-side limit but above 2^28 pixels.
     expect_one_error_line(
         run_ramus("render /nonexistent/mesh.obj --size 16384x16385 --out " + out_png()),
-        "too large");
+        "too large", 2);
 }
 
 TEST(RenderErrors, MalformedSizeAndCamera) {
-    expect_one_error_line(run_ramus("render x.obj --size 12x --out " + out_png()), "12x");
-    expect_one_error_line(run_ramus("render x.obj --camera 1,nan --out " + out_png()), "camera");
-    expect_one_error_line(run_ramus("render x.obj --camera 1,2,-3 --out " + out_png()), "distance");
-    expect_one_error_line(run_ramus("demo --size -5x10 --out " + out_png()), "-5x10");
+    expect_one_error_line(run_ramus("render x.obj --size 12x --out " + out_png()), "12x", 2);
+    expect_one_error_line(run_ramus("render x.obj --camera 1,nan --out " + out_png()), "camera", 2);
+    expect_one_error_line(run_ramus("render x.obj --camera 1,2,-3 --out " + out_png()), "distance",
+                          2);
+    expect_one_error_line(run_ramus("demo --size -5x10 --out " + out_png()), "-5x10", 2);
 }
 
 TEST(RenderErrors, UnreadableMesh) {

@@ -32,6 +32,7 @@
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
+#include "geometry/error.h"
 #include "geometry/shapes/tube_tree.h"
 #include "passes/frame/demo_scene.h"
 #include "passes/frame/frame_renderer.h"
@@ -384,7 +385,7 @@ int run_bench(const Options& opt) {
         opt.meshes.empty() ? std::vector<std::string>{"demo"} : opt.meshes;
     for (const std::string& spec : specs) {
         if (spec != "demo" && !std::filesystem::is_regular_file(spec)) {
-            throw std::invalid_argument("mesh '" + spec + "' not found (a mesh file or 'demo')");
+            throw geometry::IoError("mesh '" + spec + "' not found (a mesh file or 'demo')");
         }
     }
     std::vector<BenchMesh> meshes;

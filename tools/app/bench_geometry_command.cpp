@@ -303,7 +303,7 @@ int run_bench(const BenchArgs& args) {
     (void)geometry::parse_fill_ordering(args.ordering);
     std::vector<std::string> meshes = args.meshes.empty() ? default_meshes() : args.meshes;
     if (meshes.empty()) {
-        throw std::invalid_argument("no meshes given and none found in ../shared/data/meshes");
+        throw geometry::IoError("no meshes given and none found in ../shared/data/meshes");
     }
     std::printf("U pipeline, ms (first = fresh process, warm = median of %d); source vertex 0\n",
                 args.repeats);

@@ -1,8 +1,9 @@
 #pragma once
 // Each `ramus` subcommand lives in its own file under tools/app/ and registers itself on the root
-// CLI11 app here. A command's run function returns the exit code; failures throw (geometry::Error,
-// engine::Error, std::invalid_argument for bad option values), which main() turns into one line
-// `ramus: error: ...` and exit code 1. Usage errors (CLI11 parse errors) exit with 2.
+// CLI11 app here. A command's run function returns the exit code; failures throw, and main()
+// turns them into one line `ramus: error: ...`: geometry::Error and engine::Error (bad input,
+// failed work) exit 1; std::invalid_argument (a bad option value) and CLI11 parse errors (bad
+// usage) exit 2.
 #include <CLI/CLI.hpp>
 #include <functional>
 

@@ -68,17 +68,17 @@ ParamResult run_param(const ParamRequest& request) {
     if (request.root) {
         const long given = *request.root;
         if (given < 0 || given >= input_vertices) {
-            throw std::invalid_argument("--root " + std::to_string(given) +
-                                        " is out of range (the mesh has " +
-                                        std::to_string(input_vertices) + " vertices)");
+            throw geometry::InvalidInput("--root " + std::to_string(given) +
+                                         " is out of range (the mesh has " +
+                                         std::to_string(input_vertices) + " vertices)");
         }
         const int cleaned = std::size_t(r.clean.vertex_map.size()) == std::size_t(input_vertices)
                                 ? r.clean.vertex_map[std::size_t(given)]
                                 : static_cast<int>(given);
         if (cleaned < 0) {
-            throw std::invalid_argument("--root " + std::to_string(given) +
-                                        " was removed by cleaning (unreferenced vertex or a "
-                                        "dropped component; try --component all)");
+            throw geometry::InvalidInput("--root " + std::to_string(given) +
+                                         " was removed by cleaning (unreferenced vertex or a "
+                                         "dropped component; try --component all)");
         }
         options.root = cleaned;
     }
