@@ -95,11 +95,10 @@ Parameterization Parameterization::reroot(int vertex, bool features) const {
         out.U[g] = u.U[v];
     }
     out.roots[std::size_t(c)] = vertex;
-    if (c == 0) {
-        out.root_source = "user";
-        out.source_kind = "vertex";
-        out.source_set.clear();
-    }
+    out.root = vertex;
+    out.root_source = "user";
+    out.source_kind = "vertex";
+    out.source_set.clear();
     out.timings = {};
     out.timings.geodesic = u.timings.geodesic;
     out.timings.curvature = u.timings.curvature;
@@ -175,6 +174,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
     p.G = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
     p.U = p.G;
     const int user_component = options.root ? shared->vertex_component[*options.root] : -1;
+    const int primary = user_component >= 0 ? user_component : 0;
     for (int c = 0; c < count; ++c) {
         Parameterization::Component& comp = shared->components[std::size_t(c)];
         const float base = float(c) / float(count), span = 1.0f / float(count);
@@ -216,7 +216,8 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
                 source = "fallback";
             }
         }
-        if (c == 0) {
+        if (c == primary) {
+            p.root = comp.to_global(root);
             p.root_source = source;
             p.source_kind = set_kind;
             for (const int v : source_set) {

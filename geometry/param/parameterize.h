@@ -11,7 +11,11 @@
 //
 // Fallback rule (a component where root detection finds no end-point, e.g. an octopus' eye or a
 // closed blob): the vertex farthest from the component's vertex centroid, reported in
-// fallback_roots and with root_source "fallback" when it is the first component's root.
+// fallback_roots and with root_source "fallback" when it is the primary root.
+//
+// Primary root (`root`, what the report names): the user's vertex when one is given (its
+// component may be any), else the first component's root; root_source and the source fields
+// describe it. A reroot makes its vertex the primary root.
 //
 // The result keeps every component's UCoordinateSolver (its factorizations and curvature), so
 // reroot() costs back-substitutions only. The mesh must be cleaned (geometry/mesh/clean.h:
@@ -59,8 +63,9 @@ public:
     Eigen::VectorXd G, U;              ///< #V, per component from its own root
     std::vector<std::uint8_t> feature; ///< #V Feature codes (geometry/io/write_mesh.h)
     std::vector<int> roots;            ///< one per component
-    std::string root_source;           ///< "user" | "auto" | "fallback" (of roots.front())
-    /// The heat source of roots.front()'s component: "loop" (an automatic root on a boundary
+    int root = -1;                     ///< the primary root (see above), one of roots
+    std::string root_source;           ///< "user" | "auto" | "fallback" (of root)
+    /// The heat source of the primary root: "loop" (an automatic root on a boundary
     /// loop: the whole loop), "cap" (on a flat cap: the whole cap) or "vertex" (a user's vertex,
     /// a rounded end, the fallback). U = 0 on all of it.
     std::string source_kind = "vertex";

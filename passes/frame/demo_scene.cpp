@@ -18,7 +18,7 @@ DemoScene make_demo_scene(const geometry::TubeTree& tree) {
     geometry::ParameterizeOptions options;
     options.features = false;
     const geometry::Parameterization p = geometry::parameterize(scene.mesh, options);
-    scene.root = p.roots.front();
+    scene.root = p.root;
     scene.mesh.vertex_fields["u"] = p.U;
     scene.scalar.resize(static_cast<std::size_t>(tree.local_radius.size()));
     for (std::size_t i = 0; i < scene.scalar.size(); ++i) {

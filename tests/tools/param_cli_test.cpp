@@ -166,6 +166,54 @@ TEST_F(ParamCli, TouchingTubesAreSplitAndReported) {
     EXPECT_EQ(j["u_critical"]["minima"].get<int>(), 2);
 }
 
+// Half-written results: when a later output cannot be written, no output of the run stays (and
+// no temporary either); a file from an earlier run is kept until a run succeeds.
+TEST_F(ParamCli, AFailingOutputLeavesNothingBehind) {
+    const auto out = dir_ / "all_or_nothing.ply";
+    const std::string mesh = (dir_ / "tube.ply").string();
+    EXPECT_EQ(run_ramus("param " + mesh + " --root 0 --out " + out.string() + " --report " +
+                        (dir_ / "missing" / "r.json").string()),
+              1);
+    EXPECT_FALSE(std::filesystem::exists(out));
+    for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+        EXPECT_EQ(entry.path().filename().string().find(".ramus-"), std::string::npos)
+            << entry.path();
+    }
+    ASSERT_EQ(run_ramus("param " + mesh + " --root 0 --out " + out.string()), 0);
+    const auto before = std::filesystem::file_size(out);
+    EXPECT_EQ(run_ramus("param " + mesh + " --out " + out.string() + " --report " +
+                        (dir_ / "missing" / "r.json").string()),
+              1);
+    EXPECT_EQ(std::filesystem::file_size(out), before);
+}
+
+// The report names the root actually used: with several components and a user root, the first
+// listed root is the user's vertex (as cleaned), not another component's.
+TEST_F(ParamCli, ReportNamesTheUserRootWithAllComponents) {
+    const geometry::Mesh a = geometry::make_cylinder(0.5, 3.0, 16, 10, true);
+    geometry::Mesh both;
+    both.V.resize(2 * a.V.rows(), 3);
+    both.V << a.V, a.V;
+    both.V.bottomRows(a.V.rows()).col(0).array() += 5.0;
+    both.F.resize(2 * a.F.rows(), 3);
+    both.F << a.F, a.F.array() + int(a.V.rows());
+    geometry::write_mesh(dir_ / "two.ply", both);
+    const int user = int(a.V.rows()) + 7; // on the second tube
+    const auto report = dir_ / "two.json";
+    ASSERT_EQ(run_ramus("param " + (dir_ / "two.ply").string() + " --component all --root " +
+                        std::to_string(user) + " --report " + report.string()),
+              0);
+    std::ifstream in(report);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["root"]["source"].get<std::string>(), "user");
+    const int root = j["root"]["vertex"].get<int>();
+    const auto& p = j["root"]["position"];
+    EXPECT_FLOAT_EQ(float(p[0].get<double>()), float(both.V(user, 0))); // the PLY holds floats
+    EXPECT_FLOAT_EQ(float(p[1].get<double>()), float(both.V(user, 1))); // the PLY holds floats
+    EXPECT_FLOAT_EQ(float(p[2].get<double>()), float(both.V(user, 2))); // the PLY holds floats
+    EXPECT_GE(root, 0);
+}
+
 TEST_F(ParamCli, BadRootIsOneErrorLine) {
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
     // A malformed option value is bad usage (2); a vertex the mesh lacks is bad input (1).

@@ -5,6 +5,7 @@
 
 #include "geometry/error.h"
 #include "geometry/io/write_mesh.h"
+#include "tools/app/output_files.h"
 #include "tools/app/param_report.h"
 
 #include <algorithm>
@@ -66,29 +67,33 @@ int run_param_command(const ParamArgs& args) {
                      "ramus: %ld vertices, %ld triangles, root %d (%s); ms: load %.1f geodesic "
                      "%.1f curvature %.1f field %.1f poisson %.1f total %.1f\n",
                      static_cast<long>(result.mesh.V.rows()),
-                     static_cast<long>(result.mesh.F.rows()), result.param.roots.front(),
+                     static_cast<long>(result.mesh.F.rows()), result.param.root,
                      result.param.root_source.c_str(), result.load_ms, t.geodesic, t.curvature,
                      t.field, t.poisson, result.total_ms);
         const geometry::UCriticalPoints& c = result.param.critical;
         std::fprintf(stderr, "ramus: U critical points: %d minima, %d maxima, %d saddles\n",
                      c.minima, c.maxima, c.saddles);
     }
+    // All outputs or none: a failing report leaves no PLY behind.
+    OutputFiles outputs;
     if (!args.out.empty()) {
+        const std::filesystem::path out = outputs.stage(args.out);
         geometry::ParamFields fields;
         fields.geodesic = result.param.G;
         fields.u = result.param.U;
         fields.feature = result.param.feature;
         geometry::WriteOptions options;
         options.ascii = args.ascii;
-        geometry::write_param_mesh(args.out, result.mesh, fields, options);
+        geometry::write_param_mesh(out, result.mesh, fields, options);
     }
     if (!args.report.empty()) {
-        std::ofstream out(args.report);
+        std::ofstream out(outputs.stage(args.report));
         out << param_report_json(result).dump(2) << "\n";
-        if (!out) {
+        if (!(out.flush())) {
             throw geometry::IoError("cannot write report '" + args.report + "'");
         }
     }
+    outputs.commit();
     if (args.out.empty() && args.report.empty()) {
         std::printf("%s\n", param_report_json(result).dump(2).c_str());
     }

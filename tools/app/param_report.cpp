@@ -98,7 +98,7 @@ nlohmann::json param_report_json(const ParamResult& r) {
                       {"triangles", r.mesh.F.rows()},
                       {"components", r.clean.components_kept},
                       {"boundary_loops", r.boundary_loops}};
-    const int root = p.roots.empty() ? -1 : p.roots.front();
+    const int root = p.root;
     report["root"] = {{"vertex", root},
                       {"position", root >= 0 ? position(root) : json::array()},
                       {"source", p.root_source}};

@@ -10,6 +10,7 @@
 // PLY with `feature` flags (the --out of ramus param), whose marked vertices are drawn at their
 // positions.
 #include "tools/app/commands.h"
+#include "tools/app/output_files.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
@@ -24,6 +25,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -154,14 +156,22 @@ int run_render(const RenderArgs& args) {
                              st.visible, st.hidden, st.off_screen);
             }
         }
-        write_frame_png(args.out, frame);
+        // All outputs or none: a failing --graph leaves no PNG behind. The PNG's folder is
+        // created as before; the graph's must exist.
+        OutputFiles outputs;
+        if (const auto folder = std::filesystem::path(args.out).parent_path(); !folder.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(folder, ec);
+        }
+        write_frame_png(outputs.stage(args.out), frame);
         if (!args.graph.empty()) {
-            std::ofstream dot(args.graph);
+            std::ofstream dot(outputs.stage(args.graph));
             dot << renderer.graphviz();
-            if (!dot) {
+            if (!(dot.flush())) {
                 throw engine::Error("cannot write " + args.graph);
             }
         }
+        outputs.commit();
         if (args.verbose) {
             for (const engine::ScopeTiming& t : frame.gpu_timings) {
                 std::fprintf(stderr, "ramus: gpu %-12s %8.2f ms\n", t.name.c_str(), t.gpu_ms);

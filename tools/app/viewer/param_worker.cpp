@@ -89,7 +89,7 @@ void ParamWorker::run(geometry::Mesh input) {
         };
         geometry::Parameterization param = geometry::parameterize(*mesh, options, progress);
         setup_ms_ = ms_since(t0);
-        const int root = param.roots.front();
+        const int root = param.root;
         int source = root;
         bool first = true;
         double solve_ms = param.timings.total - param.timings.features;
