@@ -52,6 +52,18 @@ add_test(NAME check_module_direction_test
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/check_module_direction_test.py)
 set_tests_properties(module_direction check_module_direction_test PROPERTIES LABELS unit)
 
+# Real clients (meshio, VTK, OpenCV) read the outputs: Debian's python3 has their packages (a
+# python3 of pyenv or a venv may not), so prefer it; the test skips where a client is absent.
+if(EXISTS /usr/bin/python3)
+    set(RAMUS_CLIENT_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with numpy, meshio, vtk, cv2")
+else()
+    set(RAMUS_CLIENT_PYTHON ${Python3_EXECUTABLE} CACHE FILEPATH "python3 with numpy, meshio, vtk, cv2")
+endif()
+add_test(NAME real_clients
+    COMMAND ${RAMUS_CLIENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/real_clients_test.py
+            $<TARGET_FILE:ramus>)
+set_tests_properties(real_clients PROPERTIES LABELS vulkan SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # An embedding program: links only ramus::geometry and ramus::frame (the library API).
 add_executable(ramus_frame_consumer consumer/frame_consumer.cpp)
 target_link_libraries(ramus_frame_consumer PRIVATE ramus::geometry ramus::frame)

@@ -11,6 +11,7 @@ packages=(
     libopenblas0-pthread
     xvfb xauth
     python3
+    python3-numpy python3-opencv python3-meshio python3-vtk9
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -41,34 +41,30 @@ std::string next_token(std::istream& in) {
 } // namespace
 
 void write_pfm(const std::filesystem::path& path, int width, int height,
-               std::span<const float> pixels, const std::string& comment) {
-    if (width < 1 || height < 1 || pixels.size() != std::size_t(width) * std::size_t(height)) {
+               std::span<const float> pixels, int channels) {
+    if (width < 1 || height < 1 || (channels != 1 && channels != 3) ||
+        pixels.size() != std::size_t(width) * std::size_t(height) * std::size_t(channels)) {
         throw Error("write_pfm: " + path.string() + ": pixel count does not match " +
-                    std::to_string(width) + "x" + std::to_string(height));
+                    std::to_string(width) + "x" + std::to_string(height) + "x" +
+                    std::to_string(channels));
     }
     std::ofstream out(path, std::ios::binary);
     if (!out) {
         throw Error("cannot write " + path.string());
     }
-    out << "Pf\n";
-    if (!comment.empty()) {
-        std::istringstream lines(comment);
-        std::string line;
-        while (std::getline(lines, line)) {
-            out << "# " << line << "\n";
-        }
-    }
-    out << width << " " << height << "\n-1.0\n";
-    std::vector<std::uint32_t> row(width);
+    out << (channels == 3 ? "PF\n" : "Pf\n") << width << " " << height << "\n-1.0\n";
+    const std::size_t row_floats = std::size_t(width) * std::size_t(channels);
+    std::vector<std::uint32_t> row(row_floats);
     for (int y = height - 1; y >= 0; --y) {
-        std::memcpy(row.data(), pixels.data() + std::size_t(y) * width, sizeof(float) * width);
+        std::memcpy(row.data(), pixels.data() + std::size_t(y) * row_floats,
+                    sizeof(float) * row_floats);
         if constexpr (std::endian::native == std::endian::big) {
             for (auto& w : row) {
                 w = byte_swap(w);
             }
         }
         out.write(reinterpret_cast<const char*>(row.data()),
-                  std::streamsize(sizeof(float) * width));
+                  std::streamsize(sizeof(float) * row_floats));
     }
     if (!out) {
         throw Error("write failed: " + path.string());
@@ -81,10 +77,11 @@ FloatImage read_pfm(const std::filesystem::path& path) {
         throw Error("cannot read " + path.string());
     }
     const std::string magic = next_token(in);
-    if (magic != "Pf") {
-        throw Error(path.string() + ": not a one-channel PFM (magic '" + magic + "')");
+    if (magic != "Pf" && magic != "PF") {
+        throw Error(path.string() + ": not a PFM (magic '" + magic + "')");
     }
     FloatImage img;
+    img.channels = magic == "PF" ? 3 : 1;
     double scale = 0.0;
     try {
         img.width = std::stoi(next_token(in));
@@ -99,10 +96,11 @@ FloatImage read_pfm(const std::filesystem::path& path) {
     }
     const bool little = scale < 0.0;
     const bool swap = little != (std::endian::native == std::endian::little);
-    img.pixels.resize(std::size_t(img.width) * img.height);
-    std::vector<std::uint32_t> row(img.width);
+    const std::size_t row_floats = std::size_t(img.width) * std::size_t(img.channels);
+    img.pixels.resize(row_floats * std::size_t(img.height));
+    std::vector<std::uint32_t> row(row_floats);
     for (int y = img.height - 1; y >= 0; --y) {
-        in.read(reinterpret_cast<char*>(row.data()), std::streamsize(sizeof(float) * img.width));
+        in.read(reinterpret_cast<char*>(row.data()), std::streamsize(sizeof(float) * row_floats));
         if (!in) {
             throw Error(path.string() + ": PFM data truncated");
         }
@@ -111,8 +109,8 @@ FloatImage read_pfm(const std::filesystem::path& path) {
                 w = byte_swap(w);
             }
         }
-        std::memcpy(img.pixels.data() + std::size_t(y) * img.width, row.data(),
-                    sizeof(float) * img.width);
+        std::memcpy(img.pixels.data() + std::size_t(y) * row_floats, row.data(),
+                    sizeof(float) * row_floats);
     }
     return img;
 }

@@ -5,16 +5,24 @@
 #include "engine/image/pfm.h"
 #include "engine/vulkan/transfer.h"
 
+#include "passes/frame/style_settings.h"
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <string>
 
 namespace ramus::frame {
 
 FrameDump add_frame_dump(engine::Context& context, engine::RenderGraph& graph,
-                         const FrameOutputs& frame, VkExtent2D extent) {
+                         const FrameOutputs& frame, const FrameScene& scene, const FrameView& view,
+                         const ResolvedStyle& style) {
+    const VkExtent2D extent = view.extent;
     const VkDeviceSize n = VkDeviceSize(extent.width) * extent.height;
     const std::array<std::pair<engine::ImageHandle, VkDeviceSize>, 6> sources = {
         std::pair{frame.contour.mask, n},
@@ -25,6 +33,12 @@ FrameDump add_frame_dump(engine::Context& context, engine::RenderGraph& graph,
         std::pair{frame.mask_depth.attribute, 4 * n}};
     FrameDump dump;
     dump.extent = extent;
+    dump.camera = view.camera;
+    dump.mesh_bounds = scene.mesh->bounds();
+    dump.mesh_vertices = scene.mesh->vertex_count();
+    dump.mesh_triangles = scene.mesh->index_count() / 3;
+    dump.vessel_radius = scene.vessel_radius;
+    dump.style = style.params;
     std::vector<engine::BufferHandle> handles;
     for (std::size_t i = 0; i < sources.size(); ++i) {
         dump.buffers.emplace_back(context, sources[i].second, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -72,12 +86,31 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
     engine::write_png(dir / "mask.png", width, height, 1, mask);
     std::vector<float> f(n);
     std::memcpy(f.data(), dump.buffers[1].mapped(), 4 * n);
-    engine::image::write_pfm(dir / "depth.pfm", w, h, f,
-                             "ramus depth: linear view depth, background = 0");
+    engine::image::write_pfm(dir / "depth.pfm", w, h, f);
+    // position.pfm: the pixel centre's ray at the surface's linear depth, in world space.
+    const engine::CameraMatrices& cam = dump.camera;
+    const glm::mat4 view_to_world = glm::inverse(cam.view);
+    const glm::mat4 clip_to_view = glm::inverse(cam.projection);
+    std::vector<float> position(3 * n, std::numeric_limits<float>::quiet_NaN());
+    for (std::size_t i = 0; i < n; ++i) {
+        const float z = f[i];
+        if (!(z > 0.0f)) {
+            continue;
+        }
+        const float ndc_x = (float(i % width) + 0.5f) / float(width) * 2.0f - 1.0f;
+        const float ndc_y = (float(i / width) + 0.5f) / float(height) * 2.0f - 1.0f;
+        // A point on the pixel's ray (any depth), scaled onto the plane at view depth z.
+        glm::vec4 v = clip_to_view * glm::vec4(ndc_x, ndc_y, 0.5f, 1.0f);
+        glm::vec3 ray = glm::vec3(v) / v.w;
+        const glm::vec3 p_view = ray * (z / -ray.z);
+        const glm::vec3 p = glm::vec3(view_to_world * glm::vec4(p_view, 1.0f));
+        position[3 * i] = p.x;
+        position[3 * i + 1] = p.y;
+        position[3 * i + 2] = p.z;
+    }
+    engine::image::write_pfm(dir / "position.pfm", w, h, position, 3);
     std::memcpy(f.data(), dump.buffers[2].mapped(), 4 * n);
-    engine::image::write_pfm(dir / "contour_depth.pfm", w, h, f,
-                             "ramus contour_depth: linear view depth of the contour geometry on "
-                             "contour pixels, the surface depth elsewhere, background = 0");
+    engine::image::write_pfm(dir / "contour_depth.pfm", w, h, f);
     std::vector<std::uint32_t> seeds(n);
     std::memcpy(seeds.data(), dump.buffers[3].mapped(), 4 * n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -87,13 +120,79 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
         f[i] = s == 0xffffffffu ? std::numeric_limits<float>::infinity()
                                 : std::sqrt(dx * dx + dy * dy);
     }
-    engine::image::write_pfm(dir / "seed.pfm", w, h, f,
-                             "ramus seed: pixel distance to the chosen JFA seed, +inf none");
+    engine::image::write_pfm(dir / "seed.pfm", w, h, f);
     std::memcpy(f.data(), dump.buffers[4].mapped(), 4 * n);
-    engine::image::write_pfm(dir / "v.pfm", w, h, f,
-                             "ramus v: V (world units), 0 on contour pixels, +inf no seed");
+    engine::image::write_pfm(dir / "v.pfm", w, h, f);
     std::memcpy(f.data(), dump.buffers[5].mapped(), 4 * n);
-    engine::image::write_pfm(dir / "u.pfm", w, h, f, "ramus u: U, background = 0");
+    engine::image::write_pfm(dir / "u.pfm", w, h, f);
+
+    using nlohmann::json;
+    const auto matrix = [](const glm::mat4& m) {
+        json rows = json::array(); // row-major: rows[r][c] = m[c][r] (glm is column-major)
+        for (int r = 0; r < 4; ++r) {
+            rows.push_back(json::array({m[0][r], m[1][r], m[2][r], m[3][r]}));
+        }
+        return rows;
+    };
+    const auto vec3 = [](const glm::vec3& v) {
+        return json::array({v.x, v.y, v.z});
+    };
+    const passes::CompositeParams& st = dump.style;
+    json j;
+    j["format"] = "ramus render dump 1";
+    j["size"] = {width, height};
+    j["pixel_order"] = "row-major, top row first in PNG; PFM rows bottom first (the format)";
+    j["files"] = {
+        {"mask.png",
+         {{"holds", "pixel class"}, {"values", "0 background, 128 surface, 255 contour"}}},
+        {"depth.pfm",
+         {{"holds", "linear view depth of the surface"}, {"units", "world"}, {"background", 0}}},
+        {"contour_depth.pfm",
+         {{"holds", "linear view depth of the contour geometry on contour "
+                    "pixels (the seeds' depths the JFA filter compares), the "
+                    "surface depth elsewhere"},
+          {"units", "world"},
+          {"background", 0}}},
+        {"seed.pfm",
+         {{"holds", "distance to the chosen JFA seed"}, {"units", "pixels"}, {"none", "+inf"}}},
+        {"v.pfm",
+         {{"holds", "V: distance to the nearest contour, scaled at the contour's depth"},
+          {"units", "world"},
+          {"contour", 0},
+          {"none", "+inf"}}},
+        {"u.pfm", {{"holds", "U, interpolated"}, {"units", "world"}, {"background", 0}}},
+        {"position.pfm",
+         {{"holds", "world-space surface position (x, y, z)"},
+          {"units", "world"},
+          {"channels", 3},
+          {"background", "NaN"}}}};
+    j["camera"] = {{"view", matrix(cam.view)},
+                   {"projection", matrix(cam.projection)},
+                   {"eye", vec3(cam.eye)},
+                   {"target", vec3(cam.target)},
+                   {"near", cam.near_plane},
+                   {"far", cam.far_plane},
+                   {"tan_half_fov", {cam.tan_half_fov_x, cam.tan_half_fov_y}},
+                   {"viewport", {0, 0, width, height}},
+                   {"ndc", "Vulkan: x right, y down, depth 0..1"}};
+    j["mesh"] = {{"vertices", dump.mesh_vertices},
+                 {"triangles", dump.mesh_triangles},
+                 {"bounds", {vec3(dump.mesh_bounds.min), vec3(dump.mesh_bounds.max)}},
+                 {"vessel_radius", dump.vessel_radius}};
+    j["style"] = {{"styles", style_list_name(st.styles)},
+                  {"u_max", st.u_max},
+                  {"v_max", st.v_max},
+                  {"u_spacing", st.u_spacing},
+                  {"v_spacing", st.v_spacing},
+                  {"hatching_frequency", st.hatching.frequency},
+                  {"hatching_length", st.hatching.length},
+                  {"glow_radius_px", st.glow_radius},
+                  {"contour_width", st.contour.width}};
+    std::ofstream out(dir / "dump.json");
+    out << j.dump(2) << "\n";
+    if (!out.flush()) {
+        throw engine::Error("cannot write " + (dir / "dump.json").string());
+    }
 }
 
 } // namespace ramus::frame

@@ -245,7 +245,7 @@ std::uint64_t FrameRenderer::submit_styled(const engine::GpuMesh& mesh,
     graph_->reset();
     const FrameOutputs out = add_illustrative_frame(*graph_, kernels_, scene, view, resolved);
     if (!dump.empty()) {
-        pending->dump = add_frame_dump(context_, *graph_, out, view.extent);
+        pending->dump = add_frame_dump(context_, *graph_, out, scene, view, resolved);
         pending->dump_dir = dump;
     }
     return finish_submit(options, target, out.colour, slot, std::move(pending));

@@ -141,10 +141,10 @@ TEST(FilteredNearestSeed, SurfaceWithNoEligibleSeed) {
 TEST(Pfm, RoundTripAndLayout) {
     const auto path = std::filesystem::temp_directory_path() / "ramus_pfm_test.pfm";
     const std::vector<float> px = {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f}; // 3x2, top row 1 2 3
-    img::write_pfm(path, 3, 2, px, "background = +inf");
+    img::write_pfm(path, 3, 2, px);
     std::ifstream in(path, std::ios::binary);
     std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string header = "Pf\n# background = +inf\n3 2\n-1.0\n";
+    const std::string header = "Pf\n3 2\n-1.0\n"; // the plain header: no comment lines
     ASSERT_EQ(all.substr(0, header.size()), header);
     ASSERT_EQ(all.size(), header.size() + 6 * 4);
     float first = 0.0f;
@@ -154,6 +154,12 @@ TEST(Pfm, RoundTripAndLayout) {
     EXPECT_EQ(back.width, 3);
     EXPECT_EQ(back.height, 2);
     EXPECT_EQ(back.pixels, px);
+    // Three channels: "PF", interleaved.
+    const std::vector<float> rgb = {1, 2, 3, 4, 5, 6};
+    img::write_pfm(path, 2, 1, rgb, 3);
+    const img::FloatImage colour = img::read_pfm(path);
+    EXPECT_EQ(colour.channels, 3);
+    EXPECT_EQ(colour.pixels, rgb);
     std::filesystem::remove(path);
 }
 

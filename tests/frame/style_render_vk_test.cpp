@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 class StyleRenderVk : public ramus::test::VulkanTest {};
 
@@ -58,5 +60,48 @@ TEST_F(StyleRenderVk, DumpFilesAreConsistent) {
     }
     EXPECT_GT(surface, 1000u);
     EXPECT_GT(contour, 100u);
+    // position.pfm: world positions on the cylinder (radius 1 about z, |z| <= 4 from the centre
+    // of an 8 long tube) where the surface is, NaN on the background.
+    const auto position = ramus::engine::image::read_pfm(dir / "position.pfm");
+    ASSERT_EQ(position.channels, 3);
+    ASSERT_EQ(position.pixels.size(), 3 * n);
+    double worst = 0.0;
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float x = position.pixels[3 * i], y = position.pixels[3 * i + 1],
+                    z = position.pixels[3 * i + 2];
+        if (mask.pixels[4 * i] == 0) {
+            EXPECT_TRUE(std::isnan(x)) << i;
+            continue;
+        }
+        if (mask.pixels[4 * i] == 128 && z > mesh.V.col(2).minCoeff() + 0.1 &&
+            z < mesh.V.col(2).maxCoeff() - 0.1) {
+            worst = std::max(worst, std::abs(std::hypot(double(x), double(y)) - 1.0));
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 500u);
+    EXPECT_LT(worst, 0.02); // the 48-gon's chord sag is 0.2%; depth interpolation a bit more
+    // Plain PFM: three header lines, no comments.
+    std::ifstream raw(dir / "depth.pfm", std::ios::binary);
+    std::string l1, l2, l3;
+    std::getline(raw, l1);
+    std::getline(raw, l2);
+    std::getline(raw, l3);
+    EXPECT_EQ(l1, "Pf");
+    EXPECT_EQ(l2, std::to_string(depth.width) + " " + std::to_string(depth.height));
+    EXPECT_EQ(l3, "-1.0");
+    // dump.json: the files, the camera and the style.
+    std::ifstream js(dir / "dump.json");
+    const nlohmann::json j = nlohmann::json::parse(js);
+    for (const char* f : {"mask.png", "depth.pfm", "contour_depth.pfm", "seed.pfm", "v.pfm",
+                          "u.pfm", "position.pfm"}) {
+        EXPECT_TRUE(j["files"].contains(f)) << f;
+        EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+    }
+    EXPECT_EQ(j["camera"]["view"].size(), 4u);
+    EXPECT_EQ(j["camera"]["viewport"][2].get<int>(), depth.width);
+    EXPECT_EQ(j["mesh"]["vertices"].get<long>(), mesh.V.rows());
+    EXPECT_EQ(j["style"]["styles"].get<std::string>(), "hatching,glow,contour");
     std::filesystem::remove_all(dir);
 }
