@@ -85,7 +85,9 @@ float u_change_per_pixel(ivec2 p, float u) {
             }
         }
     }
-    return length(vec2(gx, gy));
+    // Scaled before squaring: U changes by ~1e19 per pixel on a mesh in units of 1e20.
+    const float m = max(gx, gy);
+    return m > 0.0 ? m * length(vec2(gx, gy) / m) : 0.0;
 }
 
 float scalar_t(float s) {
@@ -237,8 +239,8 @@ void main() {
         vec3 colour = albedo;
         if (!unshaded) {
             const vec2 ndc = (vec2(p) + 0.5) / vec2(g_size) * 2.0 - 1.0;
-            const vec3 position = vec3(ndc.x * P.camera.x, -ndc.y * P.camera.y, -1.0) * z;
-            const vec3 view = normalize(-position);
+            // The pixel ray's direction (no depth: a squared world length overflows at 1e20).
+            const vec3 view = normalize(vec3(-ndc.x * P.camera.x, ndc.y * P.camera.y, 1.0));
             vec3 n = normalize(nc.xyz);
             if (dot(n, view) < 0.0) {
                 n = -n;

@@ -21,6 +21,10 @@ void main() {
     }
     const vec3 p = vec3(vertices[7 * v], vertices[7 * v + 1], vertices[7 * v + 2]);
     const vec3 n = vec3(vertices[7 * v + 3], vertices[7 * v + 4], vertices[7 * v + 5]);
-    const vec3 to_eye = pc.eye.w > 0.5 ? normalize(pc.eye.xyz - p) : pc.view_dir.xyz;
+    // Scaled by its largest component before normalizing: |eye - p|^2 would overflow float for
+    // meshes in units of 1e20 (and underflow at 1e-20).
+    const vec3 d = pc.eye.xyz - p;
+    const float big = max(max(abs(d.x), abs(d.y)), max(abs(d.z), 1e-30));
+    const vec3 to_eye = pc.eye.w > 0.5 ? normalize(d / big) : pc.view_dir.xyz;
     facing[v] = dot(n, to_eye);
 }

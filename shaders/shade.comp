@@ -47,8 +47,9 @@ void main() {
     const float depth = imageLoad(depth_image, p).r;
     // Pixel centre in NDC (Vulkan: y down) -> view-space position at that depth.
     const vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
-    const vec3 position = vec3(ndc.x * pc.tan_half_fov.x, -ndc.y * pc.tan_half_fov.y, -1.0) * depth;
-    const vec3 v = normalize(-position);
+    // The view direction of the pixel's ray: independent of the depth (a position's squared
+    // length would overflow float for meshes in units of 1e20).
+    const vec3 v = normalize(vec3(-ndc.x * pc.tan_half_fov.x, ndc.y * pc.tan_half_fov.y, 1.0));
     vec3 n = normalize(nc.xyz);
     if (dot(n, v) < 0.0) {
         n = -n; // interpolated normals at silhouettes may face slightly away

@@ -11,7 +11,9 @@
 namespace ramus::engine {
 
 float Bounds::radius() const {
-    return 0.5f * glm::length(max - min);
+    // In double: the squared extent of a mesh in units of 1e20 overflows float.
+    const glm::dvec3 d = glm::dvec3(max) - glm::dvec3(min);
+    return static_cast<float>(0.5 * std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z));
 }
 
 GpuMesh::GpuMesh(Context& context, std::span<const MeshVertex> vertices,

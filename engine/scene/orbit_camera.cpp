@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -22,7 +23,9 @@ CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, f
     CameraMatrices cam;
     const glm::vec3 center = bounds.center();
     // A degenerate (point) mesh still gets a usable frame.
-    const float radius = std::max(bounds.radius(), 1e-6f * (1.0f + glm::length(center)));
+    const glm::dvec3 c(center);
+    const double center_norm = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z); // double: no overflow
+    const float radius = std::max(bounds.radius(), 1e-6f * (1.0f + float(center_norm)));
     cam.tan_half_fov_y = std::tan(glm::radians(spec.fov_y_deg) * 0.5f);
     cam.tan_half_fov_x = cam.tan_half_fov_y * aspect;
     const float az = glm::radians(spec.azimuth_deg);
@@ -59,13 +62,17 @@ CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, f
     }
     cam.target = center + spec.target_offset;
     cam.eye = cam.target + cam.distance * dir;
-    cam.view = glm::lookAtRH(cam.eye, cam.target, world_up);
+    // View and projection in double, then rounded: their float forms square world lengths
+    // (|target - eye|^2, near * far), which overflow for meshes in units of 1e20.
+    cam.view =
+        glm::mat4(glm::lookAtRH(glm::dvec3(cam.eye), glm::dvec3(cam.target), glm::dvec3(world_up)));
     // Depth of the centre: distance + offset·dir (exactly distance for a zero offset).
     cam.center_depth = cam.distance + glm::dot(spec.target_offset, dir);
-    cam.far_plane = std::max(cam.center_depth + 1.1f * radius, 1e-3f);
+    cam.far_plane = std::max(cam.center_depth + 1.1f * radius, std::numeric_limits<float>::min());
     cam.near_plane = std::max(cam.center_depth - 1.1f * radius, 1e-3f * cam.far_plane);
     cam.projection =
-        glm::perspectiveRH_ZO(glm::radians(spec.fov_y_deg), aspect, cam.near_plane, cam.far_plane);
+        glm::mat4(glm::perspectiveRH_ZO(glm::radians(double(spec.fov_y_deg)), double(aspect),
+                                        double(cam.near_plane), double(cam.far_plane)));
     cam.projection[1][1] *= -1.0f; // Vulkan clip space: y points down.
     return cam;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ramus::frame {
@@ -71,9 +72,11 @@ ResolvedStyle resolve_style(const StyleSettings& settings, const FrameScene& sce
         default_glow_radius_px(scene.vessel_radius, pixel_world, view.extent.height));
     r.params.hatching.frequency = settings.hatching_frequency.value_or(
         default_hatching_frequency(scene.vessel_radius, pixel_world));
-    r.params.u_max = settings.u_max.value_or(std::max(scene.mesh->attribute_max(), 1e-6f));
-    r.params.contour.near_depth =
-        settings.contour_near.value_or(std::max(camera.center_depth - 0.6f * radius, 1e-3f));
+    // Floors relative to the scene, not absolute: meshes come in metres to micrometres.
+    r.params.u_max = settings.u_max.value_or(
+        std::max(scene.mesh->attribute_max(), std::numeric_limits<float>::min()));
+    r.params.contour.near_depth = settings.contour_near.value_or(
+        std::max(camera.center_depth - 0.6f * radius, 1e-3f * camera.center_depth));
     r.params.contour.far_depth = settings.contour_far.value_or(camera.center_depth + 0.6f * radius);
     r.params.scalar_min = settings.scalar_min.value_or(scene.scalar_min);
     r.params.scalar_max = settings.scalar_max.value_or(scene.scalar_max);

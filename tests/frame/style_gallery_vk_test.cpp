@@ -94,31 +94,42 @@ TEST_F(StyleGallery, GoldenImagePerStyle) {
 }
 
 // The old behaviour this guards against: world-unit defaults fixed for the demo tree, so a mesh in
-// other units rendered saturated V, no strokes or a glow of the wrong size. The tree scaled by
-// 1000 (r̄ measured from the GPU mesh: options.vessel_radius = 0) must render every style like
-// the original within the golden tolerance.
+// other units rendered saturated V, no strokes or a glow of the wrong size; and float overflow or
+// absolute floors (|eye - p|^2, near * far, a 1e-3 depth floor), so meshes in micrometres or in
+// units of 1e20 did not render. The tree scaled uniformly (r̄ measured from the GPU mesh:
+// options.vessel_radius = 0) must render every style like the original within the golden
+// tolerance, from 1e-6 to 1e20.
 TEST_F(StyleGallery, ScaledMeshRendersTheSameImages) {
     using namespace ramus;
     const std::uint32_t w = 320, h = 240;
     const frame::DemoScene scene = frame::make_demo_scene(geometry::make_demo_vessel_tree());
-    geometry::Mesh big = scene.mesh;
-    big.V *= 1000.0;
-    big.vertex_fields["u"] *= 1000.0;
     const frame::FrameOptions options = frame::demo_frame_options(w, h);
     const engine::GpuMesh small_gpu = frame::upload_mesh(context(), scene.mesh, "u");
-    const engine::GpuMesh big_gpu = frame::upload_mesh(context(), big, "u");
     frame::FrameRenderer renderer(context());
-    EXPECT_NEAR(renderer.measure(big_gpu).radius / renderer.measure(small_gpu).radius, 1000.0,
-                0.01);
-    for (const frame::StylePreset& preset : frame::demo_gallery()) {
-        SCOPED_TRACE(preset.name);
-        const frame::StyleSettings style = frame::preset_style_options(preset, h);
-        const auto a = renderer.render_styled(small_gpu, scene.scalar, options, style);
-        const auto b = renderer.render_styled(big_gpu, scene.scalar, options, style);
-        const Diff d = compare(a.rgba, b.rgba);
-        std::printf("[ scaled x1000 %s ] PSNR %.1f dB, %.4f%% pixels off by > 5/255\n",
-                    preset.name.c_str(), d.psnr, 100.0 * d.fraction);
-        EXPECT_GE(d.psnr, 40.0);
-        EXPECT_LE(d.fraction, 0.001);
+    const std::vector<frame::StylePreset> gallery = frame::demo_gallery();
+    std::vector<std::vector<std::uint8_t>> reference;
+    for (const frame::StylePreset& preset : gallery) {
+        reference.push_back(renderer
+                                .render_styled(small_gpu, scene.scalar, options,
+                                               frame::preset_style_options(preset, h))
+                                .rgba);
+    }
+    for (const double scale : {1e-6, 1e-3, 1e3, 1e20}) {
+        geometry::Mesh scaled = scene.mesh;
+        scaled.V *= scale;
+        scaled.vertex_fields["u"] *= scale;
+        const engine::GpuMesh gpu = frame::upload_mesh(context(), scaled, "u");
+        EXPECT_NEAR(renderer.measure(gpu).radius / renderer.measure(small_gpu).radius / scale, 1.0,
+                    1e-4);
+        for (std::size_t i = 0; i < gallery.size(); ++i) {
+            SCOPED_TRACE(gallery[i].name + " at scale " + std::to_string(scale));
+            const frame::StyleSettings style = frame::preset_style_options(gallery[i], h);
+            const auto b = renderer.render_styled(gpu, scene.scalar, options, style);
+            const Diff d = compare(reference[i], b.rgba);
+            std::printf("[ scaled x%g %s ] PSNR %.1f dB, %.4f%% pixels off by > 5/255\n", scale,
+                        gallery[i].name.c_str(), d.psnr, 100.0 * d.fraction);
+            EXPECT_GE(d.psnr, 40.0);
+            EXPECT_LE(d.fraction, 0.001);
+        }
     }
 }
