@@ -2,6 +2,7 @@
 
 #include "geometry/error.h"
 
+#include <Eigen/Geometry>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +58,18 @@ void validate_mesh(const Mesh& mesh, std::string_view name) {
                                    std::to_string(nv) + " vertices");
             }
         }
+    }
+    // Some triangle must have area: a mesh of only degenerate triangles draws nothing.
+    bool any_area = false;
+    for (Eigen::Index f = 0; f < mesh.F.rows() && !any_area; ++f) {
+        const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)).transpose();
+        const Eigen::Vector3d b = mesh.V.row(mesh.F(f, 1)).transpose();
+        const Eigen::Vector3d c = mesh.V.row(mesh.F(f, 2)).transpose();
+        any_area = (b - a).cross(c - a).squaredNorm() > 0.0;
+    }
+    if (!any_area) {
+        throw InvalidInput(prefix + "all " + std::to_string(mesh.F.rows()) +
+                           " triangles are degenerate (zero area): there is no surface");
     }
     for (const auto& [field, values] : mesh.vertex_fields) {
         if (values.size() != nv) {

@@ -212,6 +212,10 @@ TEST(IoBadInput, AllVerticesCoincide) {
     expect_error_saying<InvalidInput>(dir.write("point.obj", "v 2 2 2\nv 2 2 2\nv 2 2 2\n"
                                                              "v 2 2 2\nf 1 2 3\nf 1 3 4\n"),
                                       "coincide");
+    // Collinear vertices: triangles without area draw nothing either.
+    expect_error_saying<InvalidInput>(dir.write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\n"
+                                                            "v 3 0 0\nf 1 2 3\nf 2 3 4\n"),
+                                      "zero area");
 }
 
 // Wrong numbers: fractional VTK indices are rejected, not truncated.

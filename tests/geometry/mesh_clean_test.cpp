@@ -301,9 +301,11 @@ TEST(MeshClean, MobiusStripReportsAnOrientationConflict) {
 TEST(MeshClean, NothingUsableIsATopologyError) {
     Mesh m;
     m.V.resize(3, 3);
-    m.V << 0, 0, 0, 1, 0, 0, 2, 0, 0; // collinear
+    m.V << 0, 0, 0, 1, 0, 0, 2, 0, 0; // collinear: no area at all is bad input
     m.F.resize(1, 3);
     m.F << 0, 1, 2;
+    EXPECT_THROW(clean_mesh(m), InvalidInput);
+    m.V(2, 1) = 1e-14; // some area, but below the degenerate tolerance: nothing survives
     EXPECT_THROW(clean_mesh(m), TopologyError);
     Mesh nan = test::octahedron();
     nan.V(2, 1) = std::numeric_limits<double>::quiet_NaN();
