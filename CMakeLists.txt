@@ -13,6 +13,10 @@ option(RAMUS_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(RAMUS_BUILD_VIEWER "Build the windowed viewer (GLFW)" ON)
 option(RAMUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAMUS_WERROR "Treat warnings as errors" OFF)
+option(RAMUS_FUZZ "Build the libFuzzer targets (clang; implies RAMUS_SANITIZE)" OFF)
+if(RAMUS_FUZZ)
+    set(RAMUS_SANITIZE ON)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RamusWarnings)
@@ -41,6 +45,10 @@ add_subdirectory(tools)
 
 include(RamusModuleCheck)
 ramus_check_module_links()
+
+if(RAMUS_FUZZ)
+    add_subdirectory(tests/fuzz)
+endif()
 
 if(RAMUS_BUILD_TESTS)
     enable_testing()

@@ -292,6 +292,12 @@ struct Collector {
 
 } // namespace
 
+namespace {
+
+Mesh collect(const tinygltf::Model& model, const std::string& name);
+
+} // namespace
+
 Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     const std::string name = io_detail::display_name(path);
     // Early, clear messages for the common failures (tinygltf's own are less direct).
@@ -313,7 +319,37 @@ Mesh read_gltf(const std::filesystem::path& path, bool binary) {
         throw IoError(name + ": cannot parse glTF" +
                       (err.empty() ? std::string() : ": " + first_line(err)));
     }
+    return collect(model, name);
+}
 
+Mesh parse_gltf(std::string_view bytes, bool binary, std::string_view display) {
+    const std::string name(display);
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(&ignore_image, nullptr);
+    tinygltf::Model model;
+    std::string err;
+    std::string warn;
+    bool ok = false;
+    try {
+        ok = binary
+                 ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                               reinterpret_cast<const unsigned char*>(bytes.data()),
+                                               static_cast<unsigned int>(bytes.size()), "")
+                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                              static_cast<unsigned int>(bytes.size()), "");
+    } catch (const std::exception& e) {
+        throw IoError(name + ": cannot parse glTF: " + first_line(e.what()));
+    }
+    if (!ok) {
+        throw IoError(name + ": cannot parse glTF" +
+                      (err.empty() ? std::string() : ": " + first_line(err)));
+    }
+    return collect(model, name);
+}
+
+namespace {
+
+Mesh collect(const tinygltf::Model& model, const std::string& name) {
     Collector collector{model, AccessorReader(model, name), name, {}, {}, {}, {}, 0, 0};
     const Eigen::Matrix4d identity = Eigen::Matrix4d::Identity();
     if (!model.scenes.empty()) {
@@ -345,5 +381,7 @@ Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     validate_mesh(mesh, name);
     return mesh;
 }
+
+} // namespace
 
 } // namespace ramus::geometry

@@ -10,6 +10,7 @@
 #include "geometry/mesh/mesh.h"
 
 #include <filesystem>
+#include <string_view>
 
 namespace ramus::geometry {
 
@@ -17,5 +18,9 @@ namespace ramus::geometry {
 /// accessors outside their buffers, sparse accessors) or InvalidInput (no triangles,
 /// non-finite positions, indices out of range).
 Mesh read_gltf(const std::filesystem::path& path, bool binary);
+
+/// The same from bytes in memory (`name` names them in errors); external buffers are not
+/// resolved (only data URIs and the GLB binary chunk), as for a file without its folder.
+Mesh parse_gltf(std::string_view bytes, bool binary, std::string_view name);
 
 } // namespace ramus::geometry

@@ -196,7 +196,14 @@ Mesh parse_vtk(std::string_view bytes, std::string_view name_view) {
                 if (at >= data.size()) {
                     throw IoError(name + ": VTK cell list is shorter than its header says");
                 }
-                const auto n = static_cast<std::size_t>(data[at++]);
+                // Checked before the cast: a negative or huge double is UB as size_t (fuzzing).
+                const double count = data[at++];
+                if (!(count >= 0.0) || count > double(data.size() - at) ||
+                    count != std::floor(count)) {
+                    throw IoError(name + ": VTK cell has an invalid corner count (" +
+                                  std::to_string(count) + ")");
+                }
+                const auto n = static_cast<std::size_t>(count);
                 if (n > data.size() - at) {
                     throw IoError(name + ": VTK cell list is shorter than its header says");
                 }

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -534,16 +535,11 @@ std::string style_value_text(const nlohmann::json& value, std::string_view key) 
     throw std::invalid_argument("'" + std::string(key) + "' has an unsupported value");
 }
 
-std::vector<std::pair<std::string, std::string>>
-read_style_file(const std::filesystem::path& path) {
-    const std::string where = "style file " + path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw engine::Error("cannot read " + where);
-    }
+std::vector<std::pair<std::string, std::string>> parse_style_text(std::string_view text,
+                                                                  const std::string& where) {
     nlohmann::ordered_json j;
     try {
-        j = nlohmann::ordered_json::parse(in);
+        j = nlohmann::ordered_json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::exception& e) {
         throw engine::Error(where + ": invalid JSON (" + std::string(e.what()) + ")");
     }
@@ -559,6 +555,17 @@ read_style_file(const std::filesystem::path& path) {
         }
     }
     return out;
+}
+
+std::vector<std::pair<std::string, std::string>>
+read_style_file(const std::filesystem::path& path) {
+    const std::string where = "style file " + path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw engine::Error("cannot read " + where);
+    }
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return parse_style_text(text, where);
 }
 
 void load_style_file(const std::filesystem::path& path, StyleSettings& settings) {

@@ -91,9 +91,12 @@ void set_style_parameter(StyleSettings& settings, std::string_view key, std::str
 /// joined by commas). Throws std::invalid_argument for other values.
 std::string style_value_text(const nlohmann::json& value, std::string_view key);
 
-/// A style file's keys and value texts (in file order). Throws std::invalid_argument for
+/// A style file's keys and value texts (in file order). Throws engine::Error (bad input) for
 /// unreadable files, bad JSON or unsupported values.
 std::vector<std::pair<std::string, std::string>> read_style_file(const std::filesystem::path& path);
+/// The same from the file's text; `where` names it in errors.
+std::vector<std::pair<std::string, std::string>> parse_style_text(std::string_view text,
+                                                                  const std::string& where);
 
 /// Applies a style file: read_style_file, then set_style_parameter per key.
 void load_style_file(const std::filesystem::path& path, StyleSettings& settings);

@@ -276,6 +276,22 @@ TEST(IoBadInput, WritingValuesBeyondFloat32) {
     }
 }
 
+// Inputs libFuzzer found (tests/fuzz/corpus/*/regression-*): each was a crash before its fix.
+TEST(IoBadInput, FuzzFindings) {
+    TempDir dir;
+    // A header whose last line has no newline: the body offset ran past the end (out_of_range
+    // escaped from string_view::substr).
+    const std::string xyz = "element vertex 1\nproperty float x\nproperty float y\n"
+                            "property float z\nend_header";
+    expect_error<IoError>(dir.write("nonl.ply", "ply\nformat binary_little_endian 1.0\n" + xyz));
+    expect_error<IoError>(dir.write("nonl_ascii.ply", "ply\nformat ascii 1.0\n" + xyz));
+    // A negative corner count: cast to size_t it was undefined behaviour.
+    expect_error<IoError>(dir.write("negative.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                                    "DATASET POLYDATA\nPOINTS 3 float\n"
+                                                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
+                                                    "-909522000 0 1 2\n"));
+}
+
 TEST(IoBadInput, NoTriangles) {
     TempDir dir;
     expect_error<InvalidInput>(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"));

@@ -26,7 +26,7 @@ public:
         if (!line.empty() && line.back() == '\r') {
             line.remove_suffix(1);
         }
-        pos_ = stop + 1;
+        pos_ = end == std::string_view::npos ? text_.size() : end + 1; // never past the end
         ++line_number_;
         return true;
     }
