@@ -12,6 +12,7 @@ packages=(
     xvfb xauth
     python3
     python3-numpy python3-opencv python3-meshio python3-vtk9
+    clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds Ramus and runs the whole test suite: once in Release, then the unit tests once more
-# under AddressSanitizer + UndefinedBehaviorSanitizer (RAMUS_SKIP_SANITIZE=1 skips that run).
+# under AddressSanitizer + UndefinedBehaviorSanitizer (RAMUS_SKIP_SANITIZE=1 skips that run),
+# then every libFuzzer target briefly (RAMUS_FUZZ_SECONDS each, default 10; 0 skips).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -17,4 +18,8 @@ if [[ "${RAMUS_SKIP_SANITIZE:-0}" != 1 ]]; then
     # Leak checking is off: the Vulkan loader and Mesa keep process-lifetime allocations.
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
         ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -L unit
+fi
+fuzz_seconds=${RAMUS_FUZZ_SECONDS:-10}
+if [[ "$fuzz_seconds" != 0 ]]; then
+    tools/fuzz.sh "$fuzz_seconds"
 fi
