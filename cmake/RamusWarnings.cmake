@@ -10,7 +10,10 @@ if(RAMUS_WERROR)
 endif()
 
 add_library(ramus_sanitizers INTERFACE)
-if(RAMUS_SANITIZE)
+if(RAMUS_TSAN)
+    target_compile_options(ramus_sanitizers INTERFACE -fsanitize=thread -fno-omit-frame-pointer -g)
+    target_link_options(ramus_sanitizers INTERFACE -fsanitize=thread)
+elseif(RAMUS_SANITIZE)
     target_compile_options(ramus_sanitizers INTERFACE
         -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(ramus_sanitizers INTERFACE -fsanitize=address,undefined)

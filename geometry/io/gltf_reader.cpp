@@ -298,21 +298,68 @@ Mesh collect(const tinygltf::Model& model, const std::string& name);
 
 } // namespace
 
-Mesh read_gltf(const std::filesystem::path& path, bool binary) {
-    const std::string name = io_detail::display_name(path);
-    // Early, clear messages for the common failures (tinygltf's own are less direct).
-    io_detail::check_readable(path);
+namespace {
 
+std::uint32_t le32(std::string_view b, std::size_t at) {
+    return std::uint32_t(std::uint8_t(b[at])) | std::uint32_t(std::uint8_t(b[at + 1])) << 8 |
+           std::uint32_t(std::uint8_t(b[at + 2])) << 16 |
+           std::uint32_t(std::uint8_t(b[at + 3])) << 24;
+}
+
+/// The GLB container checked before tinygltf sees it (its own checks let an unaligned JSON chunk
+/// through to an out-of-bounds copy, found by fuzzing): the 12-byte header (magic, version 2, a
+/// length within the bytes), a JSON chunk that fits and is 4-byte aligned, and an optional BIN
+/// chunk that fits.
+void check_glb_container(std::string_view b, const std::string& name) {
+    const auto fail = [&](const std::string& what) {
+        return IoError(name + ": GLB " + what);
+    };
+    if (b.size() < 20 || b.substr(0, 4) != "glTF") {
+        throw fail("header is missing or too short");
+    }
+    if (le32(b, 4) != 2) {
+        throw fail("version " + std::to_string(le32(b, 4)) + " (only 2 is supported)");
+    }
+    const std::size_t length = le32(b, 8);
+    if (length < 20 || length > b.size()) {
+        throw fail("length " + std::to_string(length) + " does not match the file (" +
+                   std::to_string(b.size()) + " bytes)");
+    }
+    const std::size_t json = le32(b, 12);
+    if (b.substr(16, 4) != "JSON" || json > length - 20 || json % 4 != 0) {
+        throw fail("JSON chunk is missing, too long or not 4-byte aligned");
+    }
+    const std::size_t bin_at = 20 + json;
+    if (bin_at < length) {
+        if (length - bin_at < 8) {
+            throw fail("chunk header is truncated");
+        }
+        const std::size_t bin = le32(b, bin_at);
+        if (bin > length - bin_at - 8 || b.substr(bin_at + 4, 4) != std::string_view("BIN\0", 4)) {
+            throw fail("BIN chunk is too long or of an unknown type");
+        }
+    }
+}
+
+Mesh parse_model(std::string_view bytes, bool binary, const std::string& name,
+                 const std::string& base_dir) {
+    if (binary) {
+        check_glb_container(bytes, name);
+    }
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&ignore_image, nullptr);
     tinygltf::Model model;
     std::string err;
     std::string warn;
     bool ok = false;
-    try {
-        ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path.string())
-                    : loader.LoadASCIIFromFile(&model, &err, &warn, path.string());
-    } catch (const std::exception& e) { // tinygltf lets some JSON exceptions escape
+    try { // tinygltf lets some JSON exceptions escape
+        ok = binary
+                 ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                               reinterpret_cast<const unsigned char*>(bytes.data()),
+                                               static_cast<unsigned int>(bytes.size()), base_dir)
+                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
+                                              static_cast<unsigned int>(bytes.size()), base_dir);
+    } catch (const std::exception& e) {
         throw IoError(name + ": cannot parse glTF: " + first_line(e.what()));
     }
     if (!ok) {
@@ -322,29 +369,19 @@ Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     return collect(model, name);
 }
 
+} // namespace
+
+Mesh read_gltf(const std::filesystem::path& path, bool binary) {
+    const std::string name = io_detail::display_name(path);
+    // Early, clear messages for the common failures (tinygltf's own are less direct).
+    io_detail::check_readable(path);
+    const io_detail::FileBytes bytes = io_detail::read_file_bytes(path);
+    // External buffers are found relative to the file's folder.
+    return parse_model(bytes.view(), binary, name, path.parent_path().string());
+}
+
 Mesh parse_gltf(std::string_view bytes, bool binary, std::string_view display) {
-    const std::string name(display);
-    tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(&ignore_image, nullptr);
-    tinygltf::Model model;
-    std::string err;
-    std::string warn;
-    bool ok = false;
-    try {
-        ok = binary
-                 ? loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                               reinterpret_cast<const unsigned char*>(bytes.data()),
-                                               static_cast<unsigned int>(bytes.size()), "")
-                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                              static_cast<unsigned int>(bytes.size()), "");
-    } catch (const std::exception& e) {
-        throw IoError(name + ": cannot parse glTF: " + first_line(e.what()));
-    }
-    if (!ok) {
-        throw IoError(name + ": cannot parse glTF" +
-                      (err.empty() ? std::string() : ": " + first_line(err)));
-    }
-    return collect(model, name);
+    return parse_model(bytes, binary, std::string(display), "");
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include "geometry/mesh/validate_mesh.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -211,9 +212,11 @@ Mesh parse_vtk(std::string_view bytes, std::string_view name_view) {
                 for (std::size_t k = 0; k < n; ++k) {
                     const double v = data[at++];
                     if (!(v >= 0.0) || v > std::numeric_limits<int>::max()) {
+                        // %g, not a cast: a huge double does not fit an integer (fuzzing).
+                        char value[32];
+                        std::snprintf(value, sizeof value, "%g", v);
                         throw InvalidInput(name + ": VTK cell has vertex index " +
-                                           std::to_string(static_cast<long long>(v)) +
-                                           " out of range");
+                                           std::string(value) + " out of range");
                     }
                     if (v != std::floor(v)) {
                         throw InvalidInput(name + ": VTK cell has a non-integral vertex index (" +

@@ -285,6 +285,21 @@ TEST(IoBadInput, FuzzFindings) {
                             "property float z\nend_header";
     expect_error<IoError>(dir.write("nonl.ply", "ply\nformat binary_little_endian 1.0\n" + xyz));
     expect_error<IoError>(dir.write("nonl_ascii.ply", "ply\nformat ascii 1.0\n" + xyz));
+    // A vertex index beyond any integer: its error message cast it (undefined behaviour).
+    expect_error<InvalidInput>(dir.write("huge.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                                     "DATASET POLYDATA\nPOINTS 3 float\n"
+                                                     "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
+                                                     "3 0 1 5e66\n"));
+    // A GLB whose JSON chunk is not 4-byte aligned: tinygltf copied past the buffer.
+    write_mesh(dir.file("ok.glb"), test::octahedron());
+    std::string glb = slurp(dir.file("ok.glb"));
+    const std::uint32_t json = io_detail::load<std::uint32_t>(
+        reinterpret_cast<const unsigned char*>(glb.data()) + 12, false);
+    std::string odd;
+    io_detail::store(odd, json - 3, false);
+    std::string bad = glb;
+    bad.replace(12, 4, odd);
+    expect_error<IoError>(dir.write("unaligned.glb", bad));
     // A negative corner count: cast to size_t it was undefined behaviour.
     expect_error<IoError>(dir.write("negative.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
                                                     "DATASET POLYDATA\nPOINTS 3 float\n"
