@@ -43,7 +43,7 @@ public:
             const std::size_t end = bytes_.find('\n', pos_);
             const std::size_t stop = end == std::string_view::npos ? bytes_.size() : end;
             out = bytes_.substr(pos_, stop - pos_);
-            pos_ = stop + 1;
+            pos_ = end == std::string_view::npos ? bytes_.size() : end + 1; // never past the end
             if (!out.empty() && out.back() == '\r') {
                 out.remove_suffix(1);
             }

@@ -300,6 +300,9 @@ TEST(IoBadInput, FuzzFindings) {
     std::string bad = glb;
     bad.replace(12, 4, odd);
     expect_error<IoError>(dir.write("unaligned.glb", bad));
+    // A last keyword line without a newline: the VTK cursor ran past the end (out_of_range).
+    expect_error<InvalidInput>(dir.write("eof.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
+                                                    "DATASET POLYDATA\nPOINTS 0 float"));
     // A negative corner count: cast to size_t it was undefined behaviour.
     expect_error<IoError>(dir.write("negative.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
                                                     "DATASET POLYDATA\nPOINTS 3 float\n"
