@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds Ramus and runs the whole test suite: once in Release, then the unit tests once more
 # under AddressSanitizer + UndefinedBehaviorSanitizer (RAMUS_SKIP_SANITIZE=1 skips that run),
-# then every libFuzzer target briefly (RAMUS_FUZZ_SECONDS each, default 10; 0 skips).
+# then every libFuzzer target briefly (RAMUS_FUZZ_SECONDS each, default 10; 0 skips) and the
+# ThreadSanitizer run of the viewer's background parameterization (RAMUS_SKIP_TSAN=1 skips it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -22,4 +23,7 @@ fi
 fuzz_seconds=${RAMUS_FUZZ_SECONDS:-10}
 if [[ "$fuzz_seconds" != 0 ]]; then
     tools/fuzz.sh "$fuzz_seconds"
+fi
+if [[ "${RAMUS_SKIP_TSAN:-0}" != 1 ]]; then
+    tools/tsan.sh
 fi

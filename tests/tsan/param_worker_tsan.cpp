@@ -65,7 +65,7 @@ int main() {
         // Destroyed while a solve runs.
         worker.request_source(1);
     }
-    std::printf("param_worker_tsan: %d results for %d picked sources, no race reported\n",
-                results, picked);
+    std::printf("param_worker_tsan: %d results for %d picked sources, no race reported\n", results,
+                picked);
     return 0;
 }
