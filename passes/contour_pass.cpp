@@ -194,12 +194,8 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkDescriptorSet set =
                 kernels.facing_set(ctx.buffer(d.vertices), ctx.buffer(d.facing));
-            const auto& p = kernels.facing();
-            p.bind(cmd);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
-                                    nullptr);
-            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(fp), &fp);
-            vkCmdDispatch(cmd, (fp.vertex_count + 63) / 64, 1, 1);
+            engine::cmd_dispatch_compute(cmd, kernels.facing(), set, &fp, sizeof(fp),
+                                         (fp.vertex_count + 63) / 64);
         });
     out.facing = fd.facing;
 
@@ -230,12 +226,8 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             const VkDescriptorSet set =
                 kernels.extract_set(ctx.buffer(d.vertices), ctx.buffer(d.indices),
                                     ctx.buffer(d.quads), ctx.buffer(d.args), ctx.buffer(d.facing));
-            const auto& p = kernels.extract();
-            p.bind(cmd);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
-                                    nullptr);
-            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(ep), &ep);
-            vkCmdDispatch(cmd, (ep.triangle_count + 63) / 64, 1, 1);
+            engine::cmd_dispatch_compute(cmd, kernels.extract(), set, &ep, sizeof(ep),
+                                         (ep.triangle_count + 63) / 64);
         });
     out.quads = ed.quads;
     out.args = ed.args;

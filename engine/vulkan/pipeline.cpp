@@ -230,4 +230,17 @@ Pipeline ComputePipelineBuilder::build(Context& context) const {
                     VK_PIPELINE_BIND_POINT_COMPUTE);
 }
 
+void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
+                          const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
+                          std::uint32_t groups_y) {
+    pipeline.bind(cmd);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0,
+                            nullptr);
+    if (push_bytes > 0) {
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes,
+                           push);
+    }
+    vkCmdDispatch(cmd, groups_x, groups_y, 1);
+}
+
 } // namespace ramus::engine

@@ -37,6 +37,12 @@ private:
     VkPipelineBindPoint bind_point_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
 };
 
+/// Records one compute dispatch: binds `pipeline` and `set` (set 0), pushes `push_bytes` of
+/// `push` (if any) to the compute stage and dispatches groups_x x groups_y x 1 workgroups.
+void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
+                          const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
+                          std::uint32_t groups_y = 1);
+
 /// One specialization constant (32-bit value).
 struct SpecializationConstant {
     std::uint32_t id = 0;

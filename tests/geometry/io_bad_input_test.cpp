@@ -40,6 +40,19 @@ std::string slurp(const std::filesystem::path& p) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// A legacy-VTK polydata of three points whose POLYGONS section is `polygons` (e.g. "1 4\n3 0 1 2").
+std::string vtk_three_points(const std::string& polygons) {
+    return "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+           "0 0 0 1 0 0 0 1 0\nPOLYGONS " +
+           polygons + "\n";
+}
+
+/// The JSON chunk's length in a GLB (bytes 12..15, little endian).
+std::uint32_t glb_json_length(const std::string& glb) {
+    return io_detail::load<std::uint32_t>(reinterpret_cast<const unsigned char*>(glb.data()) + 12,
+                                          false);
+}
+
 const char* kExtensions[] = {".ply", ".obj", ".stl", ".off", ".glb", ".gltf", ".vtk"};
 
 TEST(IoBadInput, MissingEmptyAndDirectory) {
@@ -147,15 +160,11 @@ TEST(IoBadInput, IndicesOutOfRange) {
                                                     "property list uchar int vertex_indices\n"
                                                     "end_header\n0 0 0\n1 0 0\n0 1 0\n"
                                                     "3 0 1 -5\n"));
-    expect_error<InvalidInput>(dir.write("big.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
-                                                    "DATASET POLYDATA\nPOINTS 3 float\n"
-                                                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
-                                                    "3 0 1 9\n"));
+    expect_error<InvalidInput>(dir.write("big.vtk", vtk_three_points("1 4\n3 0 1 9")));
     // A GLB whose index data points past the vertices.
     write_mesh(dir.file("ok.glb"), test::octahedron());
     std::string glb = slurp(dir.file("ok.glb"));
-    const std::size_t json_length = io_detail::load<std::uint32_t>(
-        reinterpret_cast<const unsigned char*>(glb.data()) + 12, false);
+    const std::size_t json_length = glb_json_length(glb);
     const std::size_t bin = 12 + 8 + json_length + 8;
     const std::size_t first_index = bin + 6 * 12; // after 6 float3 positions
     glb.replace(first_index, 4, std::string("\x40\x00\x00\x00", 4));
@@ -221,10 +230,7 @@ TEST(IoBadInput, AllVerticesCoincide) {
 // Wrong numbers: fractional VTK indices are rejected, not truncated.
 TEST(IoBadInput, NonIntegralIndices) {
     TempDir dir;
-    expect_error_saying<InvalidInput>(dir.write("frac.vtk", "# vtk DataFile Version 3.0\nt\n"
-                                                            "ASCII\nDATASET POLYDATA\n"
-                                                            "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
-                                                            "POLYGONS 1 4\n3 0 1 1.5\n"),
+    expect_error_saying<InvalidInput>(dir.write("frac.vtk", vtk_three_points("1 4\n3 0 1 1.5")),
                                       "non-integral");
 }
 
@@ -286,15 +292,11 @@ TEST(IoBadInput, FuzzFindings) {
     expect_error<IoError>(dir.write("nonl.ply", "ply\nformat binary_little_endian 1.0\n" + xyz));
     expect_error<IoError>(dir.write("nonl_ascii.ply", "ply\nformat ascii 1.0\n" + xyz));
     // A vertex index beyond any integer: its error message cast it (undefined behaviour).
-    expect_error<InvalidInput>(dir.write("huge.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
-                                                     "DATASET POLYDATA\nPOINTS 3 float\n"
-                                                     "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
-                                                     "3 0 1 5e66\n"));
+    expect_error<InvalidInput>(dir.write("huge.vtk", vtk_three_points("1 4\n3 0 1 5e66")));
     // A GLB whose JSON chunk is not 4-byte aligned: tinygltf copied past the buffer.
     write_mesh(dir.file("ok.glb"), test::octahedron());
     std::string glb = slurp(dir.file("ok.glb"));
-    const std::uint32_t json = io_detail::load<std::uint32_t>(
-        reinterpret_cast<const unsigned char*>(glb.data()) + 12, false);
+    const std::uint32_t json = glb_json_length(glb);
     std::string odd;
     io_detail::store(odd, json - 3, false);
     std::string bad = glb;
@@ -304,10 +306,7 @@ TEST(IoBadInput, FuzzFindings) {
     expect_error<InvalidInput>(dir.write("eof.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
                                                     "DATASET POLYDATA\nPOINTS 0 float"));
     // A negative corner count: cast to size_t it was undefined behaviour.
-    expect_error<IoError>(dir.write("negative.vtk", "# vtk DataFile Version 3.0\nt\nASCII\n"
-                                                    "DATASET POLYDATA\nPOINTS 3 float\n"
-                                                    "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n"
-                                                    "-909522000 0 1 2\n"));
+    expect_error<IoError>(dir.write("negative.vtk", vtk_three_points("1 4\n-909522000 0 1 2")));
 }
 
 TEST(IoBadInput, NoTriangles) {

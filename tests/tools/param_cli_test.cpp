@@ -23,6 +23,17 @@ int run_ramus(const std::string& args) {
     return test::run_ramus(args).exit_code;
 }
 
+/// `a` and a copy of it moved by dx along x (one mesh, two components unless they touch).
+geometry::Mesh with_shifted_copy(const geometry::Mesh& a, double dx) {
+    geometry::Mesh both;
+    both.V.resize(2 * a.V.rows(), 3);
+    both.V << a.V, a.V;
+    both.V.bottomRows(a.V.rows()).col(0).array() += dx;
+    both.F.resize(2 * a.F.rows(), 3);
+    both.F << a.F, a.F.array() + int(a.V.rows());
+    return both;
+}
+
 class ParamCli : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -136,12 +147,7 @@ TEST_F(ParamCli, AutomaticRootOnAFlatCapIsTheWholeCap) {
 // stands for, and G and U are non-negative with one minimum per tube.
 TEST_F(ParamCli, TouchingTubesAreSplitAndReported) {
     const geometry::Mesh a = geometry::make_cylinder(1.0, 5.0, 32, 20, true);
-    geometry::Mesh both;
-    both.V.resize(2 * a.V.rows(), 3);
-    both.V << a.V, a.V;
-    both.V.bottomRows(a.V.rows()).col(0).array() += 2.0;
-    both.F.resize(2 * a.F.rows(), 3);
-    both.F << a.F, a.F.array() + int(a.V.rows());
+    const geometry::Mesh both = with_shifted_copy(a, 2.0); // touching along x = 1
     geometry::write_mesh(dir_ / "touching.ply", both);
     const auto out = dir_ / "touching_out.ply", report = dir_ / "touching.json";
     ASSERT_EQ(run_ramus("param " + (dir_ / "touching.ply").string() + " --component all --out " +
@@ -191,12 +197,7 @@ TEST_F(ParamCli, AFailingOutputLeavesNothingBehind) {
 // listed root is the user's vertex (as cleaned), not another component's.
 TEST_F(ParamCli, ReportNamesTheUserRootWithAllComponents) {
     const geometry::Mesh a = geometry::make_cylinder(0.5, 3.0, 16, 10, true);
-    geometry::Mesh both;
-    both.V.resize(2 * a.V.rows(), 3);
-    both.V << a.V, a.V;
-    both.V.bottomRows(a.V.rows()).col(0).array() += 5.0;
-    both.F.resize(2 * a.F.rows(), 3);
-    both.F << a.F, a.F.array() + int(a.V.rows());
+    const geometry::Mesh both = with_shifted_copy(a, 5.0);
     geometry::write_mesh(dir_ / "two.ply", both);
     const int user = int(a.V.rows()) + 7; // on the second tube
     const auto report = dir_ / "two.json";
