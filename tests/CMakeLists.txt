@@ -63,6 +63,15 @@ add_test(NAME real_clients
     COMMAND ${RAMUS_CLIENT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/real_clients_test.py
             $<TARGET_FILE:ramus>)
 set_tests_properties(real_clients PROPERTIES LABELS vulkan SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The Khronos glTF-Validator (npm, installed by tools/install-deps.sh under .clients/).
+find_program(RAMUS_NODE node)
+if(RAMUS_NODE)
+    add_test(NAME gltf_validator
+        COMMAND ${RAMUS_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltf_validator_test.js
+                $<TARGET_FILE:ramus>)
+    set_tests_properties(gltf_validator PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120
+        ENVIRONMENT "NODE_PATH=${PROJECT_SOURCE_DIR}/.clients/node_modules")
+endif()
 
 # An embedding program: links only ramus::geometry and ramus::frame (the library API).
 add_executable(ramus_frame_consumer consumer/frame_consumer.cpp)
