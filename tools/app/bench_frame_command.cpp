@@ -29,6 +29,7 @@
 // pass medians (the JFA steps, whose names vary with the size, merged into one `jfa.steps`
 // segment), with the wall median marked.
 #include "tools/app/commands.h"
+#include "tools/app/output_files.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
@@ -443,12 +444,14 @@ int run_bench(const Options& opt) {
         throw engine::VulkanError(std::to_string(context.validation_message_count()) +
                                   " Vulkan validation messages");
     }
+    OutputFiles outputs; // both files or neither
     if (!opt.csv.empty()) {
-        write_csv(opt.csv, rows, device, opt.in_flight);
+        write_csv(outputs.stage(opt.csv).string(), rows, device, opt.in_flight);
     }
     if (!opt.plot.empty()) {
-        write_plot(opt.plot, rows, device, opt.frames);
+        write_plot(outputs.stage(opt.plot).string(), rows, device, opt.frames);
     }
+    outputs.commit();
     return 0;
 }
 

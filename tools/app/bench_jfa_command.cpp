@@ -30,6 +30,7 @@
 #include "passes/mask_depth_pass.h"
 #include "passes/v_resolve_pass.h"
 #include "tools/app/commands.h"
+#include "tools/app/output_files.h"
 #include "tools/app/svg_plot.h"
 
 #include <sys/resource.h>
@@ -415,8 +416,9 @@ int run_bench(const Options& opt) {
         }
     }
 
+    OutputFiles outputs; // both files or neither
     if (!opt.csv.empty()) {
-        std::ofstream csv(opt.csv);
+        std::ofstream csv(outputs.stage(opt.csv));
         csv << "width,height,passes,gpu_ms_median,gpu_ms_min,wall_ms_median,device,mode,v_ms,"
                "edt_ms,jfa_over_edt,transient_mb,cpu_ms_median\n";
         for (const Row& r : rows) {
@@ -459,8 +461,9 @@ int run_bench(const Options& opt) {
         plot.series.push_back(edt);
         plot.references.push_back({"paper GTX 1070, 1024x768: 3.5 ms", {1024.0 * 768 / 1e6, 3.5}});
         plot.references.push_back({"paper GTX 1070, 1920x1080: 9 ms", {1920.0 * 1080 / 1e6, 9.0}});
-        write_svg(opt.plot, plot);
+        write_svg(outputs.stage(opt.plot), plot);
     }
+    outputs.commit();
     return 0;
 }
 

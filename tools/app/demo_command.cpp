@@ -4,6 +4,7 @@
 // per style plus the combinations of the paper's Figures 10 and 17 (DIR/<name>.png, scalar = the
 // local tube radius), each path printed.
 #include "tools/app/commands.h"
+#include "tools/app/output_files.h"
 
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
@@ -44,6 +45,9 @@ int run_demo(const DemoArgs& args) {
     engine::Context context(
         engine::ContextConfig{}.validation(args.validate).print_devices(args.verbose));
     const std::filesystem::path path = std::filesystem::path(args.out) / "demo.png";
+    // All images or none: each is staged in DIR and renamed once every one was rendered.
+    std::filesystem::create_directories(args.out);
+    OutputFiles outputs;
     {
         const engine::GpuMesh mesh = upload_mesh(context, tree.mesh);
         FrameRenderer renderer(context);
@@ -62,7 +66,7 @@ int run_demo(const DemoArgs& args) {
             print_repeat_timings(repeats);
         }
         frame = std::move(repeats.back());
-        write_frame_png(path, frame);
+        write_frame_png(outputs.stage(path), frame);
         if (args.verbose) {
             for (const engine::ScopeTiming& t : frame.gpu_timings) {
                 std::fprintf(stderr, "ramus: gpu %-12s %8.2f ms\n", t.name.c_str(), t.gpu_ms);
@@ -75,10 +79,12 @@ int run_demo(const DemoArgs& args) {
         throw engine::VulkanError(std::to_string(context.validation_message_count()) +
                                   " Vulkan validation messages");
     }
-    std::printf("%s\n", path.string().c_str());
     if (args.no_gallery) {
+        outputs.commit();
+        std::printf("%s\n", path.string().c_str());
         return 0;
     }
+    std::vector<std::filesystem::path> written{path};
     // Gallery: U from the detected root (paper Section 3), the scalar = local tube radius.
     const DemoScene scene = make_demo_scene(tree);
     FrameOptions gallery_options = options;
@@ -107,17 +113,21 @@ int run_demo(const DemoArgs& args) {
             const RenderedFrame& frame = frames.back();
             const std::filesystem::path p =
                 std::filesystem::path(args.out) / (preset.name + ".png");
-            write_frame_png(p, frame);
+            write_frame_png(outputs.stage(p), frame);
             if (args.verbose) {
                 std::fprintf(stderr, "ramus: %s in %.1f ms (wall)\n", preset.name.c_str(),
                              frame.wall_ms);
             }
-            std::printf("%s\n", p.string().c_str());
+            written.push_back(p);
         }
     }
     if (args.validate && context.validation_message_count() > 0) {
         throw engine::VulkanError(std::to_string(context.validation_message_count()) +
                                   " Vulkan validation messages");
+    }
+    outputs.commit();
+    for (const std::filesystem::path& p : written) {
+        std::printf("%s\n", p.string().c_str());
     }
     return 0;
 }
