@@ -373,8 +373,7 @@ Mesh parse_model(std::string_view bytes, bool binary, const std::string& name,
 
 Mesh read_gltf(const std::filesystem::path& path, bool binary) {
     const std::string name = io_detail::display_name(path);
-    // Early, clear messages for the common failures (tinygltf's own are less direct).
-    io_detail::check_readable(path);
+    // read_file_bytes gives the clear messages for a missing, empty or unreadable file.
     const io_detail::FileBytes bytes = io_detail::read_file_bytes(path);
     // External buffers are found relative to the file's folder.
     return parse_model(bytes.view(), binary, name, path.parent_path().string());
