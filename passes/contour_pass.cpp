@@ -20,8 +20,13 @@ struct FacingPush {
     std::uint32_t vertex_count;
 };
 
-struct ExtractPush {
+struct ClassifyPush {
     std::uint32_t triangle_count;
+    std::uint32_t capacity;
+};
+
+struct ExtractPush {
+    std::uint32_t list_capacity;
     std::uint32_t capacity;
     float extrusion;
     float pad0;
@@ -38,6 +43,8 @@ struct DrawPush {
 
 constexpr VkDeviceSize kQuadVertexBytes = 5 * sizeof(float);
 constexpr VkDeviceSize kArgsBytes = 5 * sizeof(std::uint32_t);
+// contour.list: a VkDispatchIndirectCommand, the crossing count, then the triangle ids.
+constexpr VkDeviceSize kListHeaderBytes = 4 * sizeof(std::uint32_t);
 
 VkRenderingAttachmentInfo colour(VkImageView view, VkImageLayout layout) {
     VkRenderingAttachmentInfo a{};
@@ -55,10 +62,20 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
     : context_(&context) {
     sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
     engine::DescriptorLayoutBuilder eb;
-    for (std::uint32_t i = 0; i < 5; ++i) {
+    for (std::uint32_t i = 0; i < 6; ++i) {
         eb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
     }
     extract_layout_ = eb.build(context);
+    engine::DescriptorLayoutBuilder cb;
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        cb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    }
+    classify_layout_ = cb.build(context);
+    classify_ = engine::ComputePipelineBuilder()
+                    .shader("contour_classify.comp")
+                    .set_layout(classify_layout_.get())
+                    .push_constants(sizeof(ClassifyPush))
+                    .build(context);
     facing_layout_ = engine::DescriptorLayoutBuilder()
                          .binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
                          .binding(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
@@ -89,11 +106,11 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
                  .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
                  .vertex_attribute(1, 0, VK_FORMAT_R32G32_SFLOAT, 3 * sizeof(float))
                  .color_formats({kMaskFormat, kVDepthFormat, kContourUvFormat})
-                 .depth(depth_buffer_format, true, false, VK_COMPARE_OP_LESS_OR_EQUAL)
+                 .depth(depth_buffer_format, true, true, VK_COMPARE_OP_LESS_OR_EQUAL)
                  .push_constants(VK_SHADER_STAGE_VERTEX_BIT, sizeof(DrawPush))
                  .build(context);
     for (auto& pool : pools_) {
-        pool = engine::DescriptorPool(context, 4,
+        pool = engine::DescriptorPool(context, 5,
                                       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
     }
@@ -113,8 +130,18 @@ VkDescriptorSet ContourKernels::facing_set(VkBuffer vertices, VkBuffer facing) {
     return set;
 }
 
+VkDescriptorSet ContourKernels::classify_set(VkBuffer indices, VkBuffer facing, VkBuffer list) {
+    VkDescriptorSet set = pools_[frame_].allocate(classify_layout_.get());
+    engine::DescriptorWriter()
+        .storage_buffer(0, indices)
+        .storage_buffer(1, facing)
+        .storage_buffer(2, list)
+        .update(*context_, set);
+    return set;
+}
+
 VkDescriptorSet ContourKernels::extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads,
-                                            VkBuffer args, VkBuffer facing) {
+                                            VkBuffer args, VkBuffer facing, VkBuffer list) {
     VkDescriptorSet set = pools_[frame_].allocate(extract_layout_.get());
     engine::DescriptorWriter()
         .storage_buffer(0, vertices)
@@ -122,6 +149,7 @@ VkDescriptorSet ContourKernels::extract_set(VkBuffer vertices, VkBuffer indices,
         .storage_buffer(2, quads)
         .storage_buffer(3, args)
         .storage_buffer(4, facing)
+        .storage_buffer(5, list)
         .update(*context_, set);
     return set;
 }
@@ -157,19 +185,31 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
         graph.create_buffer("contour.facing", {4 * VkDeviceSize(params.vertex_count), 0, 0});
     out.quads = graph.create_buffer("contour.quads", {capacity * kQuadVertexBytes, 0, 0});
     out.args = graph.create_buffer("contour.args", {kArgsBytes, 0, 0});
+    BufferHandle list =
+        graph.create_buffer("contour.list", {kListHeaderBytes + 4 * VkDeviceSize(max_quads), 0, 0});
     out.mask = graph.create_image("mask", engine::ImageDesc::frame_relative(kMaskFormat));
     out.v_depth = graph.create_image("v_depth", engine::ImageDesc::frame_relative(kVDepthFormat));
     out.contour_uv =
         graph.create_image("contour_uv", engine::ImageDesc::frame_relative(kContourUvFormat));
 
-    graph.add_pass(
+    struct ResetData {
+        BufferHandle args, list;
+    };
+    const ResetData& rd = graph.add_pass<ResetData>(
         "contour.reset", engine::PassKind::Transfer,
-        [&](engine::PassBuilder& b) { out.args = b.write(out.args, Access::TransferDst); },
-        [args = out.args, &kernels](engine::PassContext& ctx) {
+        [&](engine::PassBuilder& b, ResetData& d) {
+            d.args = b.write(out.args, Access::TransferDst);
+            d.list = b.write(list, Access::TransferDst);
+        },
+        [&kernels](engine::PassContext& ctx, const ResetData& d) {
             kernels.begin_frame();
-            const std::uint32_t init[5] = {0, 1, 0, 0, 0};
-            vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(args), 0, sizeof(init), init);
+            const std::uint32_t args[5] = {0, 1, 0, 0, 0};
+            vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(d.args), 0, sizeof(args), args);
+            const std::uint32_t header[4] = {0, 1, 1, 0};
+            vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(d.list), 0, sizeof(header), header);
         });
+    out.args = rd.args;
+    list = rd.list;
 
     FacingPush fp{};
     fp.eye[0] = params.eye.x;
@@ -199,8 +239,27 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
         });
     out.facing = fd.facing;
 
+    const ClassifyPush cp{params.triangle_count, max_quads};
+    struct ClassifyData {
+        BufferHandle indices, facing, list;
+    };
+    const ClassifyData& cd = graph.add_pass<ClassifyData>(
+        "contour.classify", engine::PassKind::Compute,
+        [&](engine::PassBuilder& b, ClassifyData& d) {
+            d.indices = b.read(inputs.indices, Access::StorageRead);
+            d.facing = b.read(out.facing, Access::StorageRead);
+            d.list = b.write(list, Access::StorageReadWrite);
+        },
+        [cp, &kernels](engine::PassContext& ctx, const ClassifyData& d) {
+            const VkDescriptorSet set = kernels.classify_set(
+                ctx.buffer(d.indices), ctx.buffer(d.facing), ctx.buffer(d.list));
+            engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.classify(), set, &cp,
+                                         sizeof(cp), (cp.triangle_count + 63) / 64);
+        });
+    list = cd.list;
+
     ExtractPush ep{};
-    ep.triangle_count = params.triangle_count;
+    ep.list_capacity = max_quads;
     ep.capacity = capacity;
     ep.extrusion = params.extrusion;
     for (int k = 0; k < 4; ++k) {
@@ -210,7 +269,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     ep.pixel_scale = params.pixel_scale;
     ep.pixel_offset = params.pixel_offset;
     struct ExtractData {
-        BufferHandle vertices, indices, facing, quads, args;
+        BufferHandle vertices, indices, facing, list, quads, args;
     };
     const ExtractData& ed = graph.add_pass<ExtractData>(
         "contour.extract", engine::PassKind::Compute,
@@ -218,16 +277,18 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             d.vertices = b.read(inputs.vertices, Access::StorageRead);
             d.indices = b.read(inputs.indices, Access::StorageRead);
             d.facing = b.read(out.facing, Access::StorageRead);
+            d.list = b.read(list, Access::StorageRead);
+            d.list = b.read(list, Access::Indirect);
             d.quads = b.write(out.quads, Access::StorageWrite);
             d.args = b.write(out.args, Access::StorageReadWrite);
         },
         [ep, &kernels](engine::PassContext& ctx, const ExtractData& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
-            const VkDescriptorSet set =
-                kernels.extract_set(ctx.buffer(d.vertices), ctx.buffer(d.indices),
-                                    ctx.buffer(d.quads), ctx.buffer(d.args), ctx.buffer(d.facing));
-            engine::cmd_dispatch_compute(cmd, kernels.extract(), set, &ep, sizeof(ep),
-                                         (ep.triangle_count + 63) / 64);
+            const VkDescriptorSet set = kernels.extract_set(
+                ctx.buffer(d.vertices), ctx.buffer(d.indices), ctx.buffer(d.quads),
+                ctx.buffer(d.args), ctx.buffer(d.facing), ctx.buffer(d.list));
+            engine::cmd_dispatch_compute_indirect(cmd, kernels.extract(), set, &ep, sizeof(ep),
+                                                  ctx.buffer(d.list));
         });
     out.quads = ed.quads;
     out.args = ed.args;
@@ -243,7 +304,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             d.quads = b.read(out.quads, Access::Vertex);
             d.args = b.read(out.args, Access::Indirect);
             d.depth = b.read(inputs.depth, Access::Sampled);
-            d.depth_buffer = b.read(inputs.depth_buffer, Access::DepthAttachmentReadOnly);
+            d.depth_buffer = b.write(inputs.depth_buffer, Access::DepthAttachment);
             d.mask = b.write(out.mask, Access::ColorAttachment);
             d.v_depth = b.write(out.v_depth, Access::ColorAttachment);
             d.contour_uv = b.write(out.contour_uv, Access::ColorAttachment);
@@ -260,7 +321,9 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             depth.imageView = ctx.image_view(d.depth_buffer);
             depth.imageLayout = ctx.image_layout(d.depth_buffer);
             depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-            depth.storeOp = VK_ATTACHMENT_STORE_OP_NONE;
+            // The quads write depth only so that overlapping margins resolve to the nearest
+            // whatever order the extraction's atomics gave them; nothing reads it afterwards.
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
             VkRenderingInfo rendering{};
             rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
             rendering.renderArea = {{0, 0}, extent};

@@ -3,19 +3,22 @@
 // DESIGN.md frame step 2): a compute pass finds the zero crossings of s = <n, v_cam> on triangle
 // edges and writes extruded quads to a vertex buffer plus the indirect draw arguments; a graphics
 // pass then writes the mask (background 0, surface 0.5 from the raster's depth, contour 1 where
-// the quads are visible: depth-tested against the raster's depth buffer), the depth the JFA
+// the quads are visible: depth-tested against the raster's depth buffer and writing it, so the
+// nearest of overlapping quads wins in any draw order), the depth the JFA
 // reads (the raster's linear depth, and the quads' own depth on contour pixels) and the margin's
 // own (U, V) where the quads are visible, which the composite reads for dashes and arrows.
 //
 // Reads:  mesh vertices (storage: engine::MeshVertex, 7 floats), indices (storage, uint32),
 //         depth (sampled, R32_SFLOAT linear view depth, 0 background), depth_buffer (depth
-//         attachment, read-only)
+//         attachment: tested, and written by the quads only)
 // Writes: "contour.quads" (storage then vertex: 6 vertices of vec3 position + vec2 (U, V) per
 //         quad), "contour.args" (VkDrawIndirectCommand + a counter), "mask" (R8_UNORM colour),
 //         "v_depth" (R32_SFLOAT colour), "contour_uv" (R32G32_SFLOAT colour: (U, max(V, 0)) of
 //         the visible quads, (0, -1) elsewhere), "contour.facing" (storage: s = <n, v_cam> per
 //         vertex, float)
-// Queues: transfer (argument reset), compute (contour_facing.comp, contour_extract.comp), graphics
+// Queues: transfer (argument reset), compute (contour_facing.comp, contour_classify.comp: the
+//         triangles with a crossing, contour_extract.comp: their quads, dispatched indirectly
+//         over that list, "contour.list"), graphics
 //         (contour_fullscreen.{vert,frag}, contour.{vert,frag}).
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
@@ -89,10 +92,12 @@ public:
 
     void begin_frame();
     VkDescriptorSet facing_set(VkBuffer vertices, VkBuffer facing);
+    VkDescriptorSet classify_set(VkBuffer indices, VkBuffer facing, VkBuffer list);
     VkDescriptorSet extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads, VkBuffer args,
-                                VkBuffer facing);
+                                VkBuffer facing, VkBuffer list);
     VkDescriptorSet fullscreen_set(VkImageView depth);
     const engine::Pipeline& facing() const { return facing_; }
+    const engine::Pipeline& classify() const { return classify_; }
     const engine::Pipeline& extract() const { return extract_; }
     const engine::Pipeline& fullscreen() const { return fullscreen_; }
     const engine::Pipeline& quads() const { return quads_; }
@@ -100,8 +105,9 @@ public:
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
-    engine::UniqueDescriptorSetLayout facing_layout_, extract_layout_, fullscreen_layout_;
-    engine::Pipeline facing_, extract_, fullscreen_, quads_;
+    engine::UniqueDescriptorSetLayout facing_layout_, classify_layout_, extract_layout_,
+        fullscreen_layout_;
+    engine::Pipeline facing_, classify_, extract_, fullscreen_, quads_;
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::uint32_t frame_ = 0;
 };

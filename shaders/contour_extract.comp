@@ -1,6 +1,7 @@
 #version 460
 // Contour geometry (paper Section 5 "Contour generation", Fig. 13; DESIGN.md frame step 2) as a
-// compute pass instead of a geometry shader: per triangle, s_i = <n_i, v_cam(p_i)> at its three
+// compute pass instead of a geometry shader, dispatched indirectly over the triangles that
+// contour_classify.comp listed: per triangle, s_i = <n_i, v_cam(p_i)> at its three
 // vertices (v_cam: unit vector from the vertex to the eye, or the constant view direction for an
 // orthographic camera; contour_facing.comp computes it per vertex); where s changes sign along two
 // edges, one quad is emitted: the two
@@ -15,6 +16,11 @@ layout(std430, set = 0, binding = 0) readonly buffer Vertices { float vertices[]
 layout(std430, set = 0, binding = 1) readonly buffer Indices { uint indices[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Quads { float quads[]; };
 layout(std430, set = 0, binding = 4) readonly buffer Facing { float facing[]; };
+layout(std430, set = 0, binding = 5) readonly buffer List {
+    uint groups_x, groups_y, groups_z; // this dispatch's size
+    uint count; // crossing triangles found (may exceed the capacity)
+    uint triangles[];
+} list;
 layout(std430, set = 0, binding = 3) buffer Args {
     uint vertex_count; // VkDrawIndirectCommand
     uint instance_count;
@@ -24,7 +30,7 @@ layout(std430, set = 0, binding = 3) buffer Args {
 } args;
 
 layout(push_constant) uniform Push {
-    uint triangle_count;
+    uint list_capacity; // entries list.triangles holds
     uint capacity;  // quad vertices the buffer holds
     float extrusion; // d, world units
     vec4 depth_row;  // linear view depth z = -(dot(depth_row.xyz, p) + depth_row.w)
@@ -52,16 +58,14 @@ void put(uint slot, vec3 p, float u, float v) {
 }
 
 void main() {
-    const uint t = gl_GlobalInvocationID.x;
-    if (t >= pc.triangle_count) {
+    const uint entry = gl_GlobalInvocationID.x;
+    if (entry >= min(list.count, pc.list_capacity)) {
         return;
     }
+    const uint t = list.triangles[entry];
     const uint id[3] = uint[3](indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]);
     const float s[3] = float[3](facing[id[0]], facing[id[1]], facing[id[2]]);
-    // s == 0 counts as positive (below): most triangles have no crossing and stop here.
-    if ((s[0] >= 0.0) == (s[1] >= 0.0) && (s[1] >= 0.0) == (s[2] >= 0.0)) {
-        return;
-    }
+    // s == 0 counts as positive (below); every listed triangle has a crossing.
     vec3 p[3];
     vec3 n[3];
     float a[3];

@@ -230,9 +230,9 @@ Pipeline ComputePipelineBuilder::build(Context& context) const {
                     VK_PIPELINE_BIND_POINT_COMPUTE);
 }
 
-void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
-                          const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
-                          std::uint32_t groups_y) {
+namespace {
+void bind_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
+                  const void* push, std::uint32_t push_bytes) {
     pipeline.bind(cmd);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0,
                             nullptr);
@@ -240,7 +240,21 @@ void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescr
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes,
                            push);
     }
+}
+} // namespace
+
+void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
+                          const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
+                          std::uint32_t groups_y) {
+    bind_compute(cmd, pipeline, set, push, push_bytes);
     vkCmdDispatch(cmd, groups_x, groups_y, 1);
+}
+
+void cmd_dispatch_compute_indirect(VkCommandBuffer cmd, const Pipeline& pipeline,
+                                   VkDescriptorSet set, const void* push, std::uint32_t push_bytes,
+                                   VkBuffer args, VkDeviceSize offset) {
+    bind_compute(cmd, pipeline, set, push, push_bytes);
+    vkCmdDispatchIndirect(cmd, args, offset);
 }
 
 } // namespace ramus::engine

@@ -43,6 +43,12 @@ void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescr
                           const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
                           std::uint32_t groups_y = 1);
 
+/// As cmd_dispatch_compute, with the workgroup counts read by the device from a
+/// VkDispatchIndirectCommand at `offset` in `args` (written by an earlier pass).
+void cmd_dispatch_compute_indirect(VkCommandBuffer cmd, const Pipeline& pipeline,
+                                   VkDescriptorSet set, const void* push, std::uint32_t push_bytes,
+                                   VkBuffer args, VkDeviceSize offset = 0);
+
 /// One specialization constant (32-bit value).
 struct SpecializationConstant {
     std::uint32_t id = 0;
