@@ -18,13 +18,12 @@ using engine::ImageHandle;
 
 // Mirrors the Params block of shaders/composite.comp (std140: vec4 slots only).
 struct CompositeUniforms {
-    std::uint32_t flags[4];
     glm::vec4 base_colour, background, camera, jfa, glow_colour, uv_map, isolines;
     glm::vec4 hatch0, hatch1, hatch2, contour0, contour1, contour_colour, decal, decal_colour;
     glm::vec4 tex, stipple, scalar, ink;
     std::uint32_t legend_text[4]; // max, mid, min labels (legend_label_codes)
 };
-static_assert(sizeof(CompositeUniforms) == 21 * 16);
+static_assert(sizeof(CompositeUniforms) == 20 * 16);
 static_assert((kStyleUv | kStyleU | kStyleV | kStyleIsolines | kStyleHatching | kStyleGlow |
                kStyleContour | kStyleDecals | kStyleTexture | kStyleStipple | kStyleScalar) ==
                   RAMUS_STYLE_ALL,
@@ -48,16 +47,6 @@ CompositeUniforms pack(const CompositeParams& p) {
     const HatchingStyle& h = p.hatching;
     const ContourStyle& c = p.contour;
     CompositeUniforms u{};
-    std::uint32_t cf = 0;
-    cf |= c.chroma_depth ? RAMUS_CONTOUR_CHROMA : 0;
-    cf |= c.dashed ? RAMUS_CONTOUR_DASHES : 0;
-    cf |= c.arrows ? RAMUS_CONTOUR_ARROWS : 0;
-    cf |= c.world_width ? RAMUS_CONTOUR_WORLD : 0;
-    cf |= c.dash_follows_scalar ? RAMUS_CONTOUR_DASH_SCALAR : 0;
-    u.flags[0] = p.styles;
-    u.flags[1] = p.shading ? 1u : 0u;
-    u.flags[2] = static_cast<std::uint32_t>(p.colour_map);
-    u.flags[3] = cf;
     u.base_colour = glm::vec4(p.base_colour, p.ambient);
     u.background = p.background;
     u.camera = {p.tan_half_fov_x, p.tan_half_fov_y, p.pixel_scale, p.pixel_offset};
@@ -86,6 +75,20 @@ CompositeUniforms pack(const CompositeParams& p) {
 }
 
 } // namespace
+
+CompositeShape composite_shape(const CompositeParams& p) {
+    const ContourStyle& c = p.contour;
+    CompositeShape shape;
+    shape.styles = p.styles;
+    shape.shading = p.shading ? 1u : 0u;
+    shape.colour_map = static_cast<std::uint32_t>(p.colour_map);
+    shape.contour |= c.chroma_depth ? RAMUS_CONTOUR_CHROMA : 0;
+    shape.contour |= c.dashed ? RAMUS_CONTOUR_DASHES : 0;
+    shape.contour |= c.arrows ? RAMUS_CONTOUR_ARROWS : 0;
+    shape.contour |= c.world_width ? RAMUS_CONTOUR_WORLD : 0;
+    shape.contour |= c.dash_follows_scalar ? RAMUS_CONTOUR_DASH_SCALAR : 0;
+    return shape;
+}
 
 std::string legend_label(float value) {
     char buf[32];
@@ -177,10 +180,6 @@ CompositeKernels::CompositeKernels(engine::Context& context) : context_(&context
     lb.binding(kOutputBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
     lb.binding(kUniformBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
     layout_ = lb.build(context);
-    composite_ = engine::ComputePipelineBuilder()
-                     .shader("composite.comp")
-                     .set_layout(layout_.get())
-                     .build(context);
     for (std::uint32_t i = 0; i < kFramesInFlight; ++i) {
         pools_[i] = engine::DescriptorPool(context, 2,
                                            {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 20},
@@ -209,6 +208,22 @@ void CompositeKernels::set_texture(std::uint32_t width, std::uint32_t height,
     engine::upload_image(*context_, image, std::as_bytes(rgba),
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     texture_ = std::move(image);
+}
+
+const engine::Pipeline& CompositeKernels::composite(const CompositeShape& shape) {
+    auto it = pipelines_.find(shape);
+    if (it == pipelines_.end()) {
+        engine::Pipeline p = engine::ComputePipelineBuilder()
+                                 .shader("composite.comp")
+                                 .set_layout(layout_.get())
+                                 .specialize({0, shape.styles})
+                                 .specialize({1, shape.shading})
+                                 .specialize({2, shape.colour_map})
+                                 .specialize({3, shape.contour})
+                                 .build(*context_);
+        it = pipelines_.emplace(shape, std::move(p)).first;
+    }
+    return it->second;
 }
 
 void CompositeKernels::begin_frame() {
@@ -246,6 +261,8 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
     ImageHandle out =
         graph.create_image("composite", engine::ImageDesc::frame_relative(kCompositeFormat));
     const CompositeUniforms uniforms = pack(params);
+    const CompositeShape shape = composite_shape(params);
+    kernels.composite(shape); // compiled while the graph is declared, not while it records
     struct Data {
         std::array<ImageHandle, kCompositeInputImages> in;
         ImageHandle out;
@@ -262,7 +279,7 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
             }
             d.out = b.write(out, Access::StorageWrite);
         },
-        [uniforms, &kernels](engine::PassContext& ctx, const Data& d) {
+        [uniforms, shape, &kernels](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             kernels.begin_frame();
             std::array<VkImageView, kCompositeInputImages + 1> views{};
@@ -271,7 +288,7 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
             }
             views[kCompositeInputImages] = ctx.image_view(d.out);
             const VkDescriptorSet set = kernels.composite_set(views, &uniforms, sizeof(uniforms));
-            const auto& p = kernels.composite();
+            const auto& p = kernels.composite(shape);
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
                                     nullptr);

@@ -20,7 +20,9 @@
 #include "shaders/common/style_bits.h"
 
 #include <array>
+#include <compare>
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 
@@ -147,6 +149,19 @@ void validate_composite_params(const CompositeParams& params);
 inline constexpr std::uint32_t kCompositeInputImages = 8;
 inline constexpr std::uint32_t kTextureBinding = 8, kOutputBinding = 9, kUniformBinding = 10;
 
+/// What selects a composite pipeline: composite.comp's specialization constants (bits of
+/// shaders/common/style_bits.h). Each shape is its own pipeline, with the code of the styles it
+/// leaves out compiled away.
+struct CompositeShape {
+    std::uint32_t styles = 0;
+    std::uint32_t shading = 1;
+    std::uint32_t colour_map = 0;
+    std::uint32_t contour = 0; ///< RAMUS_CONTOUR_* of params.contour
+    auto operator<=>(const CompositeShape&) const = default;
+};
+
+CompositeShape composite_shape(const CompositeParams& params);
+
 /// Pipelines, the uniform ring, the texture and descriptor pools; created once per Context and
 /// outliving the graphs that use it. At most kFramesInFlight recorded frames may be pending.
 class CompositeKernels {
@@ -164,13 +179,14 @@ public:
     void begin_frame();
     VkDescriptorSet composite_set(const std::array<VkImageView, kCompositeInputImages + 1>& views,
                                   const void* uniforms, std::size_t bytes);
-    const engine::Pipeline& composite() const { return composite_; }
+    /// The pipeline of a shape, compiled on first use (an LLVM compile on lavapipe).
+    const engine::Pipeline& composite(const CompositeShape& shape);
 
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
     engine::UniqueDescriptorSetLayout layout_;
-    engine::Pipeline composite_;
+    std::map<CompositeShape, engine::Pipeline> pipelines_;
     engine::Image texture_;
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::array<engine::Buffer, kFramesInFlight> uniforms_;

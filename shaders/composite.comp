@@ -33,8 +33,15 @@ layout(set = 0, binding = 6, r32f) uniform readonly image2D scalar_image;
 layout(set = 0, binding = 7, rg32f) uniform readonly image2D contour_uv_image;
 layout(set = 0, binding = 8) uniform sampler2D texture_image;
 layout(set = 0, binding = 9, rgba8) uniform writeonly image2D out_image;
+// The style shape (passes::CompositeShape) as specialization constants: the compiler drops the
+// code of every style a pipeline does not draw. lavapipe runs a skipped branch masked at its full
+// cost, so a style that uniform flags switched off would still cost its price per pixel.
+layout(constant_id = 0) const uint kStyles = 0u;       // common/style_bits.h RAMUS_STYLE_*
+layout(constant_id = 1) const uint kShading = 1u;      // 0: unshaded albedo
+layout(constant_id = 2) const uint kColourMap = 0u;    // RAMUS_COLOUR_MAP_*
+layout(constant_id = 3) const uint kContourFlags = 0u; // RAMUS_CONTOUR_*
+
 layout(set = 0, binding = 10, std140) uniform Params {
-    uvec4 flags;        // styles, shading on, colour map, contour flags (common/style_bits.h)
     vec4 base_colour;   // rgb linear, a ambient
     vec4 background;    // rgb linear, a alpha
     vec4 camera;        // tan_half_fov x y, pixel scale (d_p = z * z_ + w)
@@ -59,8 +66,8 @@ layout(set = 0, binding = 10, std140) uniform Params {
 
 ivec2 g_size;
 
-bool on(uint s) { return (P.flags.x & s) != 0u; }
-bool contour_on(uint c) { return (P.flags.w & c) != 0u; }
+bool on(uint s) { return (kStyles & s) != 0u; }
+bool contour_on(uint c) { return (kContourFlags & c) != 0u; }
 vec3 encode_display(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 float pixel_size(float z) { return P.camera.z * z + P.camera.w; }
@@ -154,7 +161,7 @@ vec3 legend(ivec2 p, bool inside_bar, out bool hit) {
         return vec3(0.0);
     }
     const float t = 1.0 - (float(p.y - y0) + 0.5) / float(y1 - y0);
-    return style_to_linear(style_colour_map(P.flags.z, t));
+    return style_to_linear(style_colour_map(kColourMap, t));
 }
 
 /// The legend's max / mid / min labels, right-aligned left of the bar at its top, middle and
@@ -217,19 +224,19 @@ void main() {
         const float dp = pixel_size(has_seed ? z_seed : z);
         // V (paper Eq. 4) as v_resolve.comp computes it, from the same seed and key.
         const float v = has_seed ? d_c * dp : 0.0;
-        bool unshaded = P.flags.y == 0u;
+        bool unshaded = kShading == 0u;
         vec3 albedo = P.base_colour.rgb;
         if (on(RAMUS_STYLE_U)) {
-            albedo = style_to_linear(style_colour_map(P.flags.z, u / P.uv_map.z));
+            albedo = style_to_linear(style_colour_map(kColourMap, u / P.uv_map.z));
         }
         if (on(RAMUS_STYLE_V)) {
-            albedo = style_to_linear(style_colour_map(P.flags.z, v / P.uv_map.w));
+            albedo = style_to_linear(style_colour_map(kColourMap, v / P.uv_map.w));
         }
         if (on(RAMUS_STYLE_UV)) {
             albedo = style_to_linear(vec3(fract(u / P.uv_map.x), fract(v / P.uv_map.y), 0.35));
         }
         if (on(RAMUS_STYLE_SCALAR)) {
-            albedo = style_to_linear(style_colour_map(P.flags.z, s_t));
+            albedo = style_to_linear(style_colour_map(kColourMap, s_t));
             unshaded = true;
         }
         if (on(RAMUS_STYLE_TEXTURE)) {
