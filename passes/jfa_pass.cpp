@@ -31,6 +31,17 @@ struct StepPush {
     float background_a;
 };
 
+struct CheckPush {
+    std::int32_t origin[2];
+    std::int32_t size[2];
+    float limit2;
+};
+
+// "jfa.fallback" (shaders/jfa_arm.comp): needed, step count, 2 pad words, then per full step
+// (x, y, z, full x) as 4 words.
+constexpr VkDeviceSize kFallbackHeaderBytes = 16;
+constexpr VkDeviceSize kFallbackStepBytes = 16;
+
 struct InitPush {
     std::int32_t size[2];
     float inv_depth_ref;
@@ -151,6 +162,24 @@ std::vector<JfaStep> plan_jfa_steps(const JfaParams& params) {
     return steps;
 }
 
+std::vector<JfaStep> plan_jfa_fallback_steps(const JfaParams& params) {
+    if (!params.verify_cap || params.max_distance_px == 0) {
+        return {};
+    }
+    JfaParams full = params;
+    full.max_distance_px = 0;
+    std::vector<JfaStep> steps = plan_jfa_steps(full);
+    if (steps.size() == plan_jfa_steps(params).size()) {
+        return {}; // the cap drops no step
+    }
+    // An even count: a run that is not armed leaves the result where the capped steps put it,
+    // which is then the same image of the ping-pong pair as after an armed run.
+    if (steps.size() % 2 == 1) {
+        steps.push_back(steps.back());
+    }
+    return steps;
+}
+
 JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
     engine::DescriptorLayoutBuilder init_builder;
@@ -158,6 +187,21 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
         .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
     init_layout_ = storage_layout(context, 2, 3, init_builder);
     step_layout_ = storage_layout(context, 0, 3);
+    engine::DescriptorLayoutBuilder check_builder;
+    check_builder.binding(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    check_layout_ = storage_layout(context, 0, 2, check_builder);
+    arm_layout_ = engine::DescriptorLayoutBuilder()
+                      .binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
+                      .build(context);
+    check_ = engine::ComputePipelineBuilder()
+                 .shader("jfa_check.comp")
+                 .set_layout(check_layout_.get())
+                 .push_constants(sizeof(CheckPush))
+                 .build(context);
+    arm_ = engine::ComputePipelineBuilder()
+               .shader("jfa_arm.comp")
+               .set_layout(arm_layout_.get())
+               .build(context);
     init_ = engine::ComputePipelineBuilder()
                 .shader("jfa_init.comp")
                 .set_layout(init_layout_.get())
@@ -166,7 +210,8 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     for (auto& pool : pools_) {
         pool = engine::DescriptorPool(context, kSetsPerFrame,
                                       {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSetsPerFrame * 3},
-                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
+                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                       {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
     }
 }
 
@@ -198,6 +243,22 @@ VkDescriptorSet JfaKernels::step_set(VkImageView src, VkImageView dst, VkImageVi
     return set;
 }
 
+VkDescriptorSet JfaKernels::check_set(VkImageView seeds, VkImageView keys, VkBuffer fallback) {
+    VkDescriptorSet set = pools_[frame_].allocate(check_layout_.get());
+    engine::DescriptorWriter()
+        .storage_image(0, seeds)
+        .storage_image(1, keys)
+        .storage_buffer(2, fallback)
+        .update(*context_, set);
+    return set;
+}
+
+VkDescriptorSet JfaKernels::arm_set(VkBuffer fallback) {
+    VkDescriptorSet set = pools_[frame_].allocate(arm_layout_.get());
+    engine::DescriptorWriter().storage_buffer(0, fallback).update(*context_, set);
+    return set;
+}
+
 const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by) {
     engine::Pipeline& p = steps_[variant_index(bx, by)];
     if (!p) {
@@ -209,6 +270,74 @@ const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_
     }
     return p;
 }
+
+namespace {
+
+// The check of a capped JFA whose first step is `first_step`, the reset of the full steps'
+// indirect commands before it and their arming after it; returns the armed "jfa.fallback".
+engine::BufferHandle add_cap_check(engine::RenderGraph& graph, JfaKernels& kernels,
+                                   const JfaParams& params, std::uint32_t first_step,
+                                   const std::vector<JfaStep>& full, ImageHandle seeds,
+                                   ImageHandle keys) {
+    const JfaRegion region = effective_region(params);
+    engine::BufferHandle fallback = graph.create_buffer(
+        "jfa.fallback", {kFallbackHeaderBytes + kFallbackStepBytes * full.size(), 0, 0});
+    std::vector<std::uint32_t> words = {0, std::uint32_t(full.size()), 0, 0};
+    for (const JfaStep& st : full) {
+        words.insert(words.end(), {0, st.invocations_y, 1, div_up(st.invocations_x, kGroupX)});
+    }
+    struct ResetData {
+        engine::BufferHandle fallback;
+    };
+    const ResetData& rd = graph.add_pass<ResetData>(
+        "jfa.fallback.reset", PassKind::Transfer,
+        [&](PassBuilder& b, ResetData& d) { d.fallback = b.write(fallback, Access::TransferDst); },
+        [words](PassContext& ctx, const ResetData& d) {
+            vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(d.fallback), 0,
+                              words.size() * sizeof(std::uint32_t), words.data());
+        });
+
+    // Seeds of the steps first_step ... 1 lie within 2 first_step - 1 pixels (per axis); a seed
+    // within two pixels of that reach arms the full steps.
+    const float limit = std::max(0.0f, float(2 * first_step - 1) - 2.0f);
+    const CheckPush push{{region.x, region.y},
+                         {std::int32_t(region.width), std::int32_t(region.height)},
+                         limit * limit};
+    struct CheckData {
+        ImageHandle seeds, keys;
+        engine::BufferHandle fallback;
+    };
+    const CheckData& cd = graph.add_pass<CheckData>(
+        "jfa.check", PassKind::Compute,
+        [&](PassBuilder& b, CheckData& d) {
+            d.seeds = b.read(seeds, Access::StorageRead);
+            d.keys = b.read(keys, Access::StorageRead);
+            d.fallback = b.write(rd.fallback, Access::StorageReadWrite);
+        },
+        [&kernels, push](PassContext& ctx, const CheckData& d) {
+            const VkDescriptorSet set = kernels.check_set(
+                ctx.image_view(d.seeds), ctx.image_view(d.keys), ctx.buffer(d.fallback));
+            engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.check_pipeline(), set, &push,
+                                         sizeof(push), div_up(std::uint32_t(push.size[0]), kGroupX),
+                                         std::uint32_t(push.size[1]));
+        });
+    struct ArmData {
+        engine::BufferHandle fallback;
+    };
+    const ArmData& ad = graph.add_pass<ArmData>(
+        "jfa.arm", PassKind::Compute,
+        [&](PassBuilder& b, ArmData& d) {
+            d.fallback = b.write(cd.fallback, Access::StorageReadWrite);
+        },
+        [&kernels](PassContext& ctx, const ArmData& d) {
+            const VkDescriptorSet set = kernels.arm_set(ctx.buffer(d.fallback));
+            engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.arm_pipeline(), set, nullptr,
+                                         0, 1);
+        });
+    return ad.fallback;
+}
+
+} // namespace
 
 JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const JfaParams& params,
                         const JfaInputs& inputs) {
@@ -257,26 +386,28 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
     keys = init.keys;
 
     const float background_a = params.exponent > 0.0f ? 1.0f : 0.0f;
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-        const JfaStep st = steps[i];
+    // Declares one step; with `fallback`, dispatched indirectly from its command at `slot`.
+    const auto add_step = [&](const std::string& name, const JfaStep st,
+                              engine::BufferHandle* fallback, std::uint32_t slot) {
         struct StepData {
             ImageHandle src, dst, keys;
+            engine::BufferHandle fallback;
         };
         const StepData& sd = graph.add_pass<StepData>(
-            "jfa.step" + std::to_string(i) + ".k" + std::to_string(st.step), PassKind::Compute,
+            name, PassKind::Compute,
             [&](PassBuilder& b, StepData& d) {
                 d.src = b.read(seeds.current(), Access::StorageRead);
                 d.keys = b.read(keys, Access::StorageRead);
                 d.dst = b.write(seeds.target(), Access::StorageWrite);
+                if (fallback != nullptr) {
+                    d.fallback = b.read(*fallback, Access::Indirect);
+                }
             },
-            [&kernels, st, region, extent, background_a](PassContext& ctx, const StepData& d) {
+            [&kernels, st, region, extent, background_a, indirect = fallback != nullptr,
+             slot](PassContext& ctx, const StepData& d) {
                 VkCommandBuffer cmd = ctx.command_buffer();
                 const VkDescriptorSet set = kernels.step_set(
                     ctx.image_view(d.src), ctx.image_view(d.dst), ctx.image_view(d.keys));
-                const auto& p = kernels.step_pipeline(st.block_x, st.block_y);
-                p.bind(cmd);
-                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set,
-                                        0, nullptr);
                 const StepPush push{
                     {region.x, region.y},
                     {std::int32_t(region.width), std::int32_t(region.height)},
@@ -284,14 +415,39 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                     std::int32_t(st.step),
                     std::countr_zero(st.step),
                     background_a};
-                vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
-                                   &push);
-                vkCmdDispatch(cmd, div_up(st.invocations_x, kGroupX), st.invocations_y, 1);
+                const auto& p = kernels.step_pipeline(st.block_x, st.block_y);
+                if (indirect) {
+                    engine::cmd_dispatch_compute_indirect(
+                        cmd, p, set, &push, sizeof(push), ctx.buffer(d.fallback),
+                        kFallbackHeaderBytes + kFallbackStepBytes * slot);
+                } else {
+                    engine::cmd_dispatch_compute(cmd, p, set, &push, sizeof(push),
+                                                 div_up(st.invocations_x, kGroupX),
+                                                 st.invocations_y);
+                }
             });
         seeds.advance(sd.dst);
+    };
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        add_step("jfa.step" + std::to_string(i) + ".k" + std::to_string(steps[i].step), steps[i],
+                 nullptr, 0);
     }
-    return {seeds.current(), keys, static_cast<std::uint32_t>(steps.size()), params.depth_ref,
-            params.exponent};
+
+    const std::vector<JfaStep> full = plan_jfa_fallback_steps(params);
+    if (!full.empty()) {
+        engine::BufferHandle fallback =
+            add_cap_check(graph, kernels, params, steps.front().step, full, seeds.current(), keys);
+        for (std::size_t i = 0; i < full.size(); ++i) {
+            add_step("jfa.full.step" + std::to_string(i) + ".k" + std::to_string(full[i].step),
+                     full[i], &fallback, std::uint32_t(i));
+        }
+    }
+    return {seeds.current(),
+            keys,
+            static_cast<std::uint32_t>(steps.size()),
+            params.depth_ref,
+            params.exponent,
+            std::uint32_t(full.size())};
 }
 
 } // namespace ramus::passes

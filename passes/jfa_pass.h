@@ -8,7 +8,8 @@
 //               packed x | y << 16, 0xffffffff = none; storage image)
 //         keys  ("jfa.keys", R32_SFLOAT: 0 background, +w(depth) surface, -w(depth) contour with
 //               w(z) = (z / depth_ref)^(2a), see shaders/common/jfa_common.glsl)
-// Queue:  compute. Shaders: jfa_init.comp, jfa_step_b{1,2}{1,2}.comp (64x1 workgroups).
+// Queue:  compute (and transfer: the fallback's reset). Shaders: jfa_init.comp,
+//         jfa_step_b{1,2}{1,2}.comp (64x1 workgroups), jfa_check.comp, jfa_arm.comp.
 //
 // Register blocking: an invocation owns BX x BY pixels spaced k apart whose 3x3 taps overlap, so
 // the seeds and seed weights of (BX+2)(BY+2) taps serve 9 BX BY candidates; on lavapipe the cost
@@ -24,7 +25,10 @@
 // (max_distance_px > 0) starts at the smallest power of two K with 2K - 1 >= cap, so seeds still
 // reach every pixel within the cap; a region restricts the work to a rectangle that must hold every
 // surface and contour pixel plus the largest background distance wanted (pixels outside keep "no
-// seed"). extra_passes appends steps 2^(e-1) ... 1 (JFA+1, JFA+2).
+// seed"). extra_passes appends steps 2^(e-1) ... 1 (JFA+1, JFA+2). A verified cap (verify_cap)
+// adds "jfa.check" (flags a surface pixel whose seed lies near the capped reach), "jfa.arm" and
+// the full steps "jfa.full.*", dispatched indirectly from the buffer "jfa.fallback" with zero
+// workgroups unless armed: a frame pays for the full JFA only when the cap was too short.
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
@@ -57,6 +61,11 @@ struct JfaParams {
     /// 0: all log2 steps (the paper's setting). Otherwise the largest distance in pixels the frame
     /// needs (widest half-width on screen, glow radius); steps above it are skipped.
     std::uint32_t max_distance_px = 0;
+    /// With max_distance_px: the cap is a guess that the device checks. When a surface pixel's
+    /// seed lies within two pixels of what the capped steps reach, the full steps (n/2 ... 1)
+    /// run after them in the same frame (indirect dispatches, zero workgroups otherwise), so the
+    /// result is the full JFA's wherever the cap was too short. false: the cap is trusted.
+    bool verify_cap = false;
     JfaRegion region{};
     /// JFA+k: extra steps after the last step of size 1 (0, 1 or 2).
     std::uint32_t extra_passes = 0;
@@ -77,6 +86,8 @@ struct JfaOutputs {
     std::uint32_t steps = 0;    ///< JFA step dispatches recorded (without init)
     float key_depth_ref = 1.0f; ///< the key encoding, for add_v_resolve_pass
     float key_exponent = 3.0f;
+    /// Full steps recorded after a verified cap (run only when armed), 0 without.
+    std::uint32_t fallback_steps = 0;
 };
 
 /// One planned step: size k and the pixels-per-invocation blocking (BX x BY, 1 or 2 each).
@@ -88,6 +99,10 @@ struct JfaStep {
 
 /// The step sizes and blocking the pass records for params (extent, region, cap, extras).
 std::vector<JfaStep> plan_jfa_steps(const JfaParams& params);
+
+/// The full steps a verified cap may arm (plan_jfa_steps without the cap, padded to an even
+/// count); empty without verify_cap or when the cap drops no step.
+std::vector<JfaStep> plan_jfa_fallback_steps(const JfaParams& params);
 
 /// The region the pass covers: params.region clipped to the frame, or the whole frame.
 JfaRegion effective_region(const JfaParams& params);
@@ -107,15 +122,19 @@ public:
     VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView seed0,
                              VkImageView seed1, VkImageView keys);
     VkDescriptorSet step_set(VkImageView src, VkImageView dst, VkImageView keys);
+    VkDescriptorSet check_set(VkImageView seeds, VkImageView keys, VkBuffer fallback);
+    VkDescriptorSet arm_set(VkBuffer fallback);
     const engine::Pipeline& init_pipeline() const { return init_; }
+    const engine::Pipeline& check_pipeline() const { return check_; }
+    const engine::Pipeline& arm_pipeline() const { return arm_; }
     /// Created on first use (each costs an LLVM compile on lavapipe).
     const engine::Pipeline& step_pipeline(std::uint32_t bx, std::uint32_t by);
 
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
-    engine::UniqueDescriptorSetLayout init_layout_, step_layout_;
-    engine::Pipeline init_;
+    engine::UniqueDescriptorSetLayout init_layout_, step_layout_, check_layout_, arm_layout_;
+    engine::Pipeline init_, check_, arm_;
     std::array<engine::Pipeline, 4> steps_; // (bx, by) = 11, 21, 12, 22
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::uint32_t frame_ = 0;

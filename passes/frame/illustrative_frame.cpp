@@ -164,6 +164,13 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     // the mesh's projection: the JFA covers that rectangle only (exact for those pixels).
     if ((style.params.styles & passes::kStyleGlow) == 0) {
         jp.region = projected_region(scene.mesh->bounds(), camera, extent, style.min_extrusion_px);
+        // Surface pixels find their seeds within a few vessel radii on screen (the real meshes
+        // at the default camera: at most 9.7 r̄ at the reference depth, most below 4 r̄). The
+        // device checks the guess and runs the full steps in frames where it falls short.
+        const double rbar_px = scene.vessel_radius /
+                               (double(scale.scale) * camera.center_depth + double(scale.offset));
+        jp.max_distance_px = std::uint32_t(std::clamp(std::ceil(8.0 * rbar_px), 16.0, 16384.0));
+        jp.verify_cap = true;
     }
     out.jfa = passes::add_jfa_pass(graph, kernels.jfa, jp, {co.mask, co.v_depth});
     const passes::JfaOutputs& jo = out.jfa;

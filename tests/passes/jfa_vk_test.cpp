@@ -218,6 +218,74 @@ TEST(JfaVk, CappedRegionMatchesReferenceInsideRange) {
     runner.expect_validation_clean();
 }
 
+// A verified cap that is too short: the device arms the full steps, so every surface pixel gets
+// what the full JFA gives (against the brute-force reference); the same cap trusted loses the
+// pixels beyond it, so the comparison can fail.
+TEST(JfaVk, VerifiedCapTooShortRunsTheFullSteps) {
+    ramus::test::VRunner runner;
+    const int w = 256, h = 160;
+    const img::TubeScene s = img::rasterize_tubes(w, h, img::demo_tubes(w, h), 0.02f);
+    JfaParams full;
+    full.extent = {w, h};
+    full.depth_ref = 10.0f;
+    JfaParams trusted = full;
+    trusted.max_distance_px = 4; // K = 4: seeds within 7 px
+    JfaParams verified = trusted;
+    verified.verify_cap = true;
+    ASSERT_EQ(ramus::passes::plan_jfa_fallback_steps(verified).size() % 2, 0u);
+    const Accuracy a_full = compare_filtered(runner.run(s, full), s, 3.0f, false);
+    const Accuracy a_trusted = compare_filtered(runner.run(s, trusted), s, 3.0f, false);
+    const Accuracy a_verified = compare_filtered(runner.run(s, verified), s, 3.0f, false);
+    std::printf(
+        "[ cap 4 px ] surface wrong: full %.4f%%, trusted cap %.4f%%, verified cap %.4f%%\n",
+        100.0 * a_full.wrong_fraction, 100.0 * a_trusted.wrong_fraction,
+        100.0 * a_verified.wrong_fraction);
+    EXPECT_GT(a_trusted.wrong_fraction, 0.01); // measured 2.4% (verified: 0.023%, full: 0.83%)
+    EXPECT_LE(a_verified.wrong_fraction, std::max(0.003, a_full.wrong_fraction));
+    EXPECT_LE(a_verified.max_error, 2.0);
+    runner.expect_validation_clean();
+}
+
+// A verified cap long enough: the capped steps alone give the result (the full steps are
+// recorded but not armed, so they change nothing).
+TEST(JfaVk, VerifiedCapLongEnoughKeepsTheCappedResult) {
+    ramus::test::VRunner runner;
+    const int w = 256, h = 160;
+    const img::TubeScene s = img::rasterize_tubes(w, h, img::demo_tubes(w, h), 0.02f);
+    JfaParams trusted;
+    trusted.extent = {w, h};
+    trusted.depth_ref = 10.0f;
+    trusted.max_distance_px = 100;
+    trusted.region = {0, 0, 256, 160};
+    JfaParams verified = trusted;
+    verified.verify_cap = true;
+    // K = 64 < 128 (the full top step): the cap drops one step, so a fallback is recorded.
+    ASSERT_FALSE(ramus::passes::plan_jfa_fallback_steps(verified).empty());
+    const auto f_trusted = runner.run(s, trusted);
+    const auto f_verified = runner.run(s, verified);
+    EXPECT_EQ(f_trusted.seeds, f_verified.seeds);
+    runner.expect_validation_clean();
+}
+
+TEST(JfaVk, FallbackPlanIsEvenAndOnlyWhereTheCapDropsSteps) {
+    JfaParams p;
+    p.extent = {1024, 768};
+    p.verify_cap = true;
+    EXPECT_TRUE(ramus::passes::plan_jfa_fallback_steps(p).empty()); // no cap
+    p.max_distance_px = 1000;                                       // K = 512: no step dropped
+    EXPECT_TRUE(ramus::passes::plan_jfa_fallback_steps(p).empty());
+    p.max_distance_px = 100;
+    EXPECT_EQ(ramus::passes::plan_jfa_fallback_steps(p).size(), 10u);
+    p.extent = {1920, 1080}; // 11 full steps, padded with a second k = 1
+    const auto steps = ramus::passes::plan_jfa_fallback_steps(p);
+    ASSERT_EQ(steps.size(), 12u);
+    EXPECT_EQ(steps.front().step, 1024u);
+    EXPECT_EQ(steps[10].step, 1u);
+    EXPECT_EQ(steps[11].step, 1u);
+    p.verify_cap = false;
+    EXPECT_TRUE(ramus::passes::plan_jfa_fallback_steps(p).empty());
+}
+
 TEST(JfaVk, RejectsBadParams) {
     ramus::passes::JfaParams p;
     p.extent = {64, 64};
