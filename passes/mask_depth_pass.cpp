@@ -5,6 +5,8 @@
 #include "engine/vulkan/context.h"
 #include "engine/vulkan/transfer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -40,6 +42,16 @@ engine::GraphicsPipelineBuilder raster_builder() {
     return b;
 }
 } // namespace
+
+glm::vec3 decode_view_normal(std::int16_t x, std::int16_t y) {
+    // SNORM16: -32768 and -32767 both map to -1.
+    const glm::vec2 e(std::max(float(x) / 32767.0f, -1.0f), std::max(float(y) / 32767.0f, -1.0f));
+    glm::vec3 n(e, 1.0f - std::abs(e.x) - std::abs(e.y));
+    const float t = std::max(-n.z, 0.0f);
+    n.x += n.x >= 0.0f ? -t : t;
+    n.y += n.y >= 0.0f ? -t : t;
+    return glm::normalize(n);
+}
 
 MaskDepthKernels::MaskDepthKernels(engine::Context& context)
     : pipeline_(raster_builder()

@@ -4,9 +4,10 @@
 // Reads:  mesh vertices (vertex binding 0: MeshVertex, engine/scene/gpu_mesh.h), indices (index,
 //         uint32), optionally scalar (vertex binding 1: one float per vertex,
 //         upload_vertex_scalar)
-// Writes: normal     (colour attachment, RGBA16F: view-space unit normal facing the camera,
-//                     alpha 1 on the surface, 0 background)
-//         depth      (colour attachment, R32_SFLOAT: linear view depth > 0; 0 background)
+// Writes: normal     (colour attachment, R16G16_SNORM: view-space unit normal facing the camera,
+//                     octahedral, shaders/common/normal_encoding.glsl; undefined background)
+//         depth      (colour attachment, R32_SFLOAT: linear view depth > 0; 0 background: the
+//                     coverage every later pass tests)
 //         attribute  (colour attachment, R32_SFLOAT: interpolated per-vertex attribute; 0
 //                     background)
 //         scalar     (colour attachment, R32_SFLOAT: interpolated per-vertex scalar; 0
@@ -20,8 +21,11 @@
 #include "engine/vulkan/buffer.h"
 #include "engine/vulkan/pipeline.h"
 
+#include <cstdint>
 #include <span>
 #include <string>
+
+#include <glm/glm.hpp>
 
 namespace ramus::engine {
 class Context;
@@ -30,11 +34,17 @@ class GpuMesh;
 
 namespace ramus::passes {
 
-inline constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+/// The view-space normal, octahedral in two channels (shaders/common/normal_encoding.glsl);
+/// coverage is the linear depth's (> 0 on the surface, 0 background).
+inline constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16_SNORM;
 inline constexpr VkFormat kLinearDepthFormat = VK_FORMAT_R32_SFLOAT;
 inline constexpr VkFormat kAttributeFormat = VK_FORMAT_R32_SFLOAT;
 inline constexpr VkFormat kScalarFormat = VK_FORMAT_R32_SFLOAT;
 inline constexpr VkFormat kDepthBufferFormat = VK_FORMAT_D32_SFLOAT;
+
+/// A normal read back from the kNormalFormat target (its two SNORM16 values) as a unit vector:
+/// the host's twin of normal_decode in shaders/common/normal_encoding.glsl.
+glm::vec3 decode_view_normal(std::int16_t x, std::int16_t y);
 
 /// The pipelines (without and with the scalar), created once per Context; must outlive the
 /// graphs that use them.

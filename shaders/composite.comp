@@ -9,6 +9,7 @@
 // metric. Output: display-encoded (gamma 2) RGBA8, as the shade pass.
 #extension GL_GOOGLE_include_directive : require
 #include "common/jfa_common.glsl"
+#include "common/normal_encoding.glsl"
 #include "common/style_bits.h"
 #include "common/style_chroma_depth.glsl"
 #include "common/style_colour_maps.glsl"
@@ -23,7 +24,7 @@
 
 layout(local_size_x = 64, local_size_y = 1) in;
 
-layout(set = 0, binding = 0, rgba16f) uniform readonly image2D normal_image;
+layout(set = 0, binding = 0, rg16_snorm) uniform readonly image2D normal_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D depth_image;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D u_image;
 layout(set = 0, binding = 3, r32f) uniform readonly image2D v_depth_image;
@@ -72,7 +73,7 @@ vec3 encode_display(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 float pixel_size(float z) { return P.camera.z * z + P.camera.w; }
 
-bool is_surface(ivec2 q) { return imageLoad(normal_image, q).a >= 0.5; }
+bool is_surface(ivec2 q) { return imageLoad(depth_image, q).r > 0.0; }
 
 /// |grad U| per pixel from finite differences over surface neighbours.
 float u_change_per_pixel(ivec2 p, float u) {
@@ -205,9 +206,8 @@ void main() {
             return;
         }
     }
-    const vec4 nc = imageLoad(normal_image, p);
     const vec2 cuv = imageLoad(contour_uv_image, p).rg;
-    const bool surface = nc.a >= 0.5;
+    const bool surface = is_surface(p);
     const bool contour_pixel = !surface && cuv.y >= 0.0;
     const uint seed = imageLoad(seed_image, p).x;
     const bool has_seed = seed != JFA_NO_SEED;
@@ -248,7 +248,7 @@ void main() {
             const vec2 ndc = (vec2(p) + 0.5) / vec2(g_size) * 2.0 - 1.0;
             // The pixel ray's direction (no depth: a squared world length overflows at 1e20).
             const vec3 view = normalize(vec3(-ndc.x * P.camera.x, ndc.y * P.camera.y, 1.0));
-            vec3 n = normalize(nc.xyz);
+            vec3 n = normal_decode(imageLoad(normal_image, p).xy);
             if (dot(n, view) < 0.0) {
                 n = -n;
             }

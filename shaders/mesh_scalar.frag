@@ -9,7 +9,7 @@ layout(location = 1) in float v_depth;
 layout(location = 2) in float v_attribute;
 layout(location = 3) in float v_scalar;
 
-layout(location = 0) out vec4 out_normal;
+layout(location = 0) out vec2 out_normal;
 layout(location = 1) out float out_depth;
 layout(location = 2) out float out_attribute;
 layout(location = 3) out float out_scalar;

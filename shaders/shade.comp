@@ -2,9 +2,12 @@
 // Shade pass (passes/shade_pass.*): headlight Blinn-Phong from the mask/depth G-buffer.
 // The light sits at the eye; the per-pixel view vector is rebuilt from the pixel position and
 // the linear view depth. Output gamma-2-encoded RGBA8; background pixels get the background colour.
+#extension GL_GOOGLE_include_directive : require
+#include "common/normal_encoding.glsl"
+
 layout(local_size_x = 64, local_size_y = 1) in;
 
-layout(set = 0, binding = 0, rgba16f) uniform readonly image2D normal_image;
+layout(set = 0, binding = 0, rg16_snorm) uniform readonly image2D normal_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D depth_image;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D attribute_image;
 layout(set = 0, binding = 3, rgba8) uniform writeonly image2D out_image;
@@ -39,8 +42,7 @@ void main() {
     if (p.x >= size.x || p.y >= size.y) {
         return;
     }
-    const vec4 nc = imageLoad(normal_image, p);
-    if (nc.a < 0.5) {
+    if (!(imageLoad(depth_image, p).r > 0.0)) {
         imageStore(out_image, p, vec4(encode_display(pc.background.rgb), pc.background.a));
         return;
     }
@@ -50,7 +52,7 @@ void main() {
     // The view direction of the pixel's ray: independent of the depth (a position's squared
     // length would overflow float for meshes in units of 1e20).
     const vec3 v = normalize(vec3(-ndc.x * pc.tan_half_fov.x, ndc.y * pc.tan_half_fov.y, 1.0));
-    vec3 n = normalize(nc.xyz);
+    vec3 n = normal_decode(imageLoad(normal_image, p).xy);
     if (dot(n, v) < 0.0) {
         n = -n; // interpolated normals at silhouettes may face slightly away
     }

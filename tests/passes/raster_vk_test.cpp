@@ -28,25 +28,12 @@ namespace {
 constexpr std::uint32_t kSize = 64;
 
 struct Readback {
-    std::vector<float> normal; // 4 floats per pixel (decoded from half)
+    std::vector<float> normal; // per pixel: the decoded unit normal and 1 on the surface, else 0
     std::vector<float> depth;
     std::vector<float> attribute;
     std::vector<std::uint8_t> shaded;
     std::vector<float> scalar; // only when rendered with a scalar
 };
-
-float half_to_float(std::uint16_t h) {
-    const std::uint32_t sign = (h >> 15) & 1, exponent = (h >> 10) & 31, mantissa = h & 1023;
-    float v;
-    if (exponent == 0) {
-        v = std::ldexp(float(mantissa), -24);
-    } else if (exponent == 31) {
-        v = mantissa ? NAN : INFINITY;
-    } else {
-        v = std::ldexp(float(mantissa | 1024), int(exponent) - 25);
-    }
-    return sign ? -v : v;
-}
 
 class Raster : public ramus::test::VulkanTest {
 protected:
@@ -96,7 +83,7 @@ protected:
         const VkDeviceSize pixels = kSize * kSize;
         std::vector<engine::Buffer> host;
         std::vector<std::pair<engine::ImageHandle, VkDeviceSize>> images = {
-            {targets.normal, 8}, {targets.depth, 4}, {targets.attribute, 4}, {shaded, 4}};
+            {targets.normal, 4}, {targets.depth, 4}, {targets.attribute, 4}, {shaded, 4}};
         if (scalar) {
             images.emplace_back(targets.scalar, 4);
         }
@@ -127,13 +114,20 @@ protected:
         context().submit_once([&](VkCommandBuffer cmd) { graph_->execute(cmd); });
 
         Readback out;
-        out.normal.resize(pixels * 4);
-        const auto* halves = reinterpret_cast<const std::uint16_t*>(host[0].mapped());
-        for (std::size_t i = 0; i < out.normal.size(); ++i) {
-            out.normal[i] = half_to_float(halves[i]);
-        }
         out.depth.resize(pixels);
         std::memcpy(out.depth.data(), host[1].mapped(), pixels * 4);
+        out.normal.resize(pixels * 4);
+        const auto* snorm = reinterpret_cast<const std::int16_t*>(host[0].mapped());
+        for (std::size_t i = 0; i < pixels; ++i) {
+            const bool covered = out.depth[i] > 0.0f;
+            const glm::vec3 n =
+                covered ? ramus::passes::decode_view_normal(snorm[2 * i], snorm[2 * i + 1])
+                        : glm::vec3(0.0f);
+            out.normal[4 * i] = n.x;
+            out.normal[4 * i + 1] = n.y;
+            out.normal[4 * i + 2] = n.z;
+            out.normal[4 * i + 3] = covered ? 1.0f : 0.0f;
+        }
         out.attribute.resize(pixels);
         std::memcpy(out.attribute.data(), host[2].mapped(), pixels * 4);
         out.shaded.resize(pixels * 4);
