@@ -29,12 +29,7 @@ struct StepPush {
     std::int32_t step;
     std::int32_t log2_step;
     float background_a;
-};
-
-struct CheckPush {
-    std::int32_t origin[2];
-    std::int32_t size[2];
-    float limit2;
+    float limit2; // the checking step's (jfa_step_check_b*.comp)
 };
 
 // "jfa.fallback" (shaders/jfa_arm.comp): needed, step count, 2 pad words, then per full step
@@ -188,16 +183,11 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     init_layout_ = storage_layout(context, 2, 3, init_builder);
     step_layout_ = storage_layout(context, 0, 3);
     engine::DescriptorLayoutBuilder check_builder;
-    check_builder.binding(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
-    check_layout_ = storage_layout(context, 0, 2, check_builder);
+    check_builder.binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
+    check_step_layout_ = storage_layout(context, 0, 3, check_builder);
     arm_layout_ = engine::DescriptorLayoutBuilder()
                       .binding(0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT)
                       .build(context);
-    check_ = engine::ComputePipelineBuilder()
-                 .shader("jfa_check.comp")
-                 .set_layout(check_layout_.get())
-                 .push_constants(sizeof(CheckPush))
-                 .build(context);
     arm_ = engine::ComputePipelineBuilder()
                .shader("jfa_arm.comp")
                .set_layout(arm_layout_.get())
@@ -243,12 +233,14 @@ VkDescriptorSet JfaKernels::step_set(VkImageView src, VkImageView dst, VkImageVi
     return set;
 }
 
-VkDescriptorSet JfaKernels::check_set(VkImageView seeds, VkImageView keys, VkBuffer fallback) {
-    VkDescriptorSet set = pools_[frame_].allocate(check_layout_.get());
+VkDescriptorSet JfaKernels::check_step_set(VkImageView src, VkImageView dst, VkImageView keys,
+                                           VkBuffer fallback) {
+    VkDescriptorSet set = pools_[frame_].allocate(check_step_layout_.get());
     engine::DescriptorWriter()
-        .storage_image(0, seeds)
-        .storage_image(1, keys)
-        .storage_buffer(2, fallback)
+        .storage_image(0, src)
+        .storage_image(1, dst)
+        .storage_image(2, keys)
+        .storage_buffer(3, fallback)
         .update(*context_, set);
     return set;
 }
@@ -259,12 +251,13 @@ VkDescriptorSet JfaKernels::arm_set(VkBuffer fallback) {
     return set;
 }
 
-const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by) {
-    engine::Pipeline& p = steps_[variant_index(bx, by)];
+const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_t by, bool check) {
+    engine::Pipeline& p = steps_[variant_index(bx, by) + (check ? 4 : 0)];
     if (!p) {
         p = engine::ComputePipelineBuilder()
-                .shader("jfa_step_b" + std::to_string(bx) + std::to_string(by) + ".comp")
-                .set_layout(step_layout_.get())
+                .shader(std::string(check ? "jfa_step_check_b" : "jfa_step_b") +
+                        std::to_string(bx) + std::to_string(by) + ".comp")
+                .set_layout(check ? check_step_layout_.get() : step_layout_.get())
                 .push_constants(sizeof(StepPush))
                 .build(*context_);
     }
@@ -273,13 +266,10 @@ const engine::Pipeline& JfaKernels::step_pipeline(std::uint32_t bx, std::uint32_
 
 namespace {
 
-// The check of a capped JFA whose first step is `first_step`, the reset of the full steps'
-// indirect commands before it and their arming after it; returns the armed "jfa.fallback".
-engine::BufferHandle add_cap_check(engine::RenderGraph& graph, JfaKernels& kernels,
-                                   const JfaParams& params, std::uint32_t first_step,
-                                   const std::vector<JfaStep>& full, ImageHandle seeds,
-                                   ImageHandle keys) {
-    const JfaRegion region = effective_region(params);
+// "jfa.fallback" with every full step's indirect command at zero workgroups and its full count
+// beside it (shaders/jfa_arm.comp), written before the checking step.
+engine::BufferHandle add_fallback_reset(engine::RenderGraph& graph,
+                                        const std::vector<JfaStep>& full) {
     engine::BufferHandle fallback = graph.create_buffer(
         "jfa.fallback", {kFallbackHeaderBytes + kFallbackStepBytes * full.size(), 0, 0});
     std::vector<std::uint32_t> words = {0, std::uint32_t(full.size()), 0, 0};
@@ -296,38 +286,19 @@ engine::BufferHandle add_cap_check(engine::RenderGraph& graph, JfaKernels& kerne
             vkCmdUpdateBuffer(ctx.command_buffer(), ctx.buffer(d.fallback), 0,
                               words.size() * sizeof(std::uint32_t), words.data());
         });
+    return rd.fallback;
+}
 
-    // Seeds of the steps first_step ... 1 lie within 2 first_step - 1 pixels (per axis); a seed
-    // within two pixels of that reach arms the full steps.
-    const float limit = std::max(0.0f, float(2 * first_step - 1) - 2.0f);
-    const CheckPush push{{region.x, region.y},
-                         {std::int32_t(region.width), std::int32_t(region.height)},
-                         limit * limit};
-    struct CheckData {
-        ImageHandle seeds, keys;
-        engine::BufferHandle fallback;
-    };
-    const CheckData& cd = graph.add_pass<CheckData>(
-        "jfa.check", PassKind::Compute,
-        [&](PassBuilder& b, CheckData& d) {
-            d.seeds = b.read(seeds, Access::StorageRead);
-            d.keys = b.read(keys, Access::StorageRead);
-            d.fallback = b.write(rd.fallback, Access::StorageReadWrite);
-        },
-        [&kernels, push](PassContext& ctx, const CheckData& d) {
-            const VkDescriptorSet set = kernels.check_set(
-                ctx.image_view(d.seeds), ctx.image_view(d.keys), ctx.buffer(d.fallback));
-            engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.check_pipeline(), set, &push,
-                                         sizeof(push), div_up(std::uint32_t(push.size[0]), kGroupX),
-                                         std::uint32_t(push.size[1]));
-        });
+// Gives the full steps their workgroups when the checking step set the flag.
+engine::BufferHandle add_fallback_arm(engine::RenderGraph& graph, JfaKernels& kernels,
+                                      engine::BufferHandle fallback) {
     struct ArmData {
         engine::BufferHandle fallback;
     };
     const ArmData& ad = graph.add_pass<ArmData>(
         "jfa.arm", PassKind::Compute,
         [&](PassBuilder& b, ArmData& d) {
-            d.fallback = b.write(cd.fallback, Access::StorageReadWrite);
+            d.fallback = b.write(fallback, Access::StorageReadWrite);
         },
         [&kernels](PassContext& ctx, const ArmData& d) {
             const VkDescriptorSet set = kernels.arm_set(ctx.buffer(d.fallback));
@@ -386,9 +357,20 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
     keys = init.keys;
 
     const float background_a = params.exponent > 0.0f ? 1.0f : 0.0f;
-    // Declares one step; with `fallback`, dispatched indirectly from its command at `slot`.
-    const auto add_step = [&](const std::string& name, const JfaStep st,
-                              engine::BufferHandle* fallback, std::uint32_t slot) {
+    const std::vector<JfaStep> full = plan_jfa_fallback_steps(params);
+    engine::BufferHandle fallback;
+    if (!full.empty()) {
+        fallback = add_fallback_reset(graph, full);
+    }
+    // The steps K ... 1 reach seeds within 2K - 1 pixels; the checking step arms the full steps
+    // for a seed within two pixels of that.
+    const float reach = steps.empty() ? 0.0f : float(2 * steps.front().step - 1);
+    const float limit = std::max(0.0f, reach - 2.0f);
+    enum class Mode { Direct, Check, Indirect };
+    // Declares one step; Check: the last capped step, which also sets the fallback's flag;
+    // Indirect: a full step, dispatched from its command at `slot`.
+    const auto add_step = [&](const std::string& name, const JfaStep st, Mode mode,
+                              std::uint32_t slot) {
         struct StepData {
             ImageHandle src, dst, keys;
             engine::BufferHandle fallback;
@@ -399,24 +381,31 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                 d.src = b.read(seeds.current(), Access::StorageRead);
                 d.keys = b.read(keys, Access::StorageRead);
                 d.dst = b.write(seeds.target(), Access::StorageWrite);
-                if (fallback != nullptr) {
-                    d.fallback = b.read(*fallback, Access::Indirect);
+                if (mode == Mode::Check) {
+                    d.fallback = b.write(fallback, Access::StorageReadWrite);
+                } else if (mode == Mode::Indirect) {
+                    d.fallback = b.read(fallback, Access::Indirect);
                 }
             },
-            [&kernels, st, region, extent, background_a, indirect = fallback != nullptr,
-             slot](PassContext& ctx, const StepData& d) {
+            [&kernels, st, region, extent, background_a, mode, slot,
+             limit2 = limit * limit](PassContext& ctx, const StepData& d) {
                 VkCommandBuffer cmd = ctx.command_buffer();
-                const VkDescriptorSet set = kernels.step_set(
-                    ctx.image_view(d.src), ctx.image_view(d.dst), ctx.image_view(d.keys));
+                const bool check = mode == Mode::Check;
+                const VkDescriptorSet set =
+                    check ? kernels.check_step_set(ctx.image_view(d.src), ctx.image_view(d.dst),
+                                                   ctx.image_view(d.keys), ctx.buffer(d.fallback))
+                          : kernels.step_set(ctx.image_view(d.src), ctx.image_view(d.dst),
+                                             ctx.image_view(d.keys));
                 const StepPush push{
                     {region.x, region.y},
                     {std::int32_t(region.width), std::int32_t(region.height)},
                     {std::int32_t(extent.width) - 1, std::int32_t(extent.height) - 1},
                     std::int32_t(st.step),
                     std::countr_zero(st.step),
-                    background_a};
-                const auto& p = kernels.step_pipeline(st.block_x, st.block_y);
-                if (indirect) {
+                    background_a,
+                    limit2};
+                const auto& p = kernels.step_pipeline(st.block_x, st.block_y, check);
+                if (mode == Mode::Indirect) {
                     engine::cmd_dispatch_compute_indirect(
                         cmd, p, set, &push, sizeof(push), ctx.buffer(d.fallback),
                         kFallbackHeaderBytes + kFallbackStepBytes * slot);
@@ -427,19 +416,20 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
                 }
             });
         seeds.advance(sd.dst);
+        if (mode == Mode::Check) {
+            fallback = sd.fallback;
+        }
     };
     for (std::size_t i = 0; i < steps.size(); ++i) {
+        const bool last = i + 1 == steps.size();
         add_step("jfa.step" + std::to_string(i) + ".k" + std::to_string(steps[i].step), steps[i],
-                 nullptr, 0);
+                 last && !full.empty() ? Mode::Check : Mode::Direct, 0);
     }
-
-    const std::vector<JfaStep> full = plan_jfa_fallback_steps(params);
     if (!full.empty()) {
-        engine::BufferHandle fallback =
-            add_cap_check(graph, kernels, params, steps.front().step, full, seeds.current(), keys);
+        fallback = add_fallback_arm(graph, kernels, fallback);
         for (std::size_t i = 0; i < full.size(); ++i) {
             add_step("jfa.full.step" + std::to_string(i) + ".k" + std::to_string(full[i].step),
-                     full[i], &fallback, std::uint32_t(i));
+                     full[i], Mode::Indirect, std::uint32_t(i));
         }
     }
     return {seeds.current(),

@@ -9,7 +9,7 @@
 //         keys  ("jfa.keys", R32_SFLOAT: 0 background, +w(depth) surface, -w(depth) contour with
 //               w(z) = (z / depth_ref)^(2a), see shaders/common/jfa_common.glsl)
 // Queue:  compute (and transfer: the fallback's reset). Shaders: jfa_init.comp,
-//         jfa_step_b{1,2}{1,2}.comp (64x1 workgroups), jfa_check.comp, jfa_arm.comp.
+//         jfa_step_b{1,2}{1,2}.comp (64x1 workgroups), jfa_step_check_b*.comp, jfa_arm.comp.
 //
 // Register blocking: an invocation owns BX x BY pixels spaced k apart whose 3x3 taps overlap, so
 // the seeds and seed weights of (BX+2)(BY+2) taps serve 9 BX BY candidates; on lavapipe the cost
@@ -26,9 +26,9 @@
 // reach every pixel within the cap; a region restricts the work to a rectangle that must hold every
 // surface and contour pixel plus the largest background distance wanted (pixels outside keep "no
 // seed"). extra_passes appends steps 2^(e-1) ... 1 (JFA+1, JFA+2). A verified cap (verify_cap)
-// adds "jfa.check" (flags a surface pixel whose seed lies near the capped reach), "jfa.arm" and
-// the full steps "jfa.full.*", dispatched indirectly from the buffer "jfa.fallback" with zero
-// workgroups unless armed: a frame pays for the full JFA only when the cap was too short.
+// makes the last capped step flag a surface pixel whose seed lies near the capped reach, then adds
+// "jfa.arm" and the full steps "jfa.full.*", dispatched indirectly from the buffer "jfa.fallback"
+// with zero workgroups unless armed: a frame pays for the full JFA only when the cap was too short.
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
@@ -122,20 +122,21 @@ public:
     VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView seed0,
                              VkImageView seed1, VkImageView keys);
     VkDescriptorSet step_set(VkImageView src, VkImageView dst, VkImageView keys);
-    VkDescriptorSet check_set(VkImageView seeds, VkImageView keys, VkBuffer fallback);
+    VkDescriptorSet check_step_set(VkImageView src, VkImageView dst, VkImageView keys,
+                                   VkBuffer fallback);
     VkDescriptorSet arm_set(VkBuffer fallback);
     const engine::Pipeline& init_pipeline() const { return init_; }
-    const engine::Pipeline& check_pipeline() const { return check_; }
     const engine::Pipeline& arm_pipeline() const { return arm_; }
     /// Created on first use (each costs an LLVM compile on lavapipe).
-    const engine::Pipeline& step_pipeline(std::uint32_t bx, std::uint32_t by);
+    /// check: the last step of a verified cap (jfa_step_check_b*.comp).
+    const engine::Pipeline& step_pipeline(std::uint32_t bx, std::uint32_t by, bool check = false);
 
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
-    engine::UniqueDescriptorSetLayout init_layout_, step_layout_, check_layout_, arm_layout_;
-    engine::Pipeline init_, check_, arm_;
-    std::array<engine::Pipeline, 4> steps_; // (bx, by) = 11, 21, 12, 22
+    engine::UniqueDescriptorSetLayout init_layout_, step_layout_, check_step_layout_, arm_layout_;
+    engine::Pipeline init_, arm_;
+    std::array<engine::Pipeline, 8> steps_; // (bx, by) = 11, 21, 12, 22; then the checking ones
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::uint32_t frame_ = 0;
 };

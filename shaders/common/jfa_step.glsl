@@ -5,7 +5,14 @@
 // shared, so a 2x2 block loads 16 seeds + 16 seed depths instead of 4 * (9 + 9): on lavapipe the
 // cost follows the 32-bit values fetched per pixel (LAVAPIPE.md).
 //
-// Includers define BX and BY (1 or 2) before including. Taps are clamped to the region
+// Includers define BX and BY (1 or 2) before including, and RAMUS_JFA_CHECK_CAP for the last
+// step of a verified cap (passes/jfa_pass.h JfaParams::verify_cap): the steps K ... 1 reach
+// every seed within 2K - 1 pixels, and the distance to the nearest seed changes by at most one
+// pixel from pixel to pixel, so surface pixels whose seeds lie beyond that reach border pixels
+// whose seeds lie within two pixels of it. Such a pixel (d^2 >= limit2) sets the flag that arms
+// the full steps. A pixel without any seed does not: the full JFA leaves those without one too
+// (e.g. the inside of an open vessel, whose rim is no contour). Under the depth filter the bound
+// is a heuristic. Taps are clamped to the region
 // (branchless); the region is the part of the frame the JFA covers (all of it in full mode).
 // Ranking: surface pixels minimise d^2 among seeds with depth > own depth; contour pixels keep
 // themselves (distance 0); background pixels minimise d^2 * w_seed = d^2 (d_seed / d_ref)^(2a).
@@ -16,6 +23,9 @@ layout(local_size_x = 64, local_size_y = 1) in;
 layout(set = 0, binding = 0, r32ui) uniform readonly uimage2D seed_in;
 layout(set = 0, binding = 1, r32ui) uniform writeonly uimage2D seed_out;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D key_img;
+#ifdef RAMUS_JFA_CHECK_CAP
+layout(std430, set = 0, binding = 3) buffer Fallback { uint needed; } fallback;
+#endif
 
 layout(push_constant) uniform Push {
     ivec2 origin;        // region origin in the frame (pixels)
@@ -24,6 +34,7 @@ layout(push_constant) uniform Push {
     int step;            // k, a power of two
     int log2_step;       // log2(k): shifts instead of integer division (no SIMD divide on CPUs)
     float background_a;  // 1: background ranks by d^2 * w_seed; 0 (a = 0): by d^2 alone
+    float limit2;        // RAMUS_JFA_CHECK_CAP: squared seed distance that arms the full steps
 } pc;
 
 int block_base(int i, int k, int b) {
@@ -84,6 +95,12 @@ void main() {
                 }
             }
             imageStore(seed_out, p, uvec4(best_seed));
+#ifdef RAMUS_JFA_CHECK_CAP
+            // A surface pixel's best is its d^2 (weight 1) once it has a seed.
+            if (own > 0.0 && best_seed != JFA_NO_SEED && best >= pc.limit2) {
+                fallback.needed = 1u;
+            }
+#endif
         }
     }
 }
