@@ -38,6 +38,7 @@ constexpr VkDeviceSize kFallbackHeaderBytes = 16;
 constexpr VkDeviceSize kFallbackStepBytes = 16;
 
 struct InitPush {
+    std::int32_t origin[2];
     std::int32_t size[2];
     float inv_depth_ref;
     float two_a;
@@ -180,7 +181,7 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     engine::DescriptorLayoutBuilder init_builder;
     init_builder.binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT)
         .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
-    init_layout_ = storage_layout(context, 2, 3, init_builder);
+    init_layout_ = storage_layout(context, 2, 2, init_builder);
     step_layout_ = storage_layout(context, 0, 3);
     engine::DescriptorLayoutBuilder check_builder;
     check_builder.binding(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT);
@@ -210,15 +211,14 @@ void JfaKernels::begin_frame() {
     pools_[frame_].reset();
 }
 
-VkDescriptorSet JfaKernels::init_set(VkImageView mask, VkImageView depth, VkImageView seed0,
-                                     VkImageView seed1, VkImageView keys) {
+VkDescriptorSet JfaKernels::init_set(VkImageView mask, VkImageView depth, VkImageView seeds,
+                                     VkImageView keys) {
     VkDescriptorSet set = pools_[frame_].allocate(init_layout_.get());
     engine::DescriptorWriter()
         .sampled_image(0, mask, sampler_.get())
         .sampled_image(1, depth, sampler_.get())
-        .storage_image(2, seed0)
-        .storage_image(3, seed1)
-        .storage_image(4, keys)
+        .storage_image(2, seeds)
+        .storage_image(3, keys)
         .update(*context_, set);
     return set;
 }
@@ -321,39 +321,57 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
     ImageHandle keys =
         graph.create_image("jfa.keys", ImageDesc::frame_relative(VK_FORMAT_R32_SFLOAT));
 
-    // Seed init writes both images of the pair: pixels outside the region keep "no seed" in
-    // whichever image ends up holding the result.
+    // Both images of the pair start as "no seed" (a clear: cheap next to a pass): pixels outside
+    // the region keep it in whichever image ends up holding the result, and inside the region
+    // every step writes its target before the next reads it.
+    struct ClearData {
+        ImageHandle seed0, seed1;
+    };
+    const ClearData& clear = graph.add_pass<ClearData>(
+        "jfa.clear", PassKind::Transfer,
+        [&](PassBuilder& b, ClearData& d) {
+            d.seed0 = b.write(seeds.images[0], Access::TransferDst);
+            d.seed1 = b.write(seeds.images[1], Access::TransferDst);
+        },
+        [](PassContext& ctx, const ClearData& d) {
+            VkClearColorValue none{};
+            none.uint32[0] = 0xffffffffu;
+            const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+            for (const ImageHandle h : {d.seed0, d.seed1}) {
+                vkCmdClearColorImage(ctx.command_buffer(), ctx.image(h), ctx.image_layout(h), &none,
+                                     1, &all);
+            }
+        });
+    seeds.images[0] = clear.seed0;
+    seeds.images[1] = clear.seed1;
+
+    // Seed init over the region: contour pixels become seeds, every pixel gets its key.
     struct InitData {
-        ImageHandle mask, depth, seed0, seed1, keys;
+        ImageHandle mask, depth, seeds, keys;
     };
     const InitData& init = graph.add_pass<InitData>(
         "jfa.init", PassKind::Compute,
         [&](PassBuilder& b, InitData& d) {
             d.mask = b.read(inputs.mask, Access::Sampled);
             d.depth = b.read(inputs.depth, Access::Sampled);
-            d.seed0 = b.write(seeds.target(), Access::StorageWrite);
-            d.seed1 = b.write(seeds.images[1], Access::StorageWrite);
+            d.seeds = b.write(seeds.target(), Access::StorageWrite);
             d.keys = b.write(keys, Access::StorageWrite);
         },
-        [&kernels, extent, inv_ref = 1.0f / params.depth_ref,
+        [&kernels, region, inv_ref = 1.0f / params.depth_ref,
          two_a = 2.0f * params.exponent](PassContext& ctx, const InitData& d) {
             kernels.begin_frame();
-            VkCommandBuffer cmd = ctx.command_buffer();
-            const VkDescriptorSet set = kernels.init_set(
-                ctx.image_view(d.mask), ctx.image_view(d.depth), ctx.image_view(d.seed0),
-                ctx.image_view(d.seed1), ctx.image_view(d.keys));
-            const auto& p = kernels.init_pipeline();
-            p.bind(cmd);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
-                                    nullptr);
-            const InitPush push{
-                {std::int32_t(extent.width), std::int32_t(extent.height)}, inv_ref, two_a};
-            vkCmdPushConstants(cmd, p.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
-                               &push);
-            vkCmdDispatch(cmd, div_up(extent.width, kGroupX), extent.height, 1);
+            const VkDescriptorSet set =
+                kernels.init_set(ctx.image_view(d.mask), ctx.image_view(d.depth),
+                                 ctx.image_view(d.seeds), ctx.image_view(d.keys));
+            const InitPush push{{region.x, region.y},
+                                {std::int32_t(region.width), std::int32_t(region.height)},
+                                inv_ref,
+                                two_a};
+            engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.init_pipeline(), set, &push,
+                                         sizeof(push), div_up(region.width, kGroupX),
+                                         region.height);
         });
-    seeds.images[1] = init.seed1;
-    seeds.advance(init.seed0);
+    seeds.advance(init.seeds);
     keys = init.keys;
 
     const float background_a = params.exponent > 0.0f ? 1.0f : 0.0f;

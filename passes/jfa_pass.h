@@ -119,8 +119,8 @@ public:
 
     // Used by the pass callbacks.
     void begin_frame();
-    VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView seed0,
-                             VkImageView seed1, VkImageView keys);
+    VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView seeds,
+                             VkImageView keys);
     VkDescriptorSet step_set(VkImageView src, VkImageView dst, VkImageView keys);
     VkDescriptorSet check_step_set(VkImageView src, VkImageView dst, VkImageView keys,
                                    VkBuffer fallback);
