@@ -5,7 +5,7 @@
 // any combination per render.
 //
 // add_composite_pass ("composite", compute, composite.comp, 64x1 workgroups):
-//   Reads:  normal, depth, U attribute, scalar (mask_depth_pass), v_depth, contour_uv
+//   Reads:  normal, depth, U attribute, scalar (mask_depth_pass), contour depth, contour_uv
 //           (contour_pass), seeds + keys (jfa_pass); all storage. V is computed from the seed and
 //           its key as v_resolve_pass computes it (the V image is for dumps and other readers).
 //   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
@@ -195,10 +195,10 @@ private:
 
 struct CompositeInputs {
     engine::ImageHandle normal, depth, u; ///< MaskDepthOutputs normal, depth, attribute
-    engine::ImageHandle v_depth;          ///< ContourOutputs::v_depth
-    engine::ImageHandle seeds, keys;      ///< JfaOutputs
-    engine::ImageHandle scalar;           ///< MaskDepthOutputs::scalar (required: raster with one)
-    engine::ImageHandle contour_uv;       ///< ContourOutputs::contour_uv
+    engine::ImageHandle v_depth; ///< ContourOutputs::contour_depth (read on contour pixels only)
+    engine::ImageHandle seeds, keys; ///< JfaOutputs
+    engine::ImageHandle scalar;      ///< MaskDepthOutputs::scalar (required: raster with one)
+    engine::ImageHandle contour_uv;  ///< ContourOutputs::contour_uv
 };
 
 /// Declares "composite" writing the new image "composite". Validates params (see above) and

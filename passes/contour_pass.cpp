@@ -46,12 +46,17 @@ constexpr VkDeviceSize kArgsBytes = 5 * sizeof(std::uint32_t);
 // contour.list: a VkDispatchIndirectCommand, the crossing count, then the triangle ids.
 constexpr VkDeviceSize kListHeaderBytes = 4 * sizeof(std::uint32_t);
 
-VkRenderingAttachmentInfo colour(VkImageView view, VkImageLayout layout) {
+/// A colour target that starts as `clear` (nullptr: every pixel is written).
+VkRenderingAttachmentInfo colour(VkImageView view, VkImageLayout layout,
+                                 const VkClearColorValue* clear = nullptr) {
     VkRenderingAttachmentInfo a{};
     a.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
     a.imageView = view;
     a.imageLayout = layout;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the fullscreen triangle writes every pixel
+    a.loadOp = clear != nullptr ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    if (clear != nullptr) {
+        a.clearValue.color = *clear;
+    }
     a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     return a;
 }
@@ -85,21 +90,22 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
                   .set_layout(facing_layout_.get())
                   .push_constants(sizeof(FacingPush))
                   .build(context);
-    fullscreen_layout_ =
+    classes_layout_ =
         engine::DescriptorLayoutBuilder()
             .binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
+            .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
+            .binding(2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)
             .build(context);
     extract_ = engine::ComputePipelineBuilder()
                    .shader("contour_extract.comp")
                    .set_layout(extract_layout_.get())
                    .push_constants(sizeof(ExtractPush))
                    .build(context);
-    fullscreen_ = engine::GraphicsPipelineBuilder()
-                      .shaders("contour_fullscreen.vert", "contour_fullscreen.frag")
-                      .color_formats({kMaskFormat, kVDepthFormat, kContourUvFormat})
-                      .depth(depth_buffer_format, false, false)
-                      .set_layout(fullscreen_layout_.get())
-                      .build(context);
+    classes_ = engine::GraphicsPipelineBuilder()
+                   .shaders("fullscreen_triangle.vert", "contour_classes.frag")
+                   .color_formats({kMaskFormat, kVDepthFormat})
+                   .set_layout(classes_layout_.get())
+                   .build(context);
     quads_ = engine::GraphicsPipelineBuilder()
                  .shaders("contour.vert", "contour.frag")
                  .vertex_binding(0, std::uint32_t(kQuadVertexBytes))
@@ -112,7 +118,7 @@ ContourKernels::ContourKernels(engine::Context& context, VkFormat depth_buffer_f
     for (auto& pool : pools_) {
         pool = engine::DescriptorPool(context, 5,
                                       {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16},
-                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}});
+                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 6}});
     }
 }
 
@@ -154,9 +160,14 @@ VkDescriptorSet ContourKernels::extract_set(VkBuffer vertices, VkBuffer indices,
     return set;
 }
 
-VkDescriptorSet ContourKernels::fullscreen_set(VkImageView depth) {
-    VkDescriptorSet set = pools_[frame_].allocate(fullscreen_layout_.get());
-    engine::DescriptorWriter().sampled_image(0, depth, sampler_.get()).update(*context_, set);
+VkDescriptorSet ContourKernels::classes_set(VkImageView depth, VkImageView contour_mask,
+                                            VkImageView contour_depth) {
+    VkDescriptorSet set = pools_[frame_].allocate(classes_layout_.get());
+    engine::DescriptorWriter()
+        .sampled_image(0, depth, sampler_.get())
+        .sampled_image(1, contour_mask, sampler_.get())
+        .sampled_image(2, contour_depth, sampler_.get())
+        .update(*context_, set);
     return set;
 }
 
@@ -187,6 +198,10 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     out.args = graph.create_buffer("contour.args", {kArgsBytes, 0, 0});
     BufferHandle list =
         graph.create_buffer("contour.list", {kListHeaderBytes + 4 * VkDeviceSize(max_quads), 0, 0});
+    out.contour_mask =
+        graph.create_image("contour_mask", engine::ImageDesc::frame_relative(kMaskFormat));
+    out.contour_depth =
+        graph.create_image("contour_depth", engine::ImageDesc::frame_relative(kVDepthFormat));
     out.mask = graph.create_image("mask", engine::ImageDesc::frame_relative(kMaskFormat));
     out.v_depth = graph.create_image("v_depth", engine::ImageDesc::frame_relative(kVDepthFormat));
     out.contour_uv =
@@ -296,26 +311,28 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
     const DrawPush dp{params.view, params.projection};
     struct DrawData {
         BufferHandle quads, args;
-        ImageHandle depth, depth_buffer, mask, v_depth, contour_uv;
+        ImageHandle depth_buffer, contour_mask, contour_depth, contour_uv;
     };
     const DrawData& dd = graph.add_pass<DrawData>(
         "contour.draw", engine::PassKind::Graphics,
         [&](engine::PassBuilder& b, DrawData& d) {
             d.quads = b.read(out.quads, Access::Vertex);
             d.args = b.read(out.args, Access::Indirect);
-            d.depth = b.read(inputs.depth, Access::Sampled);
             d.depth_buffer = b.write(inputs.depth_buffer, Access::DepthAttachment);
-            d.mask = b.write(out.mask, Access::ColorAttachment);
-            d.v_depth = b.write(out.v_depth, Access::ColorAttachment);
+            d.contour_mask = b.write(out.contour_mask, Access::ColorAttachment);
+            d.contour_depth = b.write(out.contour_depth, Access::ColorAttachment);
             d.contour_uv = b.write(out.contour_uv, Access::ColorAttachment);
         },
         [dp, &kernels](engine::PassContext& ctx, const DrawData& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
-            const VkExtent2D extent = ctx.image_extent(d.mask);
+            const VkExtent2D extent = ctx.image_extent(d.contour_mask);
+            const VkClearColorValue zero{};
+            VkClearColorValue no_margin{};
+            no_margin.float32[1] = -1.0f; // (U, V) = (0, -1): no contour geometry
             const VkRenderingAttachmentInfo colours[3] = {
-                colour(ctx.image_view(d.mask), ctx.image_layout(d.mask)),
-                colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth)),
-                colour(ctx.image_view(d.contour_uv), ctx.image_layout(d.contour_uv))};
+                colour(ctx.image_view(d.contour_mask), ctx.image_layout(d.contour_mask), &zero),
+                colour(ctx.image_view(d.contour_depth), ctx.image_layout(d.contour_depth), &zero),
+                colour(ctx.image_view(d.contour_uv), ctx.image_layout(d.contour_uv), &no_margin)};
             VkRenderingAttachmentInfo depth{};
             depth.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
             depth.imageView = ctx.image_view(d.depth_buffer);
@@ -331,18 +348,12 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             rendering.colorAttachmentCount = 3;
             rendering.pColorAttachments = colours;
             rendering.pDepthAttachment = &depth;
-            const VkDescriptorSet set = kernels.fullscreen_set(ctx.image_view(d.depth));
             vkCmdBeginRendering(cmd, &rendering);
             const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
                                       0.0f, 1.0f};
             const VkRect2D scissor{{0, 0}, extent};
             vkCmdSetViewport(cmd, 0, 1, &viewport);
             vkCmdSetScissor(cmd, 0, 1, &scissor);
-            const auto& fs = kernels.fullscreen();
-            fs.bind(cmd);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, fs.layout(), 0, 1, &set,
-                                    0, nullptr);
-            vkCmdDraw(cmd, 3, 1, 0, 0);
             const auto& q = kernels.quads();
             q.bind(cmd);
             vkCmdPushConstants(cmd, q.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(dp), &dp);
@@ -352,9 +363,53 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             vkCmdDrawIndirect(cmd, ctx.buffer(d.args), 0, 1, sizeof(VkDrawIndirectCommand));
             vkCmdEndRendering(cmd);
         });
-    out.mask = dd.mask;
-    out.v_depth = dd.v_depth;
+    out.contour_mask = dd.contour_mask;
+    out.contour_depth = dd.contour_depth;
     out.contour_uv = dd.contour_uv;
+
+    // The combined class mask and V depth; culled by the graph unless something reads them.
+    struct ClassesData {
+        ImageHandle depth, contour_mask, contour_depth, mask, v_depth;
+    };
+    const ClassesData& cl = graph.add_pass<ClassesData>(
+        "contour.classes", engine::PassKind::Graphics,
+        [&](engine::PassBuilder& b, ClassesData& d) {
+            d.depth = b.read(inputs.depth, Access::Sampled);
+            d.contour_mask = b.read(out.contour_mask, Access::Sampled);
+            d.contour_depth = b.read(out.contour_depth, Access::Sampled);
+            d.mask = b.write(out.mask, Access::ColorAttachment);
+            d.v_depth = b.write(out.v_depth, Access::ColorAttachment);
+        },
+        [&kernels](engine::PassContext& ctx, const ClassesData& d) {
+            VkCommandBuffer cmd = ctx.command_buffer();
+            const VkExtent2D extent = ctx.image_extent(d.mask);
+            const VkRenderingAttachmentInfo colours[2] = {
+                colour(ctx.image_view(d.mask), ctx.image_layout(d.mask)),
+                colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth))};
+            VkRenderingInfo rendering{};
+            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+            rendering.renderArea = {{0, 0}, extent};
+            rendering.layerCount = 1;
+            rendering.colorAttachmentCount = 2;
+            rendering.pColorAttachments = colours;
+            const VkDescriptorSet set =
+                kernels.classes_set(ctx.image_view(d.depth), ctx.image_view(d.contour_mask),
+                                    ctx.image_view(d.contour_depth));
+            vkCmdBeginRendering(cmd, &rendering);
+            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
+                                      0.0f, 1.0f};
+            const VkRect2D scissor{{0, 0}, extent};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            const auto& p = kernels.classes();
+            p.bind(cmd);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0,
+                                    nullptr);
+            vkCmdDraw(cmd, 3, 1, 0, 0);
+            vkCmdEndRendering(cmd);
+        });
+    out.mask = cl.mask;
+    out.v_depth = cl.v_depth;
     return out;
 }
 

@@ -2,24 +2,26 @@
 // Contour geometry and the class mask (paper Section 5 "Contour generation", Fig. 13, Fig. 18;
 // DESIGN.md frame step 2): a compute pass finds the zero crossings of s = <n, v_cam> on triangle
 // edges and writes extruded quads to a vertex buffer plus the indirect draw arguments; a graphics
-// pass then writes the mask (background 0, surface 0.5 from the raster's depth, contour 1 where
-// the quads are visible: depth-tested against the raster's depth buffer and writing it, so the
-// nearest of overlapping quads wins in any draw order), the depth the JFA
-// reads (the raster's linear depth, and the quads' own depth on contour pixels) and the margin's
-// own (U, V) where the quads are visible, which the composite reads for dashes and arrows.
+// pass then draws the quads where they are visible (depth-tested against the raster's depth
+// buffer and writing it, so the nearest of overlapping quads wins in any draw order) into the
+// contour mask, their own depth (the silhouette's, which the JFA's filter compares) and the
+// margin's own (U, V), which the composite reads for dashes and arrows. The JFA and the composite
+// take the surface from the raster's depth; "contour.classes" combines both into the class mask
+// and V's depth only for readers that want them in one image each (the graph culls it
+// otherwise).
 //
 // Reads:  mesh vertices (storage: engine::MeshVertex, 7 floats), indices (storage, uint32),
-//         depth (sampled, R32_SFLOAT linear view depth, 0 background), depth_buffer (depth
-//         attachment: tested, and written by the quads only)
+//         depth (sampled, R32_SFLOAT linear view depth, 0 background; contour.classes only),
+//         depth_buffer (depth attachment: tested, and written by the quads only)
 // Writes: "contour.quads" (storage then vertex: 6 vertices of vec3 position + vec2 (U, V) per
-//         quad), "contour.args" (VkDrawIndirectCommand + a counter), "mask" (R8_UNORM colour),
-//         "v_depth" (R32_SFLOAT colour), "contour_uv" (R32G32_SFLOAT colour: (U, max(V, 0)) of
-//         the visible quads, (0, -1) elsewhere), "contour.facing" (storage: s = <n, v_cam> per
-//         vertex, float)
+//         quad), "contour.args" (VkDrawIndirectCommand + a counter), "contour_mask" (R8_UNORM
+//         colour), "contour_depth" (R32_SFLOAT colour), "contour_uv" (R32G32_SFLOAT colour:
+//         (U, max(V, 0)) of the visible quads, (0, -1) elsewhere), "contour.facing" (storage:
+//         s = <n, v_cam> per vertex, float); "mask" (R8_UNORM) and "v_depth" (R32_SFLOAT) when read
 // Queues: transfer (argument reset), compute (contour_facing.comp, contour_classify.comp: the
 //         triangles with a crossing, contour_extract.comp: their quads, dispatched indirectly
-//         over that list, "contour.list"), graphics
-//         (contour_fullscreen.{vert,frag}, contour.{vert,frag}).
+//         over that list, "contour.list"), graphics (contour.{vert,frag};
+//         fullscreen_triangle.vert + contour_classes.frag).
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
@@ -72,8 +74,15 @@ struct ContourInputs {
 };
 
 struct ContourOutputs {
-    engine::ImageHandle mask;    ///< 0 background, 0.5 surface, 1 contour (mask.png / 255)
-    engine::ImageHandle v_depth; ///< linear depth with contour pixels at the contour's depth
+    /// 1 where the contour quads are visible, 0 elsewhere (the JFA's seeds).
+    engine::ImageHandle contour_mask;
+    /// The quads' linear depth where they are visible (the silhouette's), 0 elsewhere.
+    engine::ImageHandle contour_depth;
+    /// Combined by "contour.classes", which runs only when something reads them (dumps,
+    /// benchmarks, tests): 0 background, 0.5 surface, 1 contour (mask.png / 255); and the
+    /// linear depth with contour pixels at the contour's depth.
+    engine::ImageHandle mask;
+    engine::ImageHandle v_depth;
     /// (U, V >= 0) of the margin geometry on contour-quad pixels, (0, -1) elsewhere.
     engine::ImageHandle contour_uv;
     engine::BufferHandle facing; ///< s = <n, v_cam> per vertex (float)
@@ -95,19 +104,20 @@ public:
     VkDescriptorSet classify_set(VkBuffer indices, VkBuffer facing, VkBuffer list);
     VkDescriptorSet extract_set(VkBuffer vertices, VkBuffer indices, VkBuffer quads, VkBuffer args,
                                 VkBuffer facing, VkBuffer list);
-    VkDescriptorSet fullscreen_set(VkImageView depth);
+    VkDescriptorSet classes_set(VkImageView depth, VkImageView contour_mask,
+                                VkImageView contour_depth);
     const engine::Pipeline& facing() const { return facing_; }
     const engine::Pipeline& classify() const { return classify_; }
     const engine::Pipeline& extract() const { return extract_; }
-    const engine::Pipeline& fullscreen() const { return fullscreen_; }
+    const engine::Pipeline& classes() const { return classes_; }
     const engine::Pipeline& quads() const { return quads_; }
 
 private:
     engine::Context* context_;
     engine::UniqueSampler sampler_;
     engine::UniqueDescriptorSetLayout facing_layout_, classify_layout_, extract_layout_,
-        fullscreen_layout_;
-    engine::Pipeline facing_, classify_, extract_, fullscreen_, quads_;
+        classes_layout_;
+    engine::Pipeline facing_, classify_, extract_, classes_, quads_;
     std::array<engine::DescriptorPool, kFramesInFlight> pools_;
     std::uint32_t frame_ = 0;
 };

@@ -42,6 +42,7 @@ struct InitPush {
     std::int32_t size[2];
     float inv_depth_ref;
     float two_a;
+    std::uint32_t surface_from_depth;
 };
 
 /// Invocations covering n pixels along one axis with b pixels per invocation spaced k apart
@@ -180,7 +181,8 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     sampler_ = engine::create_sampler(context, VK_FILTER_NEAREST);
     engine::DescriptorLayoutBuilder init_builder;
     init_builder.binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT)
-        .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
+        .binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT)
+        .binding(4, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT);
     init_layout_ = storage_layout(context, 2, 2, init_builder);
     step_layout_ = storage_layout(context, 0, 3);
     engine::DescriptorLayoutBuilder check_builder;
@@ -201,7 +203,7 @@ JfaKernels::JfaKernels(engine::Context& context) : context_(&context) {
     for (auto& pool : pools_) {
         pool = engine::DescriptorPool(context, kSetsPerFrame,
                                       {{VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSetsPerFrame * 3},
-                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2},
+                                       {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3},
                                        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}});
     }
 }
@@ -211,14 +213,15 @@ void JfaKernels::begin_frame() {
     pools_[frame_].reset();
 }
 
-VkDescriptorSet JfaKernels::init_set(VkImageView mask, VkImageView depth, VkImageView seeds,
-                                     VkImageView keys) {
+VkDescriptorSet JfaKernels::init_set(VkImageView mask, VkImageView depth, VkImageView surface_depth,
+                                     VkImageView seeds, VkImageView keys) {
     VkDescriptorSet set = pools_[frame_].allocate(init_layout_.get());
     engine::DescriptorWriter()
         .sampled_image(0, mask, sampler_.get())
         .sampled_image(1, depth, sampler_.get())
         .storage_image(2, seeds)
         .storage_image(3, keys)
+        .sampled_image(4, surface_depth, sampler_.get())
         .update(*context_, set);
     return set;
 }
@@ -347,26 +350,30 @@ JfaOutputs add_jfa_pass(engine::RenderGraph& graph, JfaKernels& kernels, const J
 
     // Seed init over the region: contour pixels become seeds, every pixel gets its key.
     struct InitData {
-        ImageHandle mask, depth, seeds, keys;
+        ImageHandle mask, depth, surface_depth, seeds, keys;
     };
+    const bool surface_from_depth = inputs.surface_depth.valid();
     const InitData& init = graph.add_pass<InitData>(
         "jfa.init", PassKind::Compute,
         [&](PassBuilder& b, InitData& d) {
             d.mask = b.read(inputs.mask, Access::Sampled);
             d.depth = b.read(inputs.depth, Access::Sampled);
+            d.surface_depth =
+                surface_from_depth ? b.read(inputs.surface_depth, Access::Sampled) : d.depth;
             d.seeds = b.write(seeds.target(), Access::StorageWrite);
             d.keys = b.write(keys, Access::StorageWrite);
         },
-        [&kernels, region, inv_ref = 1.0f / params.depth_ref,
-         two_a = 2.0f * params.exponent](PassContext& ctx, const InitData& d) {
+        [&kernels, region, inv_ref = 1.0f / params.depth_ref, two_a = 2.0f * params.exponent,
+         surface_from_depth](PassContext& ctx, const InitData& d) {
             kernels.begin_frame();
-            const VkDescriptorSet set =
-                kernels.init_set(ctx.image_view(d.mask), ctx.image_view(d.depth),
-                                 ctx.image_view(d.seeds), ctx.image_view(d.keys));
+            const VkDescriptorSet set = kernels.init_set(
+                ctx.image_view(d.mask), ctx.image_view(d.depth), ctx.image_view(d.surface_depth),
+                ctx.image_view(d.seeds), ctx.image_view(d.keys));
             const InitPush push{{region.x, region.y},
                                 {std::int32_t(region.width), std::int32_t(region.height)},
                                 inv_ref,
-                                two_a};
+                                two_a,
+                                surface_from_depth ? 1u : 0u};
             engine::cmd_dispatch_compute(ctx.command_buffer(), kernels.init_pipeline(), set, &push,
                                          sizeof(push), div_up(region.width, kGroupX),
                                          region.height);

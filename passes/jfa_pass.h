@@ -78,6 +78,10 @@ struct JfaParams {
 struct JfaInputs {
     engine::ImageHandle mask;
     engine::ImageHandle depth;
+    /// Optional: the raster's linear depth (> 0 on the surface). Then mask and depth describe
+    /// the contour pixels only (passes/contour_pass.h contour_mask, contour_depth) and every
+    /// other pixel with surface_depth > 0 is a surface pixel at that depth.
+    engine::ImageHandle surface_depth{};
 };
 
 struct JfaOutputs {
@@ -119,8 +123,8 @@ public:
 
     // Used by the pass callbacks.
     void begin_frame();
-    VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView seeds,
-                             VkImageView keys);
+    VkDescriptorSet init_set(VkImageView mask, VkImageView depth, VkImageView surface_depth,
+                             VkImageView seeds, VkImageView keys);
     VkDescriptorSet step_set(VkImageView src, VkImageView dst, VkImageView keys);
     VkDescriptorSet check_step_set(VkImageView src, VkImageView dst, VkImageView keys,
                                    VkBuffer fallback);

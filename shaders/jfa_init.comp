@@ -13,12 +13,16 @@ layout(set = 0, binding = 0) uniform sampler2D mask_tex;
 layout(set = 0, binding = 1) uniform sampler2D depth_tex;
 layout(set = 0, binding = 2, r32ui) uniform writeonly uimage2D seed_out;
 layout(set = 0, binding = 3, r32f) uniform writeonly image2D key_out;
+// With surface_from_depth: the raster's linear depth (> 0 on the surface), and the mask holds the
+// contour only (passes/jfa_pass.h JfaInputs::surface_depth).
+layout(set = 0, binding = 4) uniform sampler2D surface_depth_tex;
 
 layout(push_constant) uniform Push {
     ivec2 origin; // the region's, in the frame
     ivec2 size;   // the region's
     float inv_depth_ref;
     float two_a;
+    uint surface_from_depth;
 } pc;
 
 void main() {
@@ -28,9 +32,10 @@ void main() {
     }
     const ivec2 p = pc.origin + rel;
     const float m = texelFetch(mask_tex, p, 0).r;
-    const float z = texelFetch(depth_tex, p, 0).r;
     const bool contour = m > 0.75;
-    const bool surface = !contour && m > 0.25;
+    const float zs = pc.surface_from_depth != 0u ? texelFetch(surface_depth_tex, p, 0).r : 0.0;
+    const float z = contour || pc.surface_from_depth == 0u ? texelFetch(depth_tex, p, 0).r : zs;
+    const bool surface = !contour && (pc.surface_from_depth != 0u ? zs > 0.0 : m > 0.25);
     // Weights stay positive and finite: a seed needs a non-zero key.
     const float wz = clamp(jfa_weight(max(z, 1e-30), pc.inv_depth_ref, pc.two_a), 1e-37, 1e37);
     imageStore(seed_out, p, uvec4(contour ? jfa_pack(p) : JFA_NO_SEED));

@@ -172,7 +172,8 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
         jp.max_distance_px = std::uint32_t(std::clamp(std::ceil(8.0 * rbar_px), 16.0, 16384.0));
         jp.verify_cap = true;
     }
-    out.jfa = passes::add_jfa_pass(graph, kernels.jfa, jp, {co.mask, co.v_depth});
+    out.jfa =
+        passes::add_jfa_pass(graph, kernels.jfa, jp, {co.contour_mask, co.contour_depth, md.depth});
     const passes::JfaOutputs& jo = out.jfa;
     out.v = passes::add_v_resolve_pass(graph, kernels.v_resolve,
                                        {extent, scale, jo.key_depth_ref, jo.key_exponent},
@@ -187,7 +188,7 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     params.key_exponent = jo.key_exponent;
     out.colour = passes::add_composite_pass(
         graph, kernels.composite, params,
-        {md.normal, md.depth, md.attribute, co.v_depth, jo.seeds, jo.keys,
+        {md.normal, md.depth, md.attribute, co.contour_depth, jo.seeds, jo.keys,
          // Unread without a scalar style: any R32F image.
          needs_scalar ? md.scalar : md.attribute, co.contour_uv});
     return out;
