@@ -341,19 +341,7 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             // The quads write depth only so that overlapping margins resolve to the nearest
             // whatever order the extraction's atomics gave them; nothing reads it afterwards.
             depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-            VkRenderingInfo rendering{};
-            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
-            rendering.renderArea = {{0, 0}, extent};
-            rendering.layerCount = 1;
-            rendering.colorAttachmentCount = 3;
-            rendering.pColorAttachments = colours;
-            rendering.pDepthAttachment = &depth;
-            vkCmdBeginRendering(cmd, &rendering);
-            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                      0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, extent};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            engine::cmd_begin_rendering(cmd, extent, colours, &depth);
             const auto& q = kernels.quads();
             q.bind(cmd);
             vkCmdPushConstants(cmd, q.layout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(dp), &dp);
@@ -386,21 +374,10 @@ ContourOutputs add_contour_pass(engine::RenderGraph& graph, ContourKernels& kern
             const VkRenderingAttachmentInfo colours[2] = {
                 colour(ctx.image_view(d.mask), ctx.image_layout(d.mask)),
                 colour(ctx.image_view(d.v_depth), ctx.image_layout(d.v_depth))};
-            VkRenderingInfo rendering{};
-            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
-            rendering.renderArea = {{0, 0}, extent};
-            rendering.layerCount = 1;
-            rendering.colorAttachmentCount = 2;
-            rendering.pColorAttachments = colours;
             const VkDescriptorSet set =
                 kernels.classes_set(ctx.image_view(d.depth), ctx.image_view(d.contour_mask),
                                     ctx.image_view(d.contour_depth));
-            vkCmdBeginRendering(cmd, &rendering);
-            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                      0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, extent};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            engine::cmd_begin_rendering(cmd, extent, colours);
             const auto& p = kernels.classes();
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &set, 0,

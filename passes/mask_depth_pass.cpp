@@ -161,20 +161,9 @@ MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepth
             depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
             depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             depth.clearValue.depthStencil = {1.0f, 0};
-            VkRenderingInfo rendering{};
-            rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
-            rendering.renderArea = {{0, 0}, extent};
-            rendering.layerCount = 1;
-            rendering.colorAttachmentCount = with_scalar ? 4 : 3;
-            rendering.pColorAttachments = colours;
-            rendering.pDepthAttachment = &depth;
-            vkCmdBeginRendering(cmd, &rendering);
+            engine::cmd_begin_rendering(cmd, extent, std::span(colours, with_scalar ? 4 : 3),
+                                        &depth);
             pipeline->bind(cmd);
-            const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height),
-                                      0.0f, 1.0f};
-            const VkRect2D scissor{{0, 0}, extent};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
             vkCmdPushConstants(cmd, pipeline->layout(),
                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(push), &push);

@@ -243,6 +243,23 @@ void bind_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet
 }
 } // namespace
 
+void cmd_begin_rendering(VkCommandBuffer cmd, VkExtent2D extent,
+                         std::span<const VkRenderingAttachmentInfo> colours,
+                         const VkRenderingAttachmentInfo* depth) {
+    VkRenderingInfo rendering{};
+    rendering.sType = VK_STRUCTURE_TYPE_RENDERING_INFO;
+    rendering.renderArea = {{0, 0}, extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = static_cast<std::uint32_t>(colours.size());
+    rendering.pColorAttachments = colours.data();
+    rendering.pDepthAttachment = depth;
+    vkCmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
 void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set,
                           const void* push, std::uint32_t push_bytes, std::uint32_t groups_x,
                           std::uint32_t groups_y) {

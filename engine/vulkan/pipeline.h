@@ -11,6 +11,7 @@
 #include "engine/vulkan/handle.h"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,12 @@ void cmd_dispatch_compute(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescr
 void cmd_dispatch_compute_indirect(VkCommandBuffer cmd, const Pipeline& pipeline,
                                    VkDescriptorSet set, const void* push, std::uint32_t push_bytes,
                                    VkBuffer args, VkDeviceSize offset = 0);
+
+/// Begins dynamic rendering over the whole `extent` into `colours` (and `depth`, if any) and sets
+/// the viewport and scissor, the dynamic state of every graphics pipeline here, to that extent.
+void cmd_begin_rendering(VkCommandBuffer cmd, VkExtent2D extent,
+                         std::span<const VkRenderingAttachmentInfo> colours,
+                         const VkRenderingAttachmentInfo* depth = nullptr);
 
 /// One specialization constant (32-bit value).
 struct SpecializationConstant {

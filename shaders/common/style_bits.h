@@ -1,7 +1,7 @@
 // The flag values of the composite's style shape (its specialization constants), shared by C++
 // (passes/composite_pass.h) and GLSL (composite.comp, common/style_colour_maps.glsl via
-// GL_GOOGLE_include_directive), so the packing and the shader cannot drift apart. Only #define lines of unsigned literals and
-// comments: valid in both languages.
+// GL_GOOGLE_include_directive), so the packing and the shader cannot drift apart. Only #define
+// lines of unsigned literals and comments: valid in both languages.
 #ifndef RAMUS_STYLE_BITS_H
 #define RAMUS_STYLE_BITS_H
 
