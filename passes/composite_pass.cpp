@@ -5,6 +5,7 @@
 #include "engine/vulkan/sampler.h"
 #include "engine/vulkan/transfer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,8 +23,9 @@ struct CompositeUniforms {
     glm::vec4 hatch0, hatch1, hatch2, contour0, contour1, contour_colour, decal, decal_colour;
     glm::vec4 tex, stipple, scalar, ink;
     std::uint32_t legend_text[4]; // max, mid, min labels (legend_label_codes)
+    std::int32_t region[4];       // x, y, width, height of the pixels composited
 };
-static_assert(sizeof(CompositeUniforms) == 20 * 16);
+static_assert(sizeof(CompositeUniforms) == 21 * 16);
 static_assert((kStyleUv | kStyleU | kStyleV | kStyleIsolines | kStyleHatching | kStyleGlow |
                kStyleContour | kStyleDecals | kStyleTexture | kStyleStipple | kStyleScalar) ==
                   RAMUS_STYLE_ALL,
@@ -263,6 +265,25 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
     const CompositeUniforms uniforms = pack(params);
     const CompositeShape shape = composite_shape(params);
     kernels.composite(shape); // compiled while the graph is declared, not while it records
+    const bool on_background =
+        (params.styles & kStyleGlow) != 0 || ((params.styles & kStyleScalar) != 0 && params.legend);
+    const engine::PixelRegion region = on_background ? engine::PixelRegion{} : params.region;
+    if (!region.whole_frame()) {
+        // The shader's background pixel, display-encoded as it stores it.
+        VkClearColorValue background{};
+        for (int i = 0; i < 3; ++i) {
+            background.float32[i] = std::sqrt(std::clamp(params.background[i], 0.0f, 1.0f));
+        }
+        background.float32[3] = std::clamp(params.background.a, 0.0f, 1.0f);
+        out = graph.add_pass<ImageHandle>(
+            "composite.clear", engine::PassKind::Transfer,
+            [&](engine::PassBuilder& b, ImageHandle& d) { d = b.write(out, Access::TransferDst); },
+            [background](engine::PassContext& ctx, const ImageHandle& d) {
+                const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                vkCmdClearColorImage(ctx.command_buffer(), ctx.image(d), ctx.image_layout(d),
+                                     &background, 1, &all);
+            });
+    }
     struct Data {
         std::array<ImageHandle, kCompositeInputImages> in;
         ImageHandle out;
@@ -279,21 +300,37 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
             }
             d.out = b.write(out, Access::StorageWrite);
         },
-        [uniforms, shape, &kernels](engine::PassContext& ctx, const Data& d) {
+        [uniforms, shape, region, &kernels](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
+            const VkExtent2D extent = ctx.image_extent(d.out);
+            engine::PixelRegion r = region;
+            if (r.whole_frame()) {
+                r = {0, 0, extent.width, extent.height};
+            }
+            if (r.x < 0 || r.y < 0 || r.height == 0 ||
+                std::uint64_t(r.x) + r.width > extent.width ||
+                std::uint64_t(r.y) + r.height > extent.height) {
+                throw engine::Error("composite: region " + std::to_string(r.x) + "," +
+                                    std::to_string(r.y) + " " + std::to_string(r.width) + "x" +
+                                    std::to_string(r.height) + " is not inside the frame");
+            }
+            CompositeUniforms u = uniforms;
+            u.region[0] = r.x;
+            u.region[1] = r.y;
+            u.region[2] = std::int32_t(r.width);
+            u.region[3] = std::int32_t(r.height);
             kernels.begin_frame();
             std::array<VkImageView, kCompositeInputImages + 1> views{};
             for (std::size_t i = 0; i < d.in.size(); ++i) {
                 views[i] = ctx.image_view(d.in[i]);
             }
             views[kCompositeInputImages] = ctx.image_view(d.out);
-            const VkDescriptorSet set = kernels.composite_set(views, &uniforms, sizeof(uniforms));
+            const VkDescriptorSet set = kernels.composite_set(views, &u, sizeof(u));
             const auto& p = kernels.composite(shape);
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,
                                     nullptr);
-            const VkExtent2D extent = ctx.image_extent(d.out);
-            vkCmdDispatch(cmd, (extent.width + 63) / 64, extent.height, 1);
+            vkCmdDispatch(cmd, (r.width + 63) / 64, r.height, 1);
         });
     return data.out;
 }

@@ -10,7 +10,10 @@
 //           its key as v_resolve_pass computes it (the V image is for dumps and other readers).
 //   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
 //           on the structure, the background alpha elsewhere, raised by the glow)
+// With a region (CompositeParams::region) the frame is first cleared to the background colour
+// ("composite.clear", a transfer) and the pass covers the region only.
 // The texture (RGBA8, sampled with repeat) is owned by CompositeKernels, not by the graph.
+#include "engine/core/pixel_region.h"
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/buffer.h"
 #include "engine/vulkan/descriptors.h"
@@ -131,6 +134,10 @@ struct CompositeParams {
     // scalar: colour map range and legend bar (labelled with max, mid and min, legend_label).
     float scalar_min = 0.0f, scalar_max = 1.0f;
     bool legend = true;
+    /// The pixels composited; every other pixel is the plain background. It must hold every
+    /// surface and contour pixel (the frame passes the JFA's region). Ignored (the whole frame)
+    /// with the glow or the scalar legend, which draw on the background.
+    engine::PixelRegion region;
 };
 
 /// The scalar legend's label of a value: printf %.3g (fewer digits while longer than 8

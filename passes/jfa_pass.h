@@ -29,6 +29,7 @@
 // makes the last capped step flag a surface pixel whose seed lies near the capped reach, then adds
 // "jfa.arm" and the full steps "jfa.full.*", dispatched indirectly from the buffer "jfa.fallback"
 // with zero workgroups unless armed: a frame pays for the full JFA only when the cap was too short.
+#include "engine/core/pixel_region.h"
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
@@ -45,10 +46,7 @@ class Context;
 namespace ramus::passes {
 
 /// A rectangle of the frame in pixels; width == 0 means the whole frame.
-struct JfaRegion {
-    std::int32_t x = 0, y = 0;
-    std::uint32_t width = 0, height = 0;
-};
+using JfaRegion = engine::PixelRegion;
 
 struct JfaParams {
     /// The frame size the graph is compiled with (the graph is re-declared for a new size).

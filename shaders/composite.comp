@@ -63,6 +63,7 @@ layout(set = 0, binding = 10, std140) uniform Params {
     vec4 scalar;        // min, max, legend, unused
     vec4 ink;           // rgb linear ink colour of lines and strokes
     uvec4 legend_text;  // max, mid, min labels (common/style_font.glsl codes)
+    ivec4 region;       // x, y, width, height: the pixels this dispatch covers
 } P;
 
 ivec2 g_size;
@@ -190,10 +191,11 @@ bool legend_label_hit(ivec2 p) {
 
 void main() {
     g_size = imageSize(out_image);
-    const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (p.x >= g_size.x || p.y >= g_size.y) {
+    const ivec2 rel = ivec2(gl_GlobalInvocationID.xy);
+    if (rel.x >= P.region.z || rel.y >= P.region.w) {
         return;
     }
+    const ivec2 p = P.region.xy + rel;
     if (on(RAMUS_STYLE_SCALAR) && P.scalar.z > 0.5) {
         bool hit;
         const vec3 l = legend(p, true, hit);

@@ -37,8 +37,10 @@ GpuMesh::GpuMesh(Context& context, std::span<const MeshVertex> vertices,
     bounds_.max = glm::vec3(std::numeric_limits<float>::lowest());
     attribute_min_ = std::numeric_limits<float>::max();
     attribute_max_ = std::numeric_limits<float>::lowest();
+    positions_.reserve(vertices.size());
     for (const MeshVertex& v : vertices) {
         const glm::vec3 p(v.position[0], v.position[1], v.position[2]);
+        positions_.push_back(p);
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
             throw Error("mesh has a non-finite vertex position");
         }

@@ -1,12 +1,14 @@
 #pragma once
 // A triangle mesh on the GPU: interleaved vertices (position, normal, one float attribute) and
 // 32-bit indices in device-local buffers, plus the bounding box the camera frames. Built from
-// plain spans (the engine never sees geometry::Mesh; tools convert).
+// plain spans (the engine never sees geometry::Mesh; tools convert). The positions stay on the
+// host too (12 bytes a vertex): the frame bounds each view's screen rectangle with them.
 #include "engine/vulkan/buffer.h"
 
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -43,6 +45,8 @@ public:
     std::uint32_t vertex_count() const noexcept { return vertex_count_; }
     std::uint32_t index_count() const noexcept { return index_count_; }
     const Bounds& bounds() const noexcept { return bounds_; }
+    /// The vertex positions (world units), as uploaded.
+    std::span<const glm::vec3> positions() const noexcept { return positions_; }
     /// Range of the attribute over all vertices.
     float attribute_min() const noexcept { return attribute_min_; }
     float attribute_max() const noexcept { return attribute_max_; }
@@ -53,6 +57,7 @@ private:
     std::uint32_t vertex_count_ = 0;
     std::uint32_t index_count_ = 0;
     Bounds bounds_;
+    std::vector<glm::vec3> positions_;
     float attribute_min_ = 0.0f;
     float attribute_max_ = 0.0f;
 };

@@ -1,6 +1,7 @@
 #include "passes/frame/illustrative_frame.h"
 
 #include "engine/core/error.h"
+#include "passes/frame/screen_region.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,46 +9,6 @@
 #include <stdexcept>
 
 namespace ramus::frame {
-
-namespace {
-
-// The pixel rectangle holding the projection of the bounds' eight corners plus `margin_px` and a
-// few pixels for the contour quads' extrusion and rounding; the whole frame when a corner is not
-// in front of the camera.
-passes::JfaRegion projected_region(const engine::Bounds& bounds,
-                                   const engine::CameraMatrices& camera, VkExtent2D extent,
-                                   float margin_px) {
-    float x0 = float(extent.width), y0 = float(extent.height), x1 = 0.0f, y1 = 0.0f;
-    for (int c = 0; c < 8; ++c) {
-        const glm::vec4 corner((c & 1) ? bounds.max.x : bounds.min.x,
-                               (c & 2) ? bounds.max.y : bounds.min.y,
-                               (c & 4) ? bounds.max.z : bounds.min.z, 1.0f);
-        const glm::vec4 view = camera.view * corner;
-        const glm::vec4 clip = camera.projection * view;
-        if (!(clip.w > 0.0f) || -view.z < camera.near_plane) {
-            return {};
-        }
-        const float x = (clip.x / clip.w * 0.5f + 0.5f) * float(extent.width);
-        const float y = (clip.y / clip.w * 0.5f + 0.5f) * float(extent.height);
-        x0 = std::min(x0, x);
-        x1 = std::max(x1, x);
-        y0 = std::min(y0, y);
-        y1 = std::max(y1, y);
-    }
-    const float m = std::ceil(margin_px) + 3.0f;
-    const auto lo = [&](float v) {
-        return std::max(0.0f, std::floor(v - m));
-    };
-    const int ix0 = int(lo(x0)), iy0 = int(lo(y0));
-    const int ix1 = int(std::min(float(extent.width), std::ceil(x1 + m)));
-    const int iy1 = int(std::min(float(extent.height), std::ceil(y1 + m)));
-    if (ix1 <= ix0 || iy1 <= iy0) {
-        return {};
-    }
-    return {ix0, iy0, std::uint32_t(ix1 - ix0), std::uint32_t(iy1 - iy0)};
-}
-
-} // namespace
 
 FrameKernels::FrameKernels(engine::Context& context)
     : mask_depth(context), shade(context), contour(context), jfa(context), v_resolve(context),
@@ -163,7 +124,7 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     // Without the glow only surface and contour pixels read the seeds, and every seed lies in
     // the mesh's projection: the JFA covers that rectangle only (exact for those pixels).
     if ((style.params.styles & passes::kStyleGlow) == 0) {
-        jp.region = projected_region(scene.mesh->bounds(), camera, extent, style.min_extrusion_px);
+        jp.region = screen_region(scene.mesh->positions(), camera, extent, style.min_extrusion_px);
         // Surface pixels find their seeds within a few vessel radii on screen (the real meshes
         // at the default camera: at most 9.7 r̄ at the reference depth, most below 4 r̄). The
         // device checks the guess and runs the full steps in frames where it falls short.
@@ -186,6 +147,7 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     params.pixel_offset = scale.offset;
     params.key_depth_ref = jo.key_depth_ref;
     params.key_exponent = jo.key_exponent;
+    params.region = jp.region; // holds every surface and contour pixel (whole frame with glow)
     out.colour = passes::add_composite_pass(
         graph, kernels.composite, params,
         {md.normal, md.depth, md.attribute, co.contour_depth, jo.seeds, jo.keys,

@@ -7,6 +7,7 @@
 //   contour margin: the requested screen width (pixels) and world width, +-1 px; both margins of
 //     the farther of two crossing tubes
 #include "engine/core/error.h"
+#include "passes/frame/screen_region.h"
 #include "tests/frame/composite_runner.h"
 
 #include <algorithm>
@@ -435,6 +436,87 @@ TEST(CompositeVk, LegendLabelsShowMinMidMax) {
         EXPECT_EQ(xb, right - 1) << "label " << i << " is right-aligned";
         EXPECT_EQ(xb - xa + 1, 4 * chars[i] - 1) << "label " << i;
         EXPECT_EQ(yb - ya + 1, 5) << "label " << i;
+    }
+    EXPECT_EQ(runner.validation_messages(), 0u);
+}
+
+// The frame covers only the screen region of the mesh's vertices (frame::screen_region) in the
+// JFA and the composite when nothing draws on the background. Two views: a bent tube well inside
+// the frame (the region a part of it) and one reaching past the frame's left edge (the region
+// clamped). Every surface and contour pixel of the raster (the full-frame class mask) lies inside
+// the region, every surface pixel is composited (shaded red, not the white background) and every
+// pixel outside the region is the background.
+TEST(CompositeVk, ScreenRegionHoldsEverythingDrawn) {
+    CompositeRunner runner;
+    CompositeScene scene;
+    scene.add_cylinder({-3.0f, -1.0f, 0.0f}, {0.0f, 1.5f, -2.0f}, 0.6f, 48, 12);
+    scene.add_cylinder({0.0f, 1.5f, -2.0f}, {2.5f, -0.5f, 1.0f}, 0.4f, 48, 12, 4.5f);
+    std::vector<glm::vec3> positions;
+    for (const auto& v : scene.vertices) {
+        positions.emplace_back(v.position[0], v.position[1], v.position[2]);
+    }
+    struct Case {
+        glm::vec3 eye, target;
+        bool clamped_left;
+    };
+    for (const Case c : {Case{{0.0f, 0.0f, 40.0f}, {0.0f, 0.0f, 0.0f}, false},
+                         Case{{1.0f, 0.0f, 24.0f}, {1.0f, 0.0f, 0.0f}, true}}) {
+        CompositeView view;
+        view.eye = c.eye;
+        view.target = c.target;
+        view.depth_ref = glm::length(c.eye - c.target);
+        view.min_extrusion_px = 3.0f;
+        const float aspect = float(view.width) / float(view.height);
+        ramus::engine::CameraMatrices cam;
+        cam.view = glm::lookAt(view.eye, view.target, view.up);
+        cam.projection = glm::perspectiveRH_ZO(view.fovy, aspect, 0.1f, 200.0f);
+        cam.projection[1][1] *= -1.0f;
+        cam.eye = view.eye;
+        cam.near_plane = 0.1f;
+        cam.tan_half_fov_y = std::tan(0.5f * view.fovy);
+        cam.tan_half_fov_x = cam.tan_half_fov_y * aspect;
+        const ramus::engine::PixelRegion region = ramus::frame::screen_region(
+            positions, cam, {std::uint32_t(view.width), std::uint32_t(view.height)},
+            view.min_extrusion_px);
+        ASSERT_FALSE(region.whole_frame());
+        const double area = double(region.width) * region.height / (view.width * view.height);
+        std::printf("[ region ] eye z %.0f: %d,%d %ux%u (%.0f%% of the frame)\n", c.eye.z, region.x,
+                    region.y, region.width, region.height, 100.0 * area);
+        EXPECT_LT(area, 0.8);
+        EXPECT_EQ(region.x == 0, c.clamped_left);
+
+        CompositeParams p = plain(ramus::passes::kStyleHatching | ramus::passes::kStyleContour |
+                                  ramus::passes::kStyleIsolines);
+        p.shading = true;
+        p.base_colour = {0.7f, 0.2f, 0.1f};
+        p.contour.width = 3.0f;
+        p.hatching.frequency = 3.0f;
+        const CompositeResult r = runner.run(scene, p, view, &cam);
+        int covered = 0, outside = 0, blank_surface = 0, drawn_outside = 0, left_edge = 0;
+        for (int y = 0; y < r.height; ++y) {
+            for (int x = 0; x < r.width; ++x) {
+                const std::size_t i = r.at(x, y);
+                const bool background = r.rgba[4 * i] == 255 && r.rgba[4 * i + 1] == 255 &&
+                                        r.rgba[4 * i + 2] == 255 && r.rgba[4 * i + 3] == 255;
+                const bool inside = x >= region.x && y >= region.y &&
+                                    x < region.x + int(region.width) &&
+                                    y < region.y + int(region.height);
+                const bool structure = r.mask[i] != 0; // surface (128) or contour (255)
+                covered += structure;
+                outside += structure && !inside;
+                blank_surface += r.mask[i] == 128 && background;
+                drawn_outside += !inside && !background;
+                left_edge += structure && x == 0;
+            }
+        }
+        std::printf("[ region ] %d structure pixels, %d outside the region, %d surface pixels "
+                    "left blank, %d pixels drawn outside, %d on the left edge\n",
+                    covered, outside, blank_surface, drawn_outside, left_edge);
+        EXPECT_GT(covered, 2000);
+        EXPECT_EQ(outside, 0);
+        EXPECT_EQ(blank_surface, 0);
+        EXPECT_EQ(drawn_outside, 0);
+        EXPECT_EQ(left_edge > 0, c.clamped_left);
     }
     EXPECT_EQ(runner.validation_messages(), 0u);
 }
