@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -52,6 +53,82 @@ void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         const double gf = (G[F(f, 0)] + G[F(f, 1)] + G[F(f, 2)]) / 3.0;
         const double w = std::clamp(2.0 - gf / radius, 0.0, 1.0);
+        const Vec3 g = gradient_G.row(f);
+        const double glen = g.norm();
+        if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {
+            continue;
+        }
+        const Vec3 blend = w * (g / glen) + (1.0 - w) * Vec3(Z.row(f));
+        const double len = blend.norm();
+        if (len > 1e-9) {
+            Z.row(f) = blend / len;
+        }
+    }
+}
+
+std::vector<int> spurious_minima(const Eigen::SparseMatrix<double>& adjacency,
+                                 const Eigen::VectorXd& U, const std::vector<int>& sources) {
+    std::vector<char> is_source(static_cast<size_t>(U.size()), 0);
+    for (const int v : sources) {
+        is_source[static_cast<size_t>(v)] = 1;
+    }
+    std::vector<int> minima;
+    for (Eigen::Index v = 0; v < adjacency.outerSize(); ++v) {
+        if (is_source[static_cast<size_t>(v)] || !std::isfinite(U[v])) {
+            continue;
+        }
+        bool lowest = true;
+        int neighbours = 0;
+        for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, v); it && lowest; ++it) {
+            if (it.row() == v || !std::isfinite(U[it.row()])) {
+                continue;
+            }
+            ++neighbours;
+            lowest = U[v] < U[it.row()];
+        }
+        if (lowest && neighbours > 0) {
+            minima.push_back(static_cast<int>(v));
+        }
+    }
+    return minima;
+}
+
+void steer_near_vertex(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
+                       const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                       const Eigen::SparseMatrix<double>& adjacency, int center, double radius) {
+    if (Z.rows() != F.rows() || gradient_G.rows() != F.rows()) {
+        throw InvalidInput("field and gradient have different face counts");
+    }
+    if (!(radius > 0.0) || center < 0 || center >= V.rows()) {
+        return;
+    }
+    // The ball of 2·radius grown over one-rings from the centre: a neighbouring vessel that
+    // passes close by is not in it.
+    const double reach = 2.0 * radius;
+    std::vector<double> distance(static_cast<size_t>(V.rows()),
+                                 std::numeric_limits<double>::infinity());
+    std::vector<int> queue{center};
+    distance[static_cast<size_t>(center)] = 0.0;
+    const Vec3 c = V.row(center);
+    for (size_t head = 0; head < queue.size(); ++head) {
+        const int v = queue[head];
+        for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, v); it; ++it) {
+            const auto u = static_cast<size_t>(it.row());
+            if (std::isfinite(distance[u])) {
+                continue;
+            }
+            const double d = (Vec3(V.row(it.row())) - c).norm();
+            if (d <= reach) {
+                distance[u] = d;
+                queue.push_back(static_cast<int>(it.row()));
+            }
+        }
+    }
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        const double d = std::min({distance[static_cast<size_t>(F(f, 0))],
+                                   distance[static_cast<size_t>(F(f, 1))],
+                                   distance[static_cast<size_t>(F(f, 2))]});
+        const double w = std::clamp(2.0 - d / radius, 0.0, 1.0);
         const Vec3 g = gradient_G.row(f);
         const double glen = g.norm();
         if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {

@@ -144,6 +144,24 @@ double UCoordinateSolver::source_zone_radius(const Eigen::VectorXd& G, int sourc
     return std::max(near, std::min(radius, kSourceZoneMaxFraction * max_g));
 }
 
+double UCoordinateSolver::local_vessel_radius(int v, double max_g) const {
+    // 1/κ from the median principal curvature over v's one-ring (curved vertices only).
+    const double flat = kPlanarCurvature / diagonal_;
+    std::vector<double> k;
+    const Eigen::SparseMatrix<double>& adjacency = heat_->laplacian();
+    for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, v); it; ++it) {
+        if (principal_curvature_[it.row()] > flat) {
+            k.push_back(principal_curvature_[it.row()]);
+        }
+    }
+    const double near = kSourceZoneEdges * heat_->mean_edge_length();
+    if (k.empty()) {
+        return near;
+    }
+    std::nth_element(k.begin(), k.begin() + std::ptrdiff_t(k.size() / 2), k.end());
+    return std::clamp(1.0 / k[k.size() / 2], near, std::max(near, kSourceZoneMaxFraction * max_g));
+}
+
 UResult UCoordinateSolver::solve(int source) const {
     return solve(std::vector<int>{source});
 }
@@ -212,13 +230,35 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
         active[static_cast<size_t>(f)] = std::isfinite(r.G[F(f, 0)]) ? 1 : 0;
     }
     // A set is U's zero (Dirichlet); a vertex source fixes the constant.
-    r.U = heat_->solve_potential(r.Z, active, set ? sources : std::vector<int>{});
+    const std::vector<int> zero_set = set ? sources : std::vector<int>{};
+    r.U = heat_->solve_potential(r.Z, active, zero_set);
+    double max_g = 0.0;
+    for (Eigen::Index v = 0; v < n; ++v) {
+        if (std::isfinite(r.G[v])) {
+            max_g = std::max(max_g, r.G[v]);
+        }
+    }
+    if (options_.isotropic_blend) {
+        // direction_field.h: the minima the steps above leave, repaired where they are (Z is
+        // still the oriented, smoothed field elsewhere; the factorization is reused).
+        const Eigen::SparseMatrix<double>& adjacency = heat_->laplacian();
+        for (int round = 0; round < kMinimumRepairRounds; ++round) {
+            const std::vector<int> minima = spurious_minima(adjacency, r.U, sources);
+            if (minima.empty()) {
+                break;
+            }
+            for (const int m : minima) {
+                steer_near_vertex(r.Z, gradG, V_, F, adjacency, m,
+                                  std::ldexp(local_vessel_radius(m, max_g), round));
+            }
+            r.U = heat_->solve_potential(r.Z, active, zero_set);
+        }
+    }
     const double u0 = r.U[source];
-    double max_g = 0.0, max_u = -std::numeric_limits<double>::infinity();
+    double max_u = -std::numeric_limits<double>::infinity();
     for (Eigen::Index v = 0; v < n; ++v) {
         if (std::isfinite(r.G[v])) {
             r.U[v] -= u0;
-            max_g = std::max(max_g, r.G[v]);
             max_u = std::max(max_u, r.U[v]);
         }
     }
