@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 #include <vector>
 
 namespace ramus::geometry {
@@ -160,6 +161,63 @@ TEST(UCoordinate, SolverNewSourceMatchesOneShot) {
     EXPECT_LT((a.G - b.G).cwiseAbs().maxCoeff(), 1e-9 * b.G.maxCoeff());
     EXPECT_THROW((void)solver.solve(-3), InvalidInput);
     EXPECT_THROW((void)compute_u(m, static_cast<int>(m.V.rows())), InvalidInput);
+}
+
+// spurious_minima: f = (x − 1)² + (y − 1)² on a grid has one minimum at (1, 1); a second
+// vertex dipped below its ring adds one; the sources and non-finite values are skipped.
+TEST(UMinimumRepair, SpuriousMinimaAreTheOneRingMinimaOtherThanTheSources) {
+    const Mesh m = make_plane_patch(2.0, 2.0, 8, 8);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    Eigen::VectorXd f(m.V.rows());
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+        f[v] = (m.V.row(v).head<2>() - Eigen::RowVector2d(1.0, 1.0)).squaredNorm();
+    }
+    const int centre = 4 * 9 + 4, dip = 2 * 9 + 6;
+    EXPECT_EQ(spurious_minima(L, f, {}), std::vector<int>{centre});
+    EXPECT_TRUE(spurious_minima(L, f, {centre}).empty());
+    f[dip] = -1.0;
+    EXPECT_EQ(spurious_minima(L, f, {centre}), std::vector<int>{dip});
+    f[dip] = std::numeric_limits<double>::infinity(); // another component: skipped
+    EXPECT_TRUE(spurious_minima(L, f, {centre}).empty());
+}
+
+// steer_near_vertex: on two parallel open tubes 0.5 apart, the faces of the first within the
+// radius take ĝ exactly, the fade ends at twice the radius, and the second tube (closer than the
+// radius in space, but not connected) keeps its field.
+TEST(UMinimumRepair, SteerNearVertexTakesTheGradientInsideAConnectedBall) {
+    Mesh a = make_cylinder(0.2, 4.0, 16, 40, false);
+    const Mesh b = make_cylinder(0.2, 4.0, 16, 40, false);
+    const Eigen::Index na = a.V.rows(), fa = a.F.rows();
+    Mesh m;
+    m.V.resize(2 * na, 3);
+    m.V << a.V, b.V.rowwise() + Eigen::RowVector3d(0.5, 0.0, 0.0);
+    m.F.resize(2 * fa, 3);
+    m.F << a.F, b.F.array() + int(na);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    Eigen::MatrixX3d Z(m.F.rows(), 3), g(m.F.rows(), 3);
+    Z.rowwise() = Eigen::RowVector3d(1.0, 0.0, 0.0);
+    g.rowwise() = Eigen::RowVector3d(0.0, 0.0, 2.0);
+    const int centre = 20 * 16; // side ring 20 (z = 2) of the first tube, at angle 0 (x = 0.2)
+    const double radius = 0.6;
+    steer_near_vertex(Z, g, m.V, m.F, L, centre, radius);
+    int steered = 0, faded = 0;
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+        double d = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) {
+            d = std::min(d, (m.V.row(m.F(f, k)) - m.V.row(centre)).norm());
+        }
+        ASSERT_NEAR(Z.row(f).norm(), 1.0, 1e-12);
+        if (f >= fa || d >= 2.0 * radius) {
+            EXPECT_EQ(Z.row(f), Eigen::RowVector3d(1.0, 0.0, 0.0)) << f;
+        } else if (d <= radius) {
+            EXPECT_NEAR((Z.row(f) - Eigen::RowVector3d(0.0, 0.0, 1.0)).norm(), 0.0, 1e-12) << f;
+            ++steered;
+        } else {
+            ++faded;
+        }
+    }
+    EXPECT_GT(steered, 50);
+    EXPECT_GT(faded, 50);
 }
 
 } // namespace
