@@ -130,19 +130,18 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
             intrinsic = intrinsic_heat_operators(V, F, L_, T);
             face_changed_ = std::move(intrinsic->face_changed);
             intrinsic_faces_ = std::move(intrinsic->faces);
-            if (options.intrinsic_potential) {
-                // What solve_potential needs to carry Z's 1-form through the flips.
-                for (Eigen::Index f = 0; f < F.rows(); ++f) {
-                    if (face_changed_[f]) {
-                        changed_slots_.push_back(static_cast<int>(f));
-                    }
+            // What solve_potential needs to carry Z's 1-form through the flips (U on the
+            // intrinsic triangulation: intrinsic_potential, or asked per solve).
+            for (Eigen::Index f = 0; f < F.rows(); ++f) {
+                if (face_changed_[f]) {
+                    changed_slots_.push_back(static_cast<int>(f));
                 }
-                one_form_.input_edges = std::move(T.input_edges);
-                one_form_.input_tail = std::move(T.input_tail);
-                one_form_.input_head = std::move(T.input_head);
-                one_form_.flip_log = std::move(T.flip_log);
-                positions_ = V;
             }
+            one_form_.input_edges = std::move(T.input_edges);
+            one_form_.input_tail = std::move(T.input_tail);
+            one_form_.input_head = std::move(T.input_head);
+            one_form_.flip_log = std::move(T.flip_log);
+            positions_ = V;
         }
         timings_.intrinsic = ms_since(ti);
     } else {
@@ -578,7 +577,8 @@ const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<
 
 Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
                                                     const std::vector<char>& active,
-                                                    const std::vector<int>& zero) const {
+                                                    const std::vector<int>& zero,
+                                                    bool on_intrinsic) const {
     for (const int v : zero) {
         if (v < 0 || v >= vertex_count()) {
             throw InvalidInput("potential: zero-set vertex " + std::to_string(v) + " out of range");
@@ -590,7 +590,9 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
     }
     // rhs_a = −A ∇φ_a·z per input face = Σ_b w_ab z·(p_b − p_a) (the cotan identity), i.e. the
     // normal equations of min Σ_edges w (U_b − U_a − ω_ab)² with ω_ab = z·(p_b − p_a).
-    const bool intrinsic = poisson_intrinsic_ && !face_changed_.empty();
+    // On φ's factorizations where asked (U's own are the input mesh's).
+    const bool phi_factors = on_intrinsic && !poisson_intrinsic_ && has_intrinsic_potential();
+    const bool intrinsic = (poisson_intrinsic_ || phi_factors) && !face_changed_.empty();
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     for (Eigen::Index f = 0; f < F_.rows(); ++f) {
         if (!active[f] || (intrinsic && face_changed_[f])) {
@@ -643,9 +645,9 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         for (const int v : set) {
             rhs[v] = 0.0;
         }
-        return dirichlet_factor(set, false).solve(-rhs);
+        return dirichlet_factor(set, phi_factors).solve(-rhs);
     }
-    return poisson().solve(-rhs);
+    return phi_factors ? poisson_phi_->solve(-rhs) : poisson().solve(-rhs);
 }
 
 Eigen::VectorXd heat_geodesic(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {

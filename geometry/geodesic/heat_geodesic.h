@@ -18,7 +18,8 @@
 // the input face); h is the mean edge length of the intrinsic triangulation. φ's Poisson matrix
 // is the intrinsic one where flips are dense, the input one where they are scattered
 // (kIntrinsicPoissonFraction). Only the heat method uses the intrinsic triangulation (unless
-// HeatGeodesicOptions::intrinsic_potential): every accessor below (faces, gradient basis, face
+// HeatGeodesicOptions::intrinsic_potential, or solve_potential's on_intrinsic, which U's repair
+// of a stubborn minimum asks for): every accessor below (faces, gradient basis, face
 // areas, mass, laplacian, boundary) and solve_poisson() / solve_potential() — so the curvature,
 // the field Z and the Poisson solve for U — are the INPUT mesh's. Boundary edges are never flipped:
 // boundary vertices and conditions are the input's.
@@ -158,11 +159,20 @@ public:
     /// the least-squares potential elsewhere, on a numeric refactorization of the Poisson matrix
     /// on the kept ordering (~ one factorization; the last set's is cached). Throws InvalidInput
     /// for a vertex out of range.
+    /// `on_intrinsic`: on φ's intrinsic Poisson matrix instead (its factorizations, no new one;
+    /// only where has_intrinsic_potential()), e.g. where the input mesh's negative cotan
+    /// weights break the discrete maximum principle.
     [[nodiscard]] Eigen::VectorXd solve_potential(const Eigen::MatrixX3d& Z,
                                                   const std::vector<char>& active,
-                                                  const std::vector<int>& zero = {}) const;
+                                                  const std::vector<int>& zero = {},
+                                                  bool on_intrinsic = false) const;
     /// Whether U's Poisson matrix is the intrinsic triangulation's (intrinsic_potential).
     [[nodiscard]] bool poisson_is_intrinsic() const { return poisson_intrinsic_; }
+    /// Whether solve_potential(..., on_intrinsic = true) differs from the input mesh's: flips
+    /// happened and φ's Poisson matrix is the intrinsic one (kIntrinsicPoissonFraction).
+    [[nodiscard]] bool has_intrinsic_potential() const {
+        return !face_changed_.empty() && (poisson_intrinsic_ || poisson_phi_ != nullptr);
+    }
 
     [[nodiscard]] Eigen::Index vertex_count() const { return mass_.size(); }
     [[nodiscard]] const Eigen::MatrixX3i& faces() const { return F_; }

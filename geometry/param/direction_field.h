@@ -31,7 +31,11 @@
 //     tree), where C's orientation flips along a stretch that ∇G crosses obliquely. The solver
 //     finds them in U (spurious_minima) and makes Z = ∇G/|∇G| around each (steer_near_vertex,
 //     one local vessel radius, doubled while one remains), then solves Eq. (2) again: the same
-//     factorization, a new right-hand side.
+//     factorization, a new right-hand side. A minimum that survives sits where the input mesh's
+//     cotan weights are negative (no discrete maximum principle: octopus with a source inside):
+//     Eq. (2) on the intrinsic Delaunay triangulation's Poisson matrix (φ's) takes over there
+//     when it leaves fewer. Left: coronary_tree_closed with a source inside a vessel keeps a
+//     second minimum where G itself has spurious minima.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

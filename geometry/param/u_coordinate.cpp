@@ -242,16 +242,32 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
         // direction_field.h: the minima the steps above leave, repaired where they are (Z is
         // still the oriented, smoothed field elsewhere; the factorization is reused).
         const Eigen::SparseMatrix<double>& adjacency = heat_->laplacian();
-        for (int round = 0; round < kMinimumRepairRounds; ++round) {
-            const std::vector<int> minima = spurious_minima(adjacency, r.U, sources);
-            if (minima.empty()) {
-                break;
+        const auto repair = [&](Eigen::MatrixX3d& Z, Eigen::VectorXd& U, bool on_intrinsic) {
+            std::vector<int> minima = spurious_minima(adjacency, U, sources);
+            for (int round = 0; round < kMinimumRepairRounds && !minima.empty(); ++round) {
+                for (const int m : minima) {
+                    steer_near_vertex(Z, gradG, V_, F, adjacency, m,
+                                      std::ldexp(local_vessel_radius(m, max_g), round));
+                }
+                U = heat_->solve_potential(Z, active, zero_set, on_intrinsic);
+                minima = spurious_minima(adjacency, U, sources);
             }
-            for (const int m : minima) {
-                steer_near_vertex(r.Z, gradG, V_, F, adjacency, m,
-                                  std::ldexp(local_vessel_radius(m, max_g), round));
+            return minima.size();
+        };
+        if (!spurious_minima(adjacency, r.U, sources).empty()) {
+            Eigen::MatrixX3d Z = r.Z; // the field before the repair
+            const size_t left = repair(r.Z, r.U, false);
+            if (left > 0 && heat_->has_intrinsic_potential()) {
+                // A minimum that Z = ∇G/|∇G| around it does not remove sits where the input
+                // mesh's cotan weights are negative (no discrete maximum principle; octopus):
+                // the same Eq. (2) on the intrinsic Delaunay triangulation, from the field
+                // before the repair, kept where it leaves fewer minima.
+                Eigen::VectorXd U = heat_->solve_potential(Z, active, zero_set, true);
+                if (repair(Z, U, true) < left) {
+                    r.Z = std::move(Z);
+                    r.U = std::move(U);
+                }
             }
-            r.U = heat_->solve_potential(r.Z, active, zero_set);
         }
     }
     const double u0 = r.U[source];

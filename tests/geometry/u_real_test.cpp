@@ -76,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
         UCase{"aortic_arch_open", 1, 0.5, 1}, UCase{"carotid_bifurcation_open", 1, 0.5, 1},
         UCase{"cerebral_tree_open", 1, 0.5, 1}, UCase{"coronary_aneurysms_capped", 1, 0.5, 1},
         UCase{"coronary_tree_closed", 1, 0.5, 2}, UCase{"fertility", 1, 0.5, 1},
-        UCase{"octopus", 1, 0.5, 2}, UCase{"pulmonary_tree_capped", 1, 0.5, 1}),
+        UCase{"octopus", 1, 0.5, 1}, UCase{"pulmonary_tree_capped", 1, 0.5, 1}),
     [](const ::testing::TestParamInfo<UCase>& info) { return std::string(info.param.name); });
 
 } // namespace
