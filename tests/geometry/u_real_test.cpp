@@ -5,9 +5,11 @@
 // so a regression fails (issue 13).
 #include "geometry/io/read_mesh.h"
 #include "geometry/mesh/clean.h"
+#include "geometry/mesh/topology.h"
 #include "geometry/param/parameterize.h"
 #include "tests/support/shared_data.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <gtest/gtest.h>
 #include <optional>
@@ -78,6 +80,92 @@ INSTANTIATE_TEST_SUITE_P(
         UCase{"coronary_tree_closed", 1, 0.5, 2}, UCase{"fertility", 1, 0.5, 1},
         UCase{"octopus", 1, 0.5, 1}, UCase{"pulmonary_tree_capped", 1, 0.5, 1}),
     [](const ::testing::TestParamInfo<UCase>& info) { return std::string(info.param.name); });
+
+// U's end-points against root detection's (deliverable 4 of issue 13): each end root detection
+// finds (its end-points but the root) is matched, one to one and nearest first, by a U end-point
+// on the same boundary loop (a clipped end: both pick some vertex of its rim) or within 2% of
+// the bounding-box diagonal (a closed tip's U maximum lies a vessel radius or less from the tip
+// vertex root detection picks). The goal is at least 90% on every vessel mesh; `ends`
+// holds what is measured where that is not reached, so a regression fails.
+struct EndCase {
+    const char* name;
+    double min_matched; // fraction of root detection's ends matched (0.9 = the goal)
+};
+
+class UEndsRealMesh : public ::testing::TestWithParam<EndCase> {};
+
+TEST_P(UEndsRealMesh, UEndPointsMatchRootDetectionEnds) {
+    const EndCase& c = GetParam();
+    const auto path = test::shared_mesh(std::string(c.name) + ".ply");
+    RAMUS_REQUIRE_SHARED_FILE(path);
+    Mesh mesh = read_mesh(path);
+    clean_mesh(mesh);
+    ParameterizeOptions options;
+    options.features = true;
+    const Parameterization p = parameterize(mesh, options);
+    const double limit = 0.02 * (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    std::vector<int> loop_of(static_cast<std::size_t>(mesh.V.rows()), -1);
+    const Topology topology(mesh.F, mesh.V.rows());
+    for (std::size_t l = 0; l < topology.boundary_loops().size(); ++l) {
+        for (const int v : topology.boundary_loops()[l]) {
+            loop_of[static_cast<std::size_t>(v)] = static_cast<int>(l);
+        }
+    }
+    std::vector<int> ends;
+    for (const int e : p.endpoints) {
+        if (std::find(p.roots.begin(), p.roots.end(), e) == p.roots.end()) {
+            ends.push_back(e);
+        }
+    }
+    struct Candidate {
+        double distance;
+        std::size_t end, u_end;
+    };
+    std::vector<Candidate> candidates;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+        for (std::size_t j = 0; j < p.feature_endpoints.size(); ++j) {
+            const int a = ends[i], b = p.feature_endpoints[j];
+            const int loop = loop_of[static_cast<std::size_t>(a)];
+            const bool same_loop = loop >= 0 && loop == loop_of[static_cast<std::size_t>(b)];
+            const double d = same_loop ? 0.0 : (mesh.V.row(a) - mesh.V.row(b)).norm();
+            if (d <= limit) {
+                candidates.push_back({d, i, j});
+            }
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+    std::vector<char> end_used(ends.size(), 0), u_used(p.feature_endpoints.size(), 0);
+    int matched = 0;
+    for (const Candidate& m : candidates) {
+        if (!end_used[m.end] && !u_used[m.u_end]) {
+            end_used[m.end] = u_used[m.u_end] = 1;
+            ++matched;
+        }
+    }
+    std::printf("[u-ends] %s: %d of %zu root-detection ends matched by a U end-point (%zu U "
+                "end-points, %zu unmatched)\n",
+                c.name, matched, ends.size(), p.feature_endpoints.size(),
+                p.feature_endpoints.size() - std::size_t(matched));
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+        if (!end_used[i]) {
+            std::printf("[u-ends]   unmatched end %d at %.4g %.4g %.4g\n", ends[i],
+                        mesh.V(ends[i], 0), mesh.V(ends[i], 1), mesh.V(ends[i], 2));
+        }
+    }
+    ASSERT_FALSE(ends.empty());
+    EXPECT_GE(double(matched), c.min_matched * double(ends.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RealMeshes, UEndsRealMesh,
+    ::testing::Values(EndCase{"aorta_bifurcation_closed", 0.9},
+                      EndCase{"aorta_bifurcation_open", 0.9}, EndCase{"aortic_arch_open", 0.9},
+                      EndCase{"carotid_bifurcation_open", 0.9}, EndCase{"cerebral_tree_open", 0.9},
+                      EndCase{"coronary_aneurysms_capped", 0.9},
+                      EndCase{"coronary_tree_closed", 0.875}, EndCase{"fertility", 0.0},
+                      EndCase{"octopus", 0.9}, EndCase{"pulmonary_tree_capped", 0.9}),
+    [](const ::testing::TestParamInfo<EndCase>& info) { return std::string(info.param.name); });
 
 } // namespace
 } // namespace ramus::geometry
