@@ -166,6 +166,29 @@ PlyHeader parse_header(std::string_view bytes, const std::string& name) {
     return header;
 }
 
+// A binary scalar of `type` at p as a double.
+double decode(PlyType type, const unsigned char* p, bool be) {
+    switch (type) {
+    case PlyType::int8:
+        return static_cast<double>(static_cast<std::int8_t>(p[0]));
+    case PlyType::uint8:
+        return static_cast<double>(p[0]);
+    case PlyType::int16:
+        return load<std::int16_t>(p, be);
+    case PlyType::uint16:
+        return load<std::uint16_t>(p, be);
+    case PlyType::int32:
+        return load<std::int32_t>(p, be);
+    case PlyType::uint32:
+        return load<std::uint32_t>(p, be);
+    case PlyType::float32:
+        return static_cast<double>(load<float>(p, be));
+    case PlyType::float64:
+        return load<double>(p, be);
+    }
+    return 0.0;
+}
+
 // The reader's view of one property: where its values go.
 struct PropertyTarget {
     enum Kind { skip, coordinate, field, faces } kind = skip;
@@ -203,26 +226,17 @@ public:
         }
         const auto* p = reinterpret_cast<const unsigned char*>(bytes_.data()) + pos_;
         pos_ += size;
-        const bool be = format_ == PlyFormat::binary_be;
-        switch (type) {
-        case PlyType::int8:
-            return static_cast<double>(static_cast<std::int8_t>(p[0]));
-        case PlyType::uint8:
-            return static_cast<double>(p[0]);
-        case PlyType::int16:
-            return load<std::int16_t>(p, be);
-        case PlyType::uint16:
-            return load<std::uint16_t>(p, be);
-        case PlyType::int32:
-            return load<std::int32_t>(p, be);
-        case PlyType::uint32:
-            return load<std::uint32_t>(p, be);
-        case PlyType::float32:
-            return static_cast<double>(load<float>(p, be));
-        case PlyType::float64:
-            return load<double>(p, be);
+        return decode(type, p, format_ == PlyFormat::binary_be);
+    }
+
+    /// Binary: the next n bytes, or nullptr (nothing consumed) when fewer remain.
+    const unsigned char* take(std::size_t n) {
+        if (bytes_.size() - pos_ < n) {
+            return nullptr;
         }
-        return 0.0;
+        const auto* p = reinterpret_cast<const unsigned char*>(bytes_.data()) + pos_;
+        pos_ += n;
+        return p;
     }
 
     std::int64_t integer(PlyType type, const char* what) {
@@ -370,6 +384,78 @@ Mesh parse_ply(std::string_view bytes, std::string_view name_view) {
             builder.triangles.reserve(static_cast<std::size_t>(element.count) * 3);
         }
 
+        // Binary fast paths (the common layouts; the loop below handles every other): an
+        // element of scalars only has fixed-size entries, bounds-checked once; a face element
+        // of one integer list reads its counts and indices straight from the bytes.
+        const bool binary = header.format != PlyFormat::ascii;
+        const bool be = header.format == PlyFormat::binary_be;
+        bool scalars_only = true;
+        std::size_t stride = 0;
+        std::vector<std::size_t> offsets;
+        for (const PlyProperty& p : element.properties) {
+            scalars_only = scalars_only && !p.is_list;
+            offsets.push_back(stride);
+            stride += type_size(p.type);
+        }
+        if (binary && scalars_only) {
+            const unsigned char* data = body.take(static_cast<std::size_t>(element.count) * stride);
+            if (data == nullptr) {
+                throw IoError(name + ": PLY data ends early (truncated file?)");
+            }
+            for (std::int64_t e = 0; e < element.count; ++e) {
+                const unsigned char* entry = data + static_cast<std::size_t>(e) * stride;
+                double xyz[3] = {0.0, 0.0, 0.0};
+                for (std::size_t i = 0; i < element.properties.size(); ++i) {
+                    const PropertyTarget& t = targets[i];
+                    if (t.kind == PropertyTarget::coordinate) {
+                        xyz[t.slot] = decode(element.properties[i].type, entry + offsets[i], be);
+                    } else if (t.kind == PropertyTarget::field) {
+                        field_values[static_cast<std::size_t>(t.slot)].push_back(
+                            decode(element.properties[i].type, entry + offsets[i], be));
+                    }
+                }
+                if (is_vertex) {
+                    builder.add_vertex(xyz[0], xyz[1], xyz[2]);
+                }
+            }
+            continue;
+        }
+        if (binary && is_face && element.properties.size() == 1 &&
+            is_integer_type(element.properties[0].type)) {
+            const PlyProperty& p = element.properties[0];
+            const std::size_t count_size = type_size(p.count_type);
+            const std::size_t index_size = type_size(p.type);
+            for (std::int64_t e = 0; e < element.count; ++e) {
+                const unsigned char* c = body.take(count_size);
+                if (c == nullptr) {
+                    throw IoError(name + ": PLY data ends early (truncated file?)");
+                }
+                const double count = decode(p.count_type, c, be);
+                if (count < 0.0) {
+                    throw IoError(name + ": PLY list '" + p.name + "' has a negative length");
+                }
+                const auto n = static_cast<std::uint64_t>(count);
+                const unsigned char* q =
+                    n <= body.remaining() / index_size ? body.take(n * index_size) : nullptr;
+                if (q == nullptr) {
+                    throw IoError(name + ": PLY list '" + p.name + "' claims " + std::to_string(n) +
+                                  " entries, more than the file holds (truncated?)");
+                }
+                MeshBuilder::check_polygon_size(n, name);
+                polygon.clear();
+                for (std::uint64_t k = 0; k < n; ++k) {
+                    const double v = decode(p.type, q + k * index_size, be);
+                    if (v < 0.0 || v > std::numeric_limits<int>::max()) {
+                        throw InvalidInput(
+                            name + ": PLY face " + std::to_string(e) + " has vertex index " +
+                            std::to_string(static_cast<std::int64_t>(v)) + " out of range");
+                    }
+                    polygon.push_back(static_cast<int>(v));
+                }
+                builder.add_polygon(polygon.data(), polygon.size(), name);
+            }
+            continue;
+        }
         for (std::int64_t e = 0; e < element.count; ++e) {
             double xyz[3] = {0.0, 0.0, 0.0};
             for (std::size_t i = 0; i < element.properties.size(); ++i) {

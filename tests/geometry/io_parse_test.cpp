@@ -165,6 +165,65 @@ TEST(IoPly, LittleEndianAndAsciiDecodeTheSameValues) {
     EXPECT_EQ(a.vertex_fields.at("u")[0], 4000000000.0);
 }
 
+// The binary reader's fast paths (a vertex element of scalars only, a face element of one
+// integer list) against its general loop (an extra list on the vertices, an extra scalar on the
+// faces), big-endian, uint32 indices with a uint16 count, a quad and a pentagon: the same mesh
+// and fields; an index above 2^31 - 1 is out of range on both.
+TEST(IoPly, BinaryFastPathsMatchTheGeneralReader) {
+    TempDir dir;
+    using io_detail::store;
+    const auto write = [&](bool general, std::uint32_t bad_index) {
+        std::string bytes = "ply\nformat binary_big_endian 1.0\nelement vertex 6\n"
+                            "property float x\nproperty float y\nproperty double z\n"
+                            "property uint16 w\n";
+        bytes += general ? "property list uchar int skip\n" : "";
+        bytes += "element face 2\n";
+        bytes += general ? "property uchar flags\n" : "";
+        bytes += "property list uint16 uint32 vertex_indices\nend_header\n";
+        for (int i = 0; i < 6; ++i) {
+            store(bytes, 0.5f * float(i), true);
+            store(bytes, float(i % 2), true);
+            store(bytes, -0.25 * i, true);
+            store(bytes, static_cast<std::uint16_t>(100 + i), true);
+            if (general) {
+                store(bytes, std::uint8_t{1}, true);
+                store(bytes, std::int32_t{-5}, true);
+            }
+        }
+        const std::vector<std::vector<std::uint32_t>> faces = {{0, 1, 2, 3},
+                                                               {1, 2, 3, 4, bad_index}};
+        for (const auto& f : faces) {
+            if (general) {
+                store(bytes, std::uint8_t{7}, true);
+            }
+            store(bytes, static_cast<std::uint16_t>(f.size()), true);
+            for (const std::uint32_t v : f) {
+                store(bytes, v, true);
+            }
+        }
+        return dir.write(general ? "general.ply" : "fast.ply", bytes);
+    };
+    const Mesh fast = read_mesh(write(false, 5));
+    const Mesh general = read_mesh(write(true, 5));
+    ASSERT_EQ(fast.F.rows(), 5); // 2 + 3 triangles
+    EXPECT_EQ(fast.V, general.V);
+    EXPECT_EQ(fast.F, general.F);
+    EXPECT_EQ(fast.F.row(4), Eigen::RowVector3i(1, 4, 5));
+    EXPECT_EQ(fast.V.row(5), Eigen::RowVector3d(2.5, 1.0, -1.25));
+    EXPECT_EQ(fast.vertex_fields.at("w"), general.vertex_fields.at("w"));
+    EXPECT_EQ(fast.vertex_fields.at("w")[5], 105.0);
+    for (const bool general_path : {false, true}) {
+        try {
+            (void)read_mesh(write(general_path, 3000000000u));
+            ADD_FAILURE() << "an index above 2^31 - 1 was accepted";
+        } catch (const InvalidInput& e) {
+            EXPECT_NE(std::string(e.what()).find("has vertex index 3000000000 out of range"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
 TEST(IoFormat, DetectionByExtensionThenContent) {
     TempDir dir;
     write_mesh(dir.file("m.ply"), test::octahedron());
