@@ -5,7 +5,8 @@ ramus_module_library(ramus_geometry ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(ramus::geometry ALIAS ramus_geometry)
 target_link_libraries(ramus_geometry
     PUBLIC ramus_common Eigen3::Eigen
-    PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Threads::Threads)
+    PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Threads::Threads
+            meshoptimizer::meshoptimizer)
 if(EXISTS /usr/include/nanoflann.hpp)
     target_compile_definitions(ramus_geometry PRIVATE RAMUS_HAVE_NANOFLANN=1)
 endif()

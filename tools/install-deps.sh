@@ -10,6 +10,7 @@ packages=(
     glslang-tools spirv-tools
     libglm-dev libeigen3-dev libtinygltf-dev libglfw3-dev libgtest-dev libstb-dev
     libnanoflann-dev libcli11-dev nlohmann-json3-dev libsuitesparse-dev libimgui-dev
+    libmeshoptimizer-dev
     libopenblas0-pthread
     xvfb xauth
     python3

@@ -3,6 +3,8 @@
 #include "geometry/error.h"
 #include "geometry/features/edge_length.h"
 #include "geometry/features/flat_caps.h"
+#include "geometry/mesh/mesh_scale.h"
+#include "geometry/mesh/simplify.h"
 #include "geometry/mesh/topology.h"
 #include "geometry/operators/triangle_geometry.h"
 
@@ -99,7 +101,8 @@ void validate(const Mesh& mesh, const RootDetectionOptions& o) {
         !(o.half_space_tolerance >= 0.0 && o.half_space_tolerance < 1.0) ||
         o.min_cluster_size < 1 || o.verify_scales < 0 || o.verify_scales > 10 ||
         !(o.verify_radius >= 0.0 && o.verify_radius <= 20.0) ||
-        !(o.curvature_radius > 0.0 && o.curvature_radius <= 20.0) || o.threads < 0) {
+        !(o.curvature_radius > 0.0 && o.curvature_radius <= 20.0) || o.threads < 0 ||
+        o.proxy.min_triangles < 0 || !(o.proxy.error_radii > 0.0 && o.proxy.error_radii <= 1.0)) {
         throw InvalidInput("root detection: invalid options");
     }
 }
@@ -238,21 +241,18 @@ Eigen::Vector3d loop_centroid(const Eigen::MatrixX3d& V, const std::vector<int>&
                         : Eigen::Vector3d(V.row(loop.front()).transpose());
 }
 
-} // namespace
-
-RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options) {
-    validate(mesh, options);
-    const auto t_total = Clock::now();
-    RootDetection out;
+// Steps 1-3 for the rounded ends (contraction, sphere test, clusters, their tips and the
+// multi-scale check) on `mesh`, the input or its proxy; `on_rim_end` flags the vertices of the
+// rim ends found on the input (loops, flat caps): a cluster next to them is that end. Fills the
+// diagnostics of `out` for `mesh`'s vertices; returns the ends as vertices of `mesh`.
+std::vector<Endpoint> rounded_ends(const Mesh& mesh, const Topology& topo,
+                                   const std::vector<char>& on_rim_end, bool any_rim_end,
+                                   const RootDetectionOptions& options, RootDetection& out) {
+    std::vector<Endpoint> ends;
     const Eigen::Index n = mesh.V.rows();
     auto t0 = Clock::now();
-    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
-    const std::vector<std::vector<int>>& loops = topo.boundary_loops();
-    const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
-    out.timings.setup_ms = ms_since(t0);
-
     // 1. Contraction.
-    t0 = Clock::now();
+    const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     ContractionResult contraction = contract_mesh(mesh, options.contraction);
     out.contracted = std::move(contraction.positions);
     out.contraction_iterations = contraction.iterations;
@@ -319,20 +319,6 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
     for (const int i : cand) {
         clusters[find(parent, i)].push_back(i);
     }
-    // Rim ends: boundary loops and flat caps (clipped vessel ends, open or closed by a planar
-    // disc). Their vertices are flagged; sphere-test clusters next to them are that end.
-    const std::vector<FlatCap> caps = find_flat_caps(mesh, topo, options.flat_caps);
-    std::vector<char> on_rim_end(static_cast<std::size_t>(n), 0);
-    for (const auto& loop : loops) {
-        for (const int v : loop) {
-            on_rim_end[static_cast<std::size_t>(v)] = 1;
-        }
-    }
-    for (const FlatCap& cap : caps) {
-        for (const int v : cap.vertices) {
-            on_rim_end[static_cast<std::size_t>(v)] = 1;
-        }
-    }
     std::vector<int> roots;
     for (const auto& [root, members] : clusters) {
         roots.push_back(root);
@@ -353,7 +339,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
                 at_rim_end = true;
                 break;
             }
-            if (loops.empty() && caps.empty()) {
+            if (!any_rim_end) {
                 continue;
             }
             matches.clear();
@@ -430,8 +416,109 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         ep.kind = EndpointKind::cap;
         ep.radius = local_radius;
         ep.support = static_cast<int>(members.size());
-        out.endpoints.push_back(ep);
+        ends.push_back(ep);
     }
+    out.timings.clustering_ms = ms_since(t_cluster);
+    return ends;
+}
+
+// Per vertex of the input, the proxy vertex nearest in edge hops (multi-source breadth-first
+// search from the kept vertices): where the proxy's per-vertex diagnostics are read.
+std::vector<int> nearest_kept(const Topology& topo, Eigen::Index n,
+                              const std::vector<int>& to_input) {
+    std::vector<int> nearest(static_cast<std::size_t>(n), -1);
+    std::vector<int> queue;
+    queue.reserve(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < to_input.size(); ++i) {
+        nearest[static_cast<std::size_t>(to_input[i])] = static_cast<int>(i);
+        queue.push_back(to_input[i]);
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int v = queue[head];
+        for (const int u : topo.one_ring(v)) {
+            if (nearest[static_cast<std::size_t>(u)] < 0) {
+                nearest[static_cast<std::size_t>(u)] = nearest[static_cast<std::size_t>(v)];
+                queue.push_back(u);
+            }
+        }
+    }
+    return nearest;
+}
+
+} // namespace
+
+RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options) {
+    validate(mesh, options);
+    const auto t_total = Clock::now();
+    RootDetection out;
+    const Eigen::Index n = mesh.V.rows();
+    auto t0 = Clock::now();
+    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
+    const std::vector<std::vector<int>>& loops = topo.boundary_loops();
+    out.timings.setup_ms = ms_since(t0);
+
+    // Rim ends, on the input: boundary loops and flat caps (clipped vessel ends, open or closed
+    // by a planar disc). Their vertices are flagged; sphere-test clusters next to them are that
+    // end.
+    t0 = Clock::now();
+    const std::vector<FlatCap> caps = find_flat_caps(mesh, topo, options.flat_caps);
+    std::vector<char> on_rim_end(static_cast<std::size_t>(n), 0);
+    for (const auto& loop : loops) {
+        for (const int v : loop) {
+            on_rim_end[static_cast<std::size_t>(v)] = 1;
+        }
+    }
+    for (const FlatCap& cap : caps) {
+        for (const int v : cap.vertices) {
+            on_rim_end[static_cast<std::size_t>(v)] = 1;
+        }
+    }
+    const bool any_rim_end = !loops.empty() || !caps.empty();
+    const double rim_ms = ms_since(t0);
+
+    const RootProxyOptions& proxy = options.proxy;
+    if (proxy.min_triangles > 0 && mesh.F.rows() >= proxy.min_triangles) {
+        // The rounded ends on a simplified proxy whose vertices are input vertices: the
+        // contraction's cost grows faster than the mesh, and it needs the vessels' shape only.
+        t0 = Clock::now();
+        const SimplifiedMesh s =
+            simplify_mesh(mesh, proxy.error_radii * measure_mesh(mesh.V, mesh.F).radius);
+        const Topology proxy_topo(s.mesh.F, s.mesh.V.rows());
+        std::vector<char> proxy_rim(s.to_input.size(), 0);
+        for (std::size_t i = 0; i < s.to_input.size(); ++i) {
+            proxy_rim[i] = on_rim_end[static_cast<std::size_t>(s.to_input[i])];
+        }
+        out.proxy_triangles = static_cast<long>(s.mesh.F.rows());
+        out.proxy_error = s.error;
+        out.timings.proxy_ms = ms_since(t0);
+        RootDetection on_proxy;
+        out.endpoints = rounded_ends(s.mesh, proxy_topo, proxy_rim, any_rim_end, options, on_proxy);
+        for (Endpoint& ep : out.endpoints) {
+            ep.vertex = s.to_input[static_cast<std::size_t>(ep.vertex)];
+            ep.position = mesh.V.row(ep.vertex).transpose();
+        }
+        out.timings.contraction_ms = on_proxy.timings.contraction_ms;
+        out.timings.sphere_query_ms = on_proxy.timings.sphere_query_ms;
+        out.timings.clustering_ms = on_proxy.timings.clustering_ms;
+        out.contraction_iterations = on_proxy.contraction_iterations;
+        out.sphere_radius = on_proxy.sphere_radius;
+        const std::vector<int> nearest = nearest_kept(topo, n, s.to_input);
+        out.contracted.resize(n, 3);
+        out.candidates.assign(static_cast<std::size_t>(n), 0);
+        for (Eigen::Index v = 0; v < n; ++v) {
+            const int k = nearest[static_cast<std::size_t>(v)];
+            if (k >= 0) {
+                out.contracted.row(v) = on_proxy.contracted.row(k);
+                out.candidates[static_cast<std::size_t>(v)] =
+                    on_proxy.candidates[static_cast<std::size_t>(k)];
+            } else {
+                out.contracted.row(v) = mesh.V.row(v); // no kept triangle reaches it
+            }
+        }
+    } else {
+        out.endpoints = rounded_ends(mesh, topo, on_rim_end, any_rim_end, options, out);
+    }
+    const auto t_cluster = Clock::now();
     for (const auto& loop : loops) {
         const Eigen::Vector3d centroid = loop_centroid(mesh.V, loop);
         Endpoint ep;
@@ -470,7 +557,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         out.endpoints.push_back(ep);
     }
     out.flat_caps = static_cast<int>(caps.size());
-    out.timings.clustering_ms = ms_since(t_cluster);
+    out.timings.clustering_ms += rim_ms + ms_since(t_cluster);
     out.timings.sphere_test_ms = out.timings.sphere_query_ms + out.timings.clustering_ms;
 
     // 4. Root: the end of least absolute mean curvature. Rim ends (loops, flat caps) bound a

@@ -66,6 +66,19 @@ struct Endpoint {
     std::vector<int> vertices;
 };
 
+/// Root detection on a simplified proxy (geometry/mesh/simplify.h) for large meshes: the
+/// contraction and the sphere test run on the proxy, whose vertices are input vertices; the rim
+/// ends (loops, flat caps), the representatives' curvature and the root choice stay on the input.
+struct RootProxyOptions {
+    /// Meshes with at least this many triangles use the proxy (0: never; 1: always).
+    long min_triangles = 100000;
+    /// The proxy's geometric error bound as a fraction of the mean vessel radius r̄ = 2|V|/A
+    /// (geometry/mesh/mesh_scale.h): thin vessels keep their shape, wide smooth ones simplify.
+    /// At 0.005 every real mesh of ../shared gives the ends and root of the full mesh
+    /// (tests/geometry/root_detection_test.cpp); at 0.01 coronary_tree_closed loses one.
+    double error_radii = 0.005;
+};
+
 struct RootDetectionOptions {
     ContractionOptions contraction{.system = ContractionSystem::implicit_flow};
     /// Sphere radius factor k: r = k·ē (paper: 3).
@@ -90,11 +103,13 @@ struct RootDetectionOptions {
     int threads = 0;
     /// Flat-cap detection (closed meshes whose ends are planar caps).
     FlatCapOptions flat_caps;
+    RootProxyOptions proxy;
 };
 
 /// Wall times in milliseconds.
 struct RootDetectionTimings {
     double setup_ms = 0.0; ///< topology (edges, rings, boundary loops)
+    double proxy_ms = 0.0; ///< simplifying the proxy (0 without one)
     double contraction_ms = 0.0;
     double sphere_query_ms = 0.0; ///< k-d tree and the per-vertex sphere tests
     /// Clusters, tips, representatives, multi-scale verification, loops, flat caps, root choice.
@@ -110,7 +125,8 @@ struct RootDetection {
     int root = -1;
     /// The root's representative vertex (−1 when none).
     int root_vertex = -1;
-    /// Per vertex: 1 where the sphere test flagged the contracted point as a candidate.
+    /// Per vertex: 1 where the sphere test flagged the contracted point as a candidate (with a
+    /// proxy: that of the nearest proxy vertex; the same for `contracted`).
     std::vector<char> candidates;
     /// The contracted positions (#V×3).
     Eigen::MatrixX3d contracted;
@@ -119,6 +135,10 @@ struct RootDetection {
     double sphere_radius = 0.0;
     /// Flat caps found (each is an end-point of kind flat_cap).
     int flat_caps = 0;
+    /// Triangles of the proxy the rounded ends were found on (0: the input itself), and the
+    /// geometric deviation it reached (length units).
+    long proxy_triangles = 0;
+    double proxy_error = 0.0;
     RootDetectionTimings timings;
 };
 

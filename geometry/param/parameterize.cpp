@@ -191,6 +191,8 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
             p.timings.contraction += detection.timings.contraction_ms;
             p.timings.sphere_test += detection.timings.sphere_test_ms;
             p.timings.root_curvature += detection.timings.curvature_ms;
+            p.timings.root_proxy += detection.timings.proxy_ms;
+            p.root_proxy_triangles += detection.proxy_triangles;
             for (const Endpoint& e : detection.endpoints) {
                 p.endpoints.push_back(comp.to_global(e.vertex));
             }

@@ -55,6 +55,7 @@ using ParameterizeProgress = std::function<void(std::string_view stage, float fr
 struct ParameterizeTimings {
     double geodesic = 0.0, curvature = 0.0, field = 0.0, poisson = 0.0;
     double contraction = 0.0, sphere_test = 0.0, root_curvature = 0.0, features = 0.0;
+    double root_proxy = 0.0; ///< simplifying root detection's proxy (root_detection.h)
     double total = 0.0;
 };
 
@@ -72,6 +73,8 @@ public:
     std::vector<int> source_set;     ///< the loop's or cap's vertices (empty for a vertex source)
     std::vector<int> endpoints;      ///< root detection's end-points (components with auto roots)
     std::vector<int> fallback_roots; ///< roots chosen by the fallback rule
+    /// Triangles of the proxies root detection ran on, summed over components (0: none).
+    long root_proxy_triangles = 0;
     std::vector<int> feature_endpoints; ///< end-points from U (paper Sec. 4.1), ascending
     std::vector<int> branch_points;     ///< branch points from U, ascending
     UCriticalPoints critical;           ///< of U, over all components

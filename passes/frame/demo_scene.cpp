@@ -24,7 +24,7 @@ DemoScene make_demo_scene(const geometry::TubeTree& tree) {
     for (std::size_t i = 0; i < scene.scalar.size(); ++i) {
         scene.scalar[i] = static_cast<float>(tree.local_radius(static_cast<Eigen::Index>(i)));
     }
-    scene.scale = measure_mesh(scene.mesh.V, scene.mesh.F);
+    scene.scale = geometry::measure_mesh(scene.mesh.V, scene.mesh.F);
     return scene;
 }
 

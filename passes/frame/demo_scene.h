@@ -1,9 +1,9 @@
 #pragma once
 // The built-in demo vessel tree as `ramus demo` and the golden-image tests render it.
 #include "geometry/mesh/mesh.h"
+#include "geometry/mesh/mesh_scale.h"
 #include "geometry/shapes/tube_tree.h"
 #include "passes/frame/frame_renderer.h"
-#include "passes/frame/mesh_scale.h"
 
 #include <cstdint>
 #include <vector>
@@ -18,7 +18,7 @@ FrameOptions demo_frame_options(std::uint32_t width, std::uint32_t height);
 struct DemoScene {
     geometry::Mesh mesh; ///< with vertex field "u"
     std::vector<float> scalar;
-    MeshScale scale;
+    geometry::MeshScale scale;
     int root = -1;
 };
 DemoScene make_demo_scene(const geometry::TubeTree& tree);

@@ -319,7 +319,7 @@ RenderedFrame FrameRenderer::take(std::uint64_t frame) {
     return out;
 }
 
-MeshScale FrameRenderer::measure(const engine::GpuMesh& mesh) {
+geometry::MeshScale FrameRenderer::measure(const engine::GpuMesh& mesh) {
     const engine::Bounds& b = mesh.bounds();
     MeasuredMesh key;
     key.vertices = mesh.vertex_buffer().handle();
@@ -352,7 +352,7 @@ MeshScale FrameRenderer::measure(const engine::GpuMesh& mesh) {
             F(f, k) = int(iw[3 * std::size_t(f) + k]);
         }
     }
-    key.scale = measure_mesh(V, F);
+    key.scale = geometry::measure_mesh(V, F);
     measured_ = key;
     return key.scale;
 }

@@ -13,8 +13,8 @@
 #include "engine/vulkan/frame_loop.h"
 #include "engine/vulkan/graph_backend.h"
 #include "engine/vulkan/graph_timestamps.h"
+#include "geometry/mesh/mesh_scale.h"
 #include "passes/frame/illustrative_frame.h"
-#include "passes/frame/mesh_scale.h"
 #include "passes/frame/style_settings.h"
 
 #include <array>
@@ -113,7 +113,7 @@ public:
     /// Graphviz dot of the last submitted frame's graph.
     std::string graphviz() const;
     /// MeshScale of a GPU mesh, read back from its buffers (cached for the last mesh).
-    MeshScale measure(const engine::GpuMesh& mesh);
+    geometry::MeshScale measure(const engine::GpuMesh& mesh);
     engine::FrameLoop& loop() noexcept { return *loop_; }
     FrameKernels& kernels() noexcept { return kernels_; }
     /// Waits for every frame in flight.
@@ -139,7 +139,7 @@ private:
         VkBuffer vertices = VK_NULL_HANDLE, indices = VK_NULL_HANDLE;
         std::uint32_t vertex_count = 0, index_count = 0;
         glm::vec3 min{0.0f}, max{0.0f};
-        MeshScale scale;
+        geometry::MeshScale scale;
     } measured_;
     std::function<void(VkCommandBuffer)> record_after_;
     engine::FrameSubmitSync sync_{};

@@ -1,7 +1,7 @@
 #include "passes/frame/scene_mesh.h"
 #include "engine/core/error.h"
 
-#include "passes/frame/mesh_scale.h"
+#include "geometry/mesh/mesh_scale.h"
 
 #include <cmath>
 #include <fstream>
@@ -56,7 +56,7 @@ std::vector<engine::MeshVertex> mesh_vertices(const geometry::Mesh& mesh,
         }
     }
     Eigen::MatrixX3d N = area_weighted_normals(mesh.V, mesh.F);
-    if (measure_mesh(mesh.V, mesh.F).inward()) {
+    if (geometry::measure_mesh(mesh.V, mesh.F).inward()) {
         N = -N;
     }
     std::vector<engine::MeshVertex> out(static_cast<std::size_t>(n));

@@ -7,10 +7,10 @@
 // the hatched frame.
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
+#include "geometry/mesh/mesh_scale.h"
 #include "geometry/param/parameterize.h"
 #include "geometry/shapes/tube_tree.h"
 #include "passes/frame/frame_renderer.h"
-#include "passes/frame/mesh_scale.h"
 #include "passes/frame/scene_mesh.h"
 #include "passes/frame/style_settings.h"
 
@@ -44,7 +44,7 @@ int main() {
             options.width = 320;
             options.height = 240;
             options.camera.up = engine::UpAxis::Z;
-            options.vessel_radius = frame::measure_mesh(tree.mesh.V, tree.mesh.F).radius;
+            options.vessel_radius = geometry::measure_mesh(tree.mesh.V, tree.mesh.F).radius;
             const frame::StyleSettings style =
                 frame::make_style_settings({}, {{"style", "hatching"}});
             const frame::StyleSettings shaded =

@@ -1,4 +1,4 @@
-// measure_mesh (passes/frame/frame_renderer.h): r̄ = 2 |volume| / area, the length the world-unit
+// measure_mesh (geometry/mesh/mesh_scale.h): r̄ = 2 |volume| / area, the length the world-unit
 // style defaults scale with. Analytic: an open cylinder of radius r gives r exactly (up to the
 // polygon's inscribed area); its uncapped volume about the centroid is 2/3 of the true volume.
 // Orientation: an inward-wound copy has a negative volume and mesh_vertices flips its normals.
@@ -18,8 +18,8 @@
 
 namespace {
 
-using ramus::frame::measure_mesh;
-using ramus::frame::MeshScale;
+using ramus::geometry::measure_mesh;
+using ramus::geometry::MeshScale;
 
 TEST(MeshScale, OpenCylinderRadiusIsExact) {
     const double r = 0.37, h = 9.0;

@@ -15,9 +15,9 @@
 
 #include "geometry/io/read_mesh.h"
 #include "geometry/mesh/clean.h"
+#include "geometry/mesh/mesh_scale.h"
 #include "geometry/param/parameterize.h"
 #include "passes/frame/frame_renderer.h"
-#include "passes/frame/mesh_scale.h"
 #include "passes/frame/scene_mesh.h"
 #include "passes/frame/style_presets.h"
 #include "passes/frame/style_settings.h"
@@ -82,7 +82,7 @@ const RealScene& real_scene(const std::filesystem::path& path) {
         s.mesh.vertex_fields["u"] = p.U;
         s.mesh.vertex_fields["geodesic"] = p.G;
         s.scalar = frame::resolve_vertex_scalar(s.mesh, "");
-        s.vessel_radius = frame::measure_mesh(s.mesh.V, s.mesh.F).radius;
+        s.vessel_radius = geometry::measure_mesh(s.mesh.V, s.mesh.F).radius;
         it = cache.emplace(path, std::move(s)).first;
     }
     return it->second;

@@ -205,5 +205,82 @@ INSTANTIATE_TEST_SUITE_P(
         return name.substr(0, name.find('.'));
     });
 
+// Root detection on a simplified proxy (RootProxyOptions, forced here; by default meshes of
+// 100k triangles and more use it) against the detection on the mesh itself (proxy off): the same
+// end-points (each of the same kind and within 1.5 of its radius, plus one mean edge, of one on
+// the proxy; rim ends carry the input's vertex sets) and the same root, on every real mesh and
+// on a finely resolved generated tree.
+void expect_proxy_matches_full(const Mesh& mesh, const char* name) {
+    RootDetectionOptions off;
+    off.proxy.min_triangles = 0;
+    const RootDetection full = detect_root(mesh, off);
+    RootDetectionOptions forced;
+    forced.proxy.min_triangles = 1;
+    const RootDetection proxy = detect_root(mesh, forced);
+    double edge = 0.0;
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+        edge += (mesh.V.row(mesh.F(f, 0)) - mesh.V.row(mesh.F(f, 1))).norm();
+    }
+    edge /= double(mesh.F.rows());
+    std::printf("[root_proxy] %s: %lld -> %ld triangles (error %.3g), ends %zu / %zu, "
+                "contraction %.0f -> %.0f ms, total %.0f -> %.0f ms\n",
+                name, static_cast<long long>(mesh.F.rows()), proxy.proxy_triangles,
+                proxy.proxy_error, full.endpoints.size(), proxy.endpoints.size(),
+                full.timings.contraction_ms, proxy.timings.contraction_ms, full.timings.total_ms,
+                proxy.timings.total_ms);
+    EXPECT_GT(proxy.proxy_triangles, 0);
+    EXPECT_LT(proxy.proxy_triangles, mesh.F.rows());
+    ASSERT_EQ(proxy.endpoints.size(), full.endpoints.size()) << name;
+    const auto same = [&](const Endpoint& a, const Endpoint& b) {
+        return a.kind == b.kind && (a.position - b.position).norm() <= 1.5 * a.radius + edge &&
+               (a.kind == EndpointKind::cap || a.vertices == b.vertices);
+    };
+    for (const Endpoint& e : full.endpoints) {
+        bool found = false;
+        for (const Endpoint& q : proxy.endpoints) {
+            found = found || same(e, q);
+        }
+        EXPECT_TRUE(found) << name << ": no proxy end-point for the end at vertex " << e.vertex;
+    }
+    ASSERT_GE(full.root, 0);
+    ASSERT_GE(proxy.root, 0);
+    EXPECT_TRUE(
+        same(full.endpoints[std::size_t(full.root)], proxy.endpoints[std::size_t(proxy.root)]))
+        << name << ": root " << full.root_vertex << " vs " << proxy.root_vertex;
+    ASSERT_EQ(proxy.contracted.rows(), mesh.V.rows());
+    ASSERT_EQ(proxy.candidates.size(), static_cast<std::size_t>(mesh.V.rows()));
+}
+
+TEST(RootDetectionProxy, GeneratedTreeSameEndsAndRoot) {
+    for (const TubeEnds ends : {TubeEnds::capped, TubeEnds::open, TubeEnds::mixed}) {
+        TubeTreeOptions topt;
+        topt.target_triangles = 60000;
+        topt.ends = ends;
+        topt.seed = 7;
+        const TubeTree tree = make_tube_tree(TubeShape::binary3, topt);
+        expect_proxy_matches_full(tree.mesh, "binary3");
+    }
+}
+
+class RootDetectionProxyReal : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RootDetectionProxyReal, SameEndsAndRootAsTheFullMesh) {
+    const auto path = test::shared_mesh(GetParam());
+    RAMUS_REQUIRE_SHARED_FILE(path);
+    expect_proxy_matches_full(read_mesh(path), GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, RootDetectionProxyReal,
+                         ::testing::Values("aorta_bifurcation_open.ply",
+                                           "aorta_bifurcation_closed.ply",
+                                           "carotid_bifurcation_open.ply", "cerebral_tree_open.ply",
+                                           "aortic_arch_open.ply", "coronary_tree_closed.ply",
+                                           "coronary_aneurysms_capped.ply",
+                                           "pulmonary_tree_capped.ply"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             return name.substr(0, name.find('.'));
+                         });
+
 } // namespace
 } // namespace ramus::geometry

@@ -34,10 +34,10 @@
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
 #include "geometry/error.h"
+#include "geometry/mesh/mesh_scale.h"
 #include "geometry/shapes/tube_tree.h"
 #include "passes/frame/demo_scene.h"
 #include "passes/frame/frame_renderer.h"
-#include "passes/frame/mesh_scale.h"
 #include "passes/frame/scene_mesh.h"
 #include "passes/frame/style_settings.h"
 #include "tools/app/cli_options.h"
@@ -221,7 +221,7 @@ BenchMesh load_mesh(const std::string& spec, const Options& opt) {
         m.mesh = std::move(result.mesh);
         m.mesh.vertex_fields["u"] = result.param.U;
         m.options.camera.up = parse_up_axis(opt.up);
-        m.options.vessel_radius = measure_mesh(m.mesh.V, m.mesh.F).radius;
+        m.options.vessel_radius = geometry::measure_mesh(m.mesh.V, m.mesh.F).radius;
     }
     if (!opt.camera.empty()) {
         const engine::UpAxis up = m.options.camera.up;

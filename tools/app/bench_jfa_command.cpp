@@ -264,7 +264,7 @@ int run_bench(const Options& opt) {
             max_radius = std::max(max_radius, r);
         }
     }
-    const double vessel_radius = frame::measure_mesh(tree.mesh.V, tree.mesh.F).radius;
+    const double vessel_radius = geometry::measure_mesh(tree.mesh.V, tree.mesh.F).radius;
     const engine::GpuMesh tree_mesh = frame::upload_mesh(ctx, tree.mesh);
     frame::FrameKernels frame_kernels(ctx);
     std::fprintf(stderr, "scene: %s\n",

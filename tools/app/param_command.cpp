@@ -70,6 +70,12 @@ int run_param_command(const ParamArgs& args) {
                      static_cast<long>(result.mesh.F.rows()), result.param.root,
                      result.param.root_source.c_str(), result.load_ms, t.geodesic, t.curvature,
                      t.field, t.poisson, result.total_ms);
+        if (result.param.root_proxy_triangles > 0) {
+            std::fprintf(stderr,
+                         "ramus: root detection on a %ld-triangle proxy (%.1f ms to simplify, "
+                         "contraction %.1f ms)\n",
+                         result.param.root_proxy_triangles, t.root_proxy, t.contraction);
+        }
         const geometry::UCriticalPoints& c = result.param.critical;
         std::fprintf(stderr, "ramus: U critical points: %d minima, %d maxima, %d saddles\n",
                      c.minima, c.maxima, c.saddles);

@@ -120,6 +120,8 @@ nlohmann::json param_report_json(const ParamResult& r) {
         report["component_roots"] = roots; // one per component (extension)
     }
     report["fallback_roots"] = p.fallback_roots; // components without detected end-points
+    // Root detection's simplified proxy (extension): its triangles, 0 where none was used.
+    report["root_detection"] = {{"proxy_triangles", p.root_proxy_triangles}};
     const geometry::ParameterizeTimings& t = p.timings;
     report["timings_ms"] = {{"load", r.load_ms},
                             {"geodesic", t.geodesic},
@@ -129,6 +131,7 @@ nlohmann::json param_report_json(const ParamResult& r) {
                             {"contraction", t.contraction},
                             {"sphere_test", t.sphere_test},
                             {"root_curvature", t.root_curvature},
+                            {"root_proxy", t.root_proxy},
                             {"features", t.features},
                             {"total", r.total_ms}};
     const geometry::CleanReport& c = r.clean;

@@ -1,11 +1,11 @@
-#include "passes/frame/mesh_scale.h"
+#include "geometry/mesh/mesh_scale.h"
 
 #include "geometry/mesh/topology.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace ramus::frame {
+namespace ramus::geometry {
 namespace {
 
 double det3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
@@ -55,4 +55,4 @@ MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
     return m;
 }
 
-} // namespace ramus::frame
+} // namespace ramus::geometry
