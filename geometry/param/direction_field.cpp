@@ -14,6 +14,21 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
+// z_f <- normalize(w·ĝ_f + (1 − w)·z_f) for w > 0; faces with a zero or non-finite g keep z_f.
+void blend_towards_gradient(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G, Eigen::Index f,
+                            double w) {
+    const Vec3 g = gradient_G.row(f);
+    const double glen = g.norm();
+    if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {
+        return;
+    }
+    const Vec3 blend = w * (g / glen) + (1.0 - w) * Vec3(Z.row(f));
+    const double len = blend.norm();
+    if (len > 1e-9) {
+        Z.row(f) = blend / len;
+    }
+}
+
 } // namespace
 
 Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d& gradient_G,
@@ -53,16 +68,7 @@ void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
         const double gf = (G[F(f, 0)] + G[F(f, 1)] + G[F(f, 2)]) / 3.0;
         const double w = std::clamp(2.0 - gf / radius, 0.0, 1.0);
-        const Vec3 g = gradient_G.row(f);
-        const double glen = g.norm();
-        if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {
-            continue;
-        }
-        const Vec3 blend = w * (g / glen) + (1.0 - w) * Vec3(Z.row(f));
-        const double len = blend.norm();
-        if (len > 1e-9) {
-            Z.row(f) = blend / len;
-        }
+        blend_towards_gradient(Z, gradient_G, f, w);
     }
 }
 
@@ -129,16 +135,7 @@ void steer_near_vertex(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
                                    distance[static_cast<size_t>(F(f, 1))],
                                    distance[static_cast<size_t>(F(f, 2))]});
         const double w = std::clamp(2.0 - d / radius, 0.0, 1.0);
-        const Vec3 g = gradient_G.row(f);
-        const double glen = g.norm();
-        if (!(w > 0.0) || !(glen > 0.0) || !std::isfinite(glen)) {
-            continue;
-        }
-        const Vec3 blend = w * (g / glen) + (1.0 - w) * Vec3(Z.row(f));
-        const double len = blend.norm();
-        if (len > 1e-9) {
-            Z.row(f) = blend / len;
-        }
+        blend_towards_gradient(Z, gradient_G, f, w);
     }
 }
 

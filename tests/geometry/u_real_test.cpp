@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <optional>
 #include <string>
@@ -33,17 +34,23 @@ void print_case(const char* name, const char* source, const UCriticalPoints& c, 
                 c.minima > 1 ? " (one minimum NOT reached)" : "", min_u < 0.0 ? " (U < 0)" : "");
 }
 
+// As `ramus param` does: read, clean (largest component), parameterize with features.
+Parameterization parameterize_as_param_does(const std::filesystem::path& path, Mesh& mesh) {
+    mesh = read_mesh(path);
+    clean_mesh(mesh);
+    ParameterizeOptions options;
+    options.features = true;
+    return parameterize(mesh, options);
+}
+
 class URealMesh : public ::testing::TestWithParam<UCase> {};
 
 TEST_P(URealMesh, UIsNonNegativeWithItsMinimumAtTheSource) {
     const UCase& c = GetParam();
     const auto path = test::shared_mesh(std::string(c.name) + ".ply");
     RAMUS_REQUIRE_SHARED_FILE(path);
-    Mesh mesh = read_mesh(path);
-    clean_mesh(mesh);
-    ParameterizeOptions options;
-    options.features = true;
-    const Parameterization p = parameterize(mesh, options);
+    Mesh mesh;
+    const Parameterization p = parameterize_as_param_does(path, mesh);
     ASSERT_EQ(p.roots.size(), 1u);
     EXPECT_EQ(p.U[p.roots[0]], 0.0);
     // A clipped root is its whole loop or cap: U = 0 on all of it (issue 13, source as a set).
@@ -98,11 +105,8 @@ TEST_P(UEndsRealMesh, UEndPointsMatchRootDetectionEnds) {
     const EndCase& c = GetParam();
     const auto path = test::shared_mesh(std::string(c.name) + ".ply");
     RAMUS_REQUIRE_SHARED_FILE(path);
-    Mesh mesh = read_mesh(path);
-    clean_mesh(mesh);
-    ParameterizeOptions options;
-    options.features = true;
-    const Parameterization p = parameterize(mesh, options);
+    Mesh mesh;
+    const Parameterization p = parameterize_as_param_does(path, mesh);
     const double limit = 0.02 * (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     std::vector<int> loop_of(static_cast<std::size_t>(mesh.V.rows()), -1);
     const Topology topology(mesh.F, mesh.V.rows());
