@@ -303,16 +303,10 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
         [uniforms, shape, region, &kernels](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkExtent2D extent = ctx.image_extent(d.out);
-            engine::PixelRegion r = region;
-            if (r.whole_frame()) {
-                r = {0, 0, extent.width, extent.height};
-            }
-            if (r.x < 0 || r.y < 0 || r.height == 0 ||
-                std::uint64_t(r.x) + r.width > extent.width ||
-                std::uint64_t(r.y) + r.height > extent.height) {
-                throw engine::Error("composite: region " + std::to_string(r.x) + "," +
-                                    std::to_string(r.y) + " " + std::to_string(r.width) + "x" +
-                                    std::to_string(r.height) + " is not inside the frame");
+            const engine::PixelRegion r = region.in_frame(extent.width, extent.height);
+            if (!r.inside(extent.width, extent.height)) {
+                throw engine::Error("composite: region " + r.to_string() +
+                                    " is not inside the frame");
             }
             CompositeUniforms u = uniforms;
             u.region[0] = r.x;

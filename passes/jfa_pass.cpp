@@ -91,24 +91,15 @@ void validate(const JfaParams& p) {
     if (!std::isfinite(p.depth_ref) || p.depth_ref <= 0.0f) {
         throw engine::Error("jfa: depth_ref must be positive and finite");
     }
-    if (p.region.width != 0) {
-        const auto& r = p.region;
-        if (r.x < 0 || r.y < 0 || r.height == 0 || std::uint64_t(r.x) + r.width > p.extent.width ||
-            std::uint64_t(r.y) + r.height > p.extent.height) {
-            throw engine::Error("jfa: region " + std::to_string(r.x) + "," + std::to_string(r.y) +
-                                " " + std::to_string(r.width) + "x" + std::to_string(r.height) +
-                                " is not inside the frame");
-        }
+    if (!p.region.whole_frame() && !p.region.inside(p.extent.width, p.extent.height)) {
+        throw engine::Error("jfa: region " + p.region.to_string() + " is not inside the frame");
     }
 }
 
 } // namespace
 
 JfaRegion effective_region(const JfaParams& params) {
-    if (params.region.width == 0) {
-        return {0, 0, params.extent.width, params.extent.height};
-    }
-    return params.region;
+    return params.region.in_frame(params.extent.width, params.extent.height);
 }
 
 std::vector<JfaStep> plan_jfa_steps(const JfaParams& params) {

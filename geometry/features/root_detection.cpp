@@ -482,7 +482,7 @@ RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options)
         // contraction's cost grows faster than the mesh, and it needs the vessels' shape only.
         t0 = Clock::now();
         const SimplifiedMesh s =
-            simplify_mesh(mesh, proxy.error_radii * measure_mesh(mesh.V, mesh.F).radius);
+            simplify_mesh(mesh, proxy.error_radii * measure_mesh(mesh.V, mesh.F, topo).radius);
         const Topology proxy_topo(s.mesh.F, s.mesh.V.rows());
         std::vector<char> proxy_rim(s.to_input.size(), 0);
         for (std::size_t i = 0; i < s.to_input.size(); ++i) {

@@ -15,6 +15,14 @@ double det3(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vec
 } // namespace
 
 MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+    if (V.rows() == 0 || F.rows() == 0) {
+        return {};
+    }
+    return measure_mesh(V, F, Topology(F, V.rows()));
+}
+
+MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                       const Topology& topology) {
     MeshScale m;
     if (V.rows() == 0 || F.rows() == 0) {
         return m;
@@ -28,7 +36,6 @@ MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
         m.open_volume += det3(a, b, c) / 6.0;
     }
     m.volume = m.open_volume;
-    const geometry::Topology topology(F, V.rows());
     for (const std::vector<int>& loop : topology.boundary_loops()) {
         if (loop.size() < 3) {
             continue;

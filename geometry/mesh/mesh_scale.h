@@ -3,6 +3,10 @@
 #include <Eigen/Core>
 
 namespace ramus::geometry {
+class Topology;
+}
+
+namespace ramus::geometry {
 
 /// The size measures the world-unit style defaults scale with (passes/frame/style_settings.h,
 /// resolve_lengths) and root detection's proxy is simplified to (root_detection.h). The
@@ -25,5 +29,8 @@ struct MeshScale {
 /// Measures a triangle mesh (positions #V×3, faces #F×3, indices valid). Degenerate faces count
 /// zero; non-manifold boundaries are capped loop by loop as geometry::Topology finds them.
 MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
+/// The same with the mesh's Topology already built (its boundary loops close the volume).
+MeshScale measure_mesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                       const Topology& topology);
 
 } // namespace ramus::geometry

@@ -5,8 +5,7 @@
 #include <meshoptimizer.h>
 
 #include <cmath>
-#include <cstdint>
-#include <limits>
+#include <vector>
 
 namespace ramus::geometry {
 

@@ -242,8 +242,9 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
         // direction_field.h: the minima the steps above leave, repaired where they are (Z is
         // still the oriented, smoothed field elsewhere; the factorization is reused).
         const Eigen::SparseMatrix<double>& adjacency = heat_->laplacian();
-        const auto repair = [&](Eigen::MatrixX3d& Z, Eigen::VectorXd& U, bool on_intrinsic) {
-            std::vector<int> minima = spurious_minima(adjacency, U, sources);
+        // Repairs the minima of U (Z's potential) in place; returns how many are left.
+        const auto repair = [&](Eigen::MatrixX3d& Z, Eigen::VectorXd& U, bool on_intrinsic,
+                                std::vector<int> minima) {
             for (int round = 0; round < kMinimumRepairRounds && !minima.empty(); ++round) {
                 for (const int m : minima) {
                     steer_near_vertex(Z, gradG, V_, F, adjacency, m,
@@ -254,16 +255,16 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
             }
             return minima.size();
         };
-        if (!spurious_minima(adjacency, r.U, sources).empty()) {
+        if (std::vector<int> minima = spurious_minima(adjacency, r.U, sources); !minima.empty()) {
             Eigen::MatrixX3d Z = r.Z; // the field before the repair
-            const size_t left = repair(r.Z, r.U, false);
+            const size_t left = repair(r.Z, r.U, false, std::move(minima));
             if (left > 0 && heat_->has_intrinsic_potential()) {
                 // A minimum that Z = ∇G/|∇G| around it does not remove sits where the input
                 // mesh's cotan weights are negative (no discrete maximum principle; octopus):
                 // the same Eq. (2) on the intrinsic Delaunay triangulation, from the field
                 // before the repair, kept where it leaves fewer minima.
                 Eigen::VectorXd U = heat_->solve_potential(Z, active, zero_set, true);
-                if (repair(Z, U, true) < left) {
+                if (repair(Z, U, true, spurious_minima(adjacency, U, sources)) < left) {
                     r.Z = std::move(Z);
                     r.U = std::move(U);
                 }
