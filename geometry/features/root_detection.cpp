@@ -449,11 +449,25 @@ std::vector<int> nearest_kept(const Topology& topo, Eigen::Index n,
 
 RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options) {
     validate(mesh, options);
+    const auto t0 = Clock::now();
+    const Topology topo(mesh.F, mesh.V.rows()); // throws InvalidInput for bad indices
+    const double setup_ms = ms_since(t0);
+    RootDetection out = detect_root(mesh, topo, options);
+    out.timings.setup_ms += setup_ms;
+    out.timings.total_ms += setup_ms;
+    return out;
+}
+
+RootDetection detect_root(const Mesh& mesh, const Topology& topo,
+                          const RootDetectionOptions& options) {
+    validate(mesh, options);
+    if (topo.vertex_count() != mesh.V.rows() || topo.face_count() != mesh.F.rows()) {
+        throw InvalidInput("detect_root: the topology belongs to another mesh");
+    }
     const auto t_total = Clock::now();
     RootDetection out;
     const Eigen::Index n = mesh.V.rows();
     auto t0 = Clock::now();
-    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
     const std::vector<std::vector<int>>& loops = topo.boundary_loops();
     out.timings.setup_ms = ms_since(t0);
 

@@ -36,6 +36,7 @@
 // in the mesh's units; every radius is relative to the mesh (edge lengths, bounding box).
 #include "geometry/features/flat_caps.h"
 #include "geometry/mesh/mesh.h"
+#include "geometry/mesh/topology.h"
 #include "geometry/skeleton/mesh_contraction.h"
 
 #include <Eigen/Core>
@@ -145,5 +146,9 @@ struct RootDetection {
 /// End-points and root of `mesh`. Throws InvalidInput for an empty/non-finite mesh or bad
 /// options, SolverError if the contraction's factorization fails.
 [[nodiscard]] RootDetection detect_root(const Mesh& mesh, const RootDetectionOptions& options = {});
+/// The same with `mesh`'s Topology already built (parameterize has it: one Topology of a large
+/// mesh less). `topology` must be Topology(mesh.F, mesh.V.rows()).
+[[nodiscard]] RootDetection detect_root(const Mesh& mesh, const Topology& topology,
+                                        const RootDetectionOptions& options = {});
 
 } // namespace ramus::geometry

@@ -115,6 +115,16 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
 
 UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                              const UFeatureOptions& options) {
+    if (mesh.V.rows() == 0 || mesh.F.rows() == 0) {
+        throw InvalidInput("u features: mesh has no vertices or no triangles");
+    }
+    const Curvature k = compute_curvature(mesh.V, mesh.F);
+    return extract_u_features(mesh, U, k.k_min.cwiseAbs().cwiseMax(k.k_max.cwiseAbs()), options);
+}
+
+UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
+                             const Eigen::VectorXd& principal_curvature,
+                             const UFeatureOptions& options) {
     const Eigen::Index n = mesh.V.rows();
     if (n == 0 || mesh.F.rows() == 0) {
         throw InvalidInput("u features: mesh has no vertices or no triangles");
@@ -122,6 +132,10 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     if (U.size() != n) {
         throw InvalidInput("u features: U has " + std::to_string(U.size()) + " values for " +
                            std::to_string(n) + " vertices");
+    }
+    if (principal_curvature.size() != n) {
+        throw InvalidInput("u features: " + std::to_string(principal_curvature.size()) +
+                           " curvature values for " + std::to_string(n) + " vertices");
     }
     if (!(options.cluster_radius >= 0.0) || !(options.curvature_neighbourhood > 0.0) ||
         !(options.source_exclusion >= 0.0) || !(options.rim_exclusion >= 0.0)) {
@@ -168,7 +182,6 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
     // Local tube radius per feature from the averaged mean curvature.
     const double edge = features_detail::mean_edge_length(mesh.V, topo);
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
-    const Curvature curvature = compute_curvature(mesh.V, mesh.F);
     auto reach_of = [&](const std::vector<int>& features) {
         // Tube radius ≈ 1 / (10th percentile of the larger absolute principal curvature nearby):
         // around a tube, also in a junction's crotch, that curvature is 1/ρ whatever the
@@ -201,8 +214,7 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                 values.clear();
                 for (const int u : region) {
                     seen[static_cast<std::size_t>(u)] = 0;
-                    const double k =
-                        std::max(std::abs(curvature.k_min[u]), std::abs(curvature.k_max[u]));
+                    const double k = principal_curvature[u];
                     if (k > kappa_floor) {
                         values.push_back(k);
                     }
@@ -238,6 +250,12 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         return m;
     }();
     auto keep_far = [&](std::vector<int>& features, std::vector<double>* radii = nullptr) {
+        // At U's minimum (the source set's plateau, U = 0 on a whole cap: the index perturbation
+        // makes thousands of maxima and saddles there) the test below fails for any radius > 0:
+        // drop those before measuring their tube radius, the costly part.
+        if (options.source_exclusion > 0.0) {
+            std::erase_if(features, [&](int v) { return U[v] <= u_min; });
+        }
         std::vector<double> radius = reach_of(features);
         std::vector<int> kept;
         std::vector<double> reach;

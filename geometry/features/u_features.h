@@ -68,5 +68,12 @@ struct UFeatures {
 /// empty or has bad indices.
 [[nodiscard]] UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                                            const UFeatureOptions& options = {});
+/// The same with the tube-size curvature given: per vertex max(|κ_min|, |κ_max|) of
+/// compute_curvature(mesh.V, mesh.F) (UCoordinateSolver::principal_curvature() holds it), so a
+/// caller that has the curvature does not estimate it again (~0.8 s at 878k triangles). Throws
+/// InvalidInput also when its length differs from #V.
+[[nodiscard]] UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
+                                           const Eigen::VectorXd& principal_curvature,
+                                           const UFeatureOptions& options = {});
 
 } // namespace ramus::geometry

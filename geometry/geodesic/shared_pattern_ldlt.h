@@ -7,14 +7,16 @@
 // upper triangle and factorizes values scattered straight into it — no second ordering, no
 // per-factorization copy (../shared/SOLVERS.md: one analysis, simplicial LDLᵀ + AMD).
 //
-// Backend: Eigen's simplicial LDLᵀ is fastest while the factor stays sparse (vessel trees up to a
-// few 10^5 vertices); grid-like meshes fill in far more (a 500k-vertex torus grid: ~47 s
-// simplicial) and go to CHOLMOD's supernodal LLᵀ (geometry/geodesic/cholmod_supernodal.h). The
-// automatic choice takes the factor's size and flops Σ (c_j + 1)² that SuiteSparse AMD reports
-// with the ordering: supernodal when nnz(L) > kSupernodalEntriesPerColumn · n or flops / nnz(L) ≥
-// kSupernodalFlopsPerEntry (CHOLMOD's own switch is the same ratio at 40; ours is higher because
-// Eigen's simplicial code beats CHOLMOD's supernodal one on vessel trees: ../shared/SOLVERS.md).
-// Pulmonary tree (110k vertices): 25 entries per column, simplicial; torus grids: supernodal.
+// Backend: Eigen's simplicial LDLᵀ is fastest while the factor stays sparse and its columns short
+// (vessel trees up to ~10^5 vertices); longer columns (finer meshes, grids) go to CHOLMOD's
+// supernodal LLᵀ (geometry/geodesic/cholmod_supernodal.h), whose dense supernode kernels win
+// once there is enough work per entry. The automatic choice takes the factor's size and flops
+// Σ (c_j + 1)² that SuiteSparse AMD reports with the ordering: supernodal when nnz(L) >
+// kSupernodalEntriesPerColumn · n or flops / nnz(L) ≥ kSupernodalFlopsPerEntry. Measured here
+// (`ramus bench geometry --backend ...`, ordering + factorization ms, simplicial vs supernodal):
+// pulmonary_tree_capped (flops/nnz(L) 72) 209 vs 351; midpoint-subdivided cerebral tree (117)
+// 651 vs 492; fertility (124) 139 vs 82; subdivided pulmonary, 878k triangles (142) 2326 vs 1517;
+// subdivided aortic arch (148) 612 vs 384. CHOLMOD's own switch is the same ratio at 40.
 #include "geometry/geodesic/cholmod_supernodal.h"
 
 #include <Eigen/SparseCholesky>
@@ -48,7 +50,7 @@ enum class FillOrdering {
 const char* to_string(FillOrdering ordering);
 FillOrdering parse_fill_ordering(const std::string& name);
 
-inline constexpr double kSupernodalFlopsPerEntry = 200.0;
+inline constexpr double kSupernodalFlopsPerEntry = 100.0;
 inline constexpr double kSupernodalEntriesPerColumn = 60.0;
 /// Dissection costs ~130 ns per stored entry of A here and saves ~40–60% of a grid's flops
 /// (≈ 2.5e10 per second and factorization); below this many AMD flops per entry it cannot pay

@@ -59,7 +59,7 @@ void Parameterization::update_features() {
         for (Eigen::Index v = 0; v < u.size(); ++v) {
             u[v] = U[c.to_global(int(v))];
         }
-        const UFeatures f = extract_u_features(c.part, u);
+        const UFeatures f = extract_u_features(c.part, u, c.solver->principal_curvature());
         for (int v : f.endpoints) {
             feature_endpoints.push_back(c.to_global(v));
         }
@@ -130,10 +130,12 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
     auto shared = std::make_shared<Parameterization::Shared>();
     shared->F = mesh.F;
     shared->vertex_count = n;
-    const Topology topology(mesh.F, n); // throws InvalidInput for bad indices
-    const int count = topology.component_count();
-    shared->vertex_component = topology.vertex_components();
-    const Eigen::VectorXi& fcomp = topology.face_components();
+    // Freed before the factorizations (which set the peak memory: ~75 MB at 878k triangles);
+    // root detection on a one-component mesh takes it instead of building its own.
+    auto topology = std::make_unique<const Topology>(mesh.F, n); // throws for bad indices
+    const int count = topology->component_count();
+    shared->vertex_component = topology->vertex_components();
+    const Eigen::VectorXi& fcomp = topology->face_components();
     shared->to_part.assign(std::size_t(n), -1);
     shared->components.resize(std::size_t(count));
     if (count == 1) {
@@ -187,7 +189,9 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
             source = "user";
         } else {
             report("root detection", base);
-            const RootDetection detection = detect_root(comp.part, options.root_detection);
+            const RootDetection detection =
+                count == 1 ? detect_root(comp.part, *topology, options.root_detection)
+                           : detect_root(comp.part, options.root_detection);
             p.timings.contraction += detection.timings.contraction_ms;
             p.timings.sphere_test += detection.timings.sphere_test_ms;
             p.timings.root_curvature += detection.timings.curvature_ms;
@@ -226,6 +230,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
                 p.source_set.push_back(comp.to_global(v));
             }
         }
+        topology.reset();
         report("factorizing", base + 0.45f * span);
         UOptions u_options = options.u;
         u_options.heat.source_set = source_set;

@@ -73,6 +73,10 @@ public:
     [[nodiscard]] const HeatGeodesicSolver& geodesic() const { return *heat_; }
     [[nodiscard]] const Eigen::MatrixX3d& min_curvature_directions() const { return C_; }
     [[nodiscard]] const Eigen::VectorXd& mean_curvature() const { return mean_curvature_; }
+    /// Per vertex max(|κ_min|, |κ_max|) (1/r on a tube): the tube size extract_u_features takes.
+    [[nodiscard]] const Eigen::VectorXd& principal_curvature() const {
+        return principal_curvature_;
+    }
 
 private:
     /// steer_to_source's radius for a source with distance G (direction_field.h).
