@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::Success& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
+        // Bad usage is one `ramus: error:` line too (DESIGN.md), not CLI11's two-line message.
+        std::fprintf(stderr, "ramus: error: %s (see --help)\n", e.what());
         return 2;
     }
     // Exit codes (DESIGN.md): 0 success, 1 bad input or failed work, 2 bad usage. Option values

@@ -215,6 +215,37 @@ TEST_F(ParamCli, ReportNamesTheUserRootWithAllComponents) {
     EXPECT_GE(root, 0);
 }
 
+// DESIGN.md: long work prints progress to stderr when it is a terminal, nothing extra when not.
+TEST_F(ParamCli, ProgressLineOnlyOnATerminal) {
+    const std::string args =
+        "param " + (dir_ / "tube.ply").string() + " --root 0 --out " + (dir_ / "out.ply").string();
+    const test::RamusOutcome piped = test::run_ramus(args);
+    EXPECT_EQ(piped.exit_code, 0);
+    EXPECT_EQ(piped.stderr_text, "");
+    // script(1) runs the command on a pseudo-terminal and copies what it writes.
+    const std::string cmd =
+        "script -qec '" + (test::binary_dir() / "ramus").string() + " " + args + "' /dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    std::array<char, 4096> buf{};
+    for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) {
+        out.append(buf.data(), n);
+    }
+    EXPECT_EQ(pclose(pipe), 0);
+    // One line redrawn in place (carriage return, erase, stage, percent, elapsed) and erased at
+    // the end: no newline, the stages in order.
+    EXPECT_EQ(out.rfind("\r\033[Kramus: param: reading   0% ", 0), 0u) << out;
+    const std::size_t factorizing = out.find("ramus: param: factorizing "),
+                      features = out.find("ramus: param: features ");
+    EXPECT_NE(factorizing, std::string::npos) << out;
+    EXPECT_NE(features, std::string::npos) << out;
+    EXPECT_LT(factorizing, features);
+    EXPECT_EQ(out.find('\n'), std::string::npos) << out;
+    ASSERT_GE(out.size(), 4u);
+    EXPECT_EQ(out.substr(out.size() - 4), "\r\033[K") << out;
+}
+
 TEST_F(ParamCli, BadRootIsOneErrorLine) {
     EXPECT_EQ(run_ramus("param " + (dir_ / "tube.ply").string() + " --root 999999999"), 1);
     // A malformed option value is bad usage (2); a vertex the mesh lacks is bad input (1).

@@ -4,6 +4,10 @@
 // that process; a new source on an already factored mesh (UCoordinateSolver::solve); peak resident
 // memory (getrusage); then, once, root detection (contraction, sphere test, clustering, curvature)
 // and the U features (`--root-detection off` skips them).
+// `ramus bench geometry --scale MESH [--levels 0,1,2] [--csv FILE] [--plot FILE.svg]`: the scale
+// curve of `ramus param` — MESH midpoint-subdivided per level (4× the triangles each), each size
+// written as a binary PLY and run through the param pipeline in a fresh process: per-stage times,
+// a new source's cost and peak resident memory per size (table, CSV, log-log SVG).
 // Besides files, MESH may be `torus:NUxNV` (a torus grid, 2·NU·NV triangles), `cylinder:NUxNV`
 // (an open cylinder grid with square cells and two boundary loops, 2·NU·NV triangles) or `tree:T`
 // (the generated Y tube tree with about T triangles). Without MESH: the real meshes in
@@ -12,13 +16,17 @@
 
 #include "geometry/error.h"
 #include "geometry/io/read_mesh.h"
+#include "geometry/io/write_mesh.h"
 #include "geometry/mesh/clean.h"
+#include "geometry/mesh/subdivide.h"
 #include "geometry/param/parameterize.h"
 #include "geometry/param/u_coordinate.h"
 #include "geometry/shapes/primitives.h"
 #include "geometry/shapes/tube_tree.h"
 #include "tools/app/bench_root_detection.h"
 #include "tools/app/param_report.h"
+#include "tools/app/progress_line.h"
+#include "tools/app/svg_plot.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +35,7 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -50,7 +59,11 @@ struct BenchArgs {
     std::string backend = "automatic";
     std::string ordering = "automatic";
     bool root_detection = true;
-    std::string child; // internal: run one mesh and print a JSON line
+    std::string scale; // --scale MESH: the scale curve of `ramus param`
+    std::vector<int> levels{0, 1, 2};
+    std::string csv, plot;        // --scale's outputs
+    std::string child;            // internal: run one mesh and print a JSON line
+    std::string child_kind = "u"; // internal: "u" (the U pipeline) or "param" (as `ramus param`)
 };
 
 // CPU time of the whole process (all threads), ms: on a shared, loaded machine this is the
@@ -232,6 +245,44 @@ int run_child(const BenchArgs& args) {
     return 0;
 }
 
+// One mesh file through `ramus param`'s pipeline (run_param: read, clean, automatic root, U,
+// features) in this fresh process, then new sources on its factorizations.
+int run_param_child(const BenchArgs& args) {
+    prepare_heap(param_heap_bytes(args.child));
+    ParamRequest request;
+    request.mesh = args.child;
+    request.options.heat.backend = geometry::parse_ldlt_backend(args.backend);
+    request.options.heat.ordering = geometry::parse_fill_ordering(args.ordering);
+    const ParamResult r = run_param(request);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::vector<double> again;
+    const Eigen::Index n = r.mesh.V.rows();
+    for (int i = 0; i < std::max(3, args.repeats); ++i) {
+        const int s = static_cast<int>((static_cast<long long>(i + 1) * 7919) % n);
+        again.push_back(r.param.reroot(s, false).timings.total);
+    }
+    const geometry::ParameterizeTimings& t = r.param.timings;
+    const nlohmann::json out = {{"mesh", args.child},
+                                {"vertices", n},
+                                {"triangles", r.mesh.F.rows()},
+                                {"stages",
+                                 {{"load", r.load_ms},
+                                  {"root_proxy", t.root_proxy},
+                                  {"contraction", t.contraction},
+                                  {"sphere_test", t.sphere_test},
+                                  {"geodesic", t.geodesic},
+                                  {"curvature", t.curvature},
+                                  {"field", t.field},
+                                  {"poisson", t.poisson},
+                                  {"features", t.features},
+                                  {"total", r.total_ms}}},
+                                {"new_source_ms", median(again)},
+                                {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
+    std::printf("%s\n", out.dump().c_str());
+    return 0;
+}
+
 // Runs `self bench geometry --child SPEC --repeats N`, returns its stdout.
 std::string run_in_child(const std::string& spec, const BenchArgs& args) {
     int fds[2];
@@ -249,7 +300,8 @@ std::string run_in_child(const std::string& spec, const BenchArgs& args) {
         const std::string reps = std::to_string(args.repeats);
         execl("/proc/self/exe", "ramus", "bench", "geometry", "--child", spec.c_str(), "--repeats",
               reps.c_str(), "--backend", args.backend.c_str(), "--ordering", args.ordering.c_str(),
-              "--root-detection", args.root_detection ? "on" : "off", static_cast<char*>(nullptr));
+              "--root-detection", args.root_detection ? "on" : "off", "--child-kind",
+              args.child_kind.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(fds[1]);
@@ -294,9 +346,121 @@ std::vector<std::string> default_meshes() {
     return {};
 }
 
+// The stages of the scale curve, as the report's timings_ms names them.
+constexpr const char* kScaleStages[] = {"load",     "root_proxy", "contraction", "sphere_test",
+                                        "geodesic", "curvature",  "field",       "poisson",
+                                        "features", "total"};
+
+// `--scale MESH`: the mesh midpoint-subdivided per level (0 = as given), each written as a binary
+// PLY and run through `ramus param`'s pipeline in a fresh process, so every size pays what a
+// user's run pays (reading the file included).
+int run_scale(const BenchArgs& args, ProgressLine& progress) {
+    geometry::Mesh mesh = geometry::read_mesh(args.scale);
+    geometry::clean_mesh(mesh);
+    mesh.vertex_fields.clear();
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("ramus_scale_" + std::to_string(static_cast<long>(getpid())));
+    std::filesystem::create_directories(dir);
+    struct RemoveDir {
+        std::filesystem::path path;
+        ~RemoveDir() {
+            std::error_code ec;
+            std::filesystem::remove_all(path, ec);
+        }
+    } remove_dir{dir};
+    const std::string name = std::filesystem::path(args.scale).stem().string();
+    std::printf("scale curve of `ramus param` on %s, midpoint-subdivided (ms; MiB = peak resident "
+                "memory; newsrc = a new source on the kept factorizations)\n",
+                name.c_str());
+    std::printf("%5s %9s |", "level", "tris");
+    for (const char* stage : kScaleStages) {
+        std::printf(" %8.8s", stage);
+    }
+    std::printf(" | %7s %6s\n", "newsrc", "MiB");
+    std::vector<nlohmann::json> rows;
+    int failures = 0, level = 0;
+    BenchArgs child_args = args;
+    child_args.child_kind = "param";
+    for (std::size_t i = 0; i < args.levels.size(); ++i) {
+        progress.update("level " + std::to_string(args.levels[i]) + " (" + std::to_string(i + 1) +
+                            "/" + std::to_string(args.levels.size()) + ")",
+                        double(i) / double(args.levels.size()));
+        mesh = geometry::subdivide_midpoint(mesh, args.levels[i] - level);
+        level = args.levels[i];
+        const auto file = dir / ("level" + std::to_string(level) + ".ply");
+        geometry::write_mesh(file, mesh);
+        const std::string text = run_in_child(file.string(), child_args);
+        std::filesystem::remove(file);
+        nlohmann::json j;
+        try {
+            j = nlohmann::json::parse(text);
+        } catch (const std::exception&) {
+            std::printf("%5d failed (see stderr)\n", level);
+            ++failures;
+            continue;
+        }
+        j["level"] = level;
+        std::printf("%5d %9ld |", level, j["triangles"].get<long>());
+        for (const char* stage : kScaleStages) {
+            std::printf(" %8.1f", j["stages"][stage].get<double>());
+        }
+        std::printf(" | %7.1f %6.0f\n", j["new_source_ms"].get<double>(),
+                    j["peak_rss_mib"].get<double>());
+        std::fflush(stdout);
+        rows.push_back(std::move(j));
+    }
+    if (!args.csv.empty()) {
+        std::ofstream csv(args.csv);
+        csv << "mesh,level,vertices,triangles";
+        for (const char* stage : kScaleStages) {
+            csv << "," << stage << "_ms";
+        }
+        csv << ",new_source_ms,peak_rss_mib\n";
+        for (const nlohmann::json& j : rows) {
+            csv << name << "," << j["level"].get<int>() << "," << j["vertices"].get<long>() << ","
+                << j["triangles"].get<long>();
+            for (const char* stage : kScaleStages) {
+                csv << "," << j["stages"][stage].get<double>();
+            }
+            csv << "," << j["new_source_ms"].get<double>() << "," << j["peak_rss_mib"].get<double>()
+                << "\n";
+        }
+        if (!csv) {
+            throw geometry::IoError("cannot write " + args.csv);
+        }
+    }
+    if (!args.plot.empty()) {
+        SvgPlot plot;
+        plot.title = "ramus param on " + name + " (midpoint-subdivided), per stage";
+        plot.x_label = "triangles";
+        plot.y_label = "ms";
+        plot.log_x = plot.log_y = true;
+        for (const char* stage : kScaleStages) {
+            PlotSeries series{stage, {}};
+            for (const nlohmann::json& j : rows) {
+                series.points.push_back(
+                    {j["triangles"].get<double>(), j["stages"][stage].get<double>()});
+            }
+            plot.series.push_back(std::move(series));
+        }
+        PlotSeries newsrc{"new source", {}};
+        for (const nlohmann::json& j : rows) {
+            newsrc.points.push_back(
+                {j["triangles"].get<double>(), j["new_source_ms"].get<double>()});
+        }
+        plot.series.push_back(std::move(newsrc));
+        write_svg(args.plot, plot);
+    }
+    return failures == 0 ? 0 : 1;
+}
+
 int run_bench(const BenchArgs& args) {
     if (!args.child.empty()) {
-        return run_child(args);
+        return args.child_kind == "param" ? run_param_child(args) : run_child(args);
+    }
+    ProgressLine progress("bench geometry");
+    if (!args.scale.empty()) {
+        return run_scale(args, progress);
     }
     // A bad name fails before any child runs.
     (void)geometry::parse_ldlt_backend(args.backend);
@@ -312,7 +476,11 @@ int run_bench(const BenchArgs& args) {
                 "field", "pois", "total", "cpu", "newsrc", "MiB1", "MiB");
     std::vector<nlohmann::json> rows;
     int failures = 0;
-    for (const std::string& spec : meshes) {
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        const std::string& spec = meshes[i];
+        progress.update(std::filesystem::path(spec).filename().string() + " (" +
+                            std::to_string(i + 1) + "/" + std::to_string(meshes.size()) + ")",
+                        double(i) / double(meshes.size()));
         const std::string text = run_in_child(spec, args);
         nlohmann::json j;
         try {
@@ -342,6 +510,7 @@ int run_bench(const BenchArgs& args) {
         j["name"] = name.substr(0, 26);
         rows.push_back(j);
     }
+    progress.finish();
     std::printf(
         "\nsetup and new source, ms (warm medians; newsrc = heat + normalize + phi + field + "
         "poisson)\n");
@@ -419,10 +588,29 @@ void add_bench_geometry_command(CLI::App& bench, CommandRun& run) {
     sub->add_option("--root-detection", args->root_detection,
                     "also time root detection (contraction, sphere test) and U features: on|off")
         ->capture_default_str();
+    sub->add_option("--scale", args->scale,
+                    "the scale curve of `ramus param` on MESH midpoint-subdivided per --levels: "
+                    "per-stage times, peak memory, new-source cost (fresh process per size)");
+    sub->add_option("--levels", args->levels, "subdivision levels for --scale")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::Range(0, 4));
+    sub->add_option("--csv", args->csv, "--scale: write the curve as CSV");
+    sub->add_option("--plot", args->plot, "--scale: write the curve as an SVG plot (log-log)");
     sub->add_option("--child", args->child, "internal: benchmark one mesh in this process")
         ->group("");
+    sub->add_option("--child-kind", args->child_kind, "internal: u | param")->group("");
     sub->callback([&run, args] {
         run = [args] {
+            if (!args->scale.empty() && !args->meshes.empty()) {
+                throw std::invalid_argument("--scale takes the mesh itself; give no other meshes");
+            }
+            if (args->scale.empty() && (!args->csv.empty() || !args->plot.empty())) {
+                throw std::invalid_argument("--csv and --plot are outputs of --scale");
+            }
+            std::sort(args->levels.begin(), args->levels.end());
+            args->levels.erase(std::unique(args->levels.begin(), args->levels.end()),
+                               args->levels.end());
             return run_bench(*args);
         };
     });

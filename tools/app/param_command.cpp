@@ -7,6 +7,7 @@
 #include "geometry/io/write_mesh.h"
 #include "tools/app/output_files.h"
 #include "tools/app/param_report.h"
+#include "tools/app/progress_line.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -53,13 +54,11 @@ int run_param_command(const ParamArgs& args) {
         throw std::invalid_argument("--component must be 'largest' or 'all'");
     }
     request.options.smoothing_iterations = args.smoothing;
-    // ~2 KiB per triangle covers the factorizations and temporaries of the pipeline.
-    const auto file_size = std::filesystem::exists(args.mesh)
-                               ? std::filesystem::file_size(args.mesh)
-                               : std::uintmax_t{0};
-    prepare_heap(static_cast<std::size_t>(std::min<std::uintmax_t>(file_size * 128, 4ull << 30)));
-
-    const ParamResult result = run_param(request);
+    prepare_heap(param_heap_bytes(args.mesh));
+    ProgressLine progress("param");
+    const ParamResult result = run_param(
+        request, [&](std::string_view stage, float fraction) { progress.update(stage, fraction); });
+    progress.finish();
     if (args.verbose) {
         std::fprintf(stderr, "%s\n", result.clean.to_string().c_str());
         const geometry::ParameterizeTimings& t = result.param.timings;

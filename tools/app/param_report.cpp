@@ -4,6 +4,7 @@
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <limits>
@@ -52,10 +53,23 @@ void prepare_heap(std::size_t expected_bytes) {
     }
 }
 
-ParamResult run_param(const ParamRequest& request) {
+std::size_t param_heap_bytes(const std::filesystem::path& mesh) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(mesh, ec);
+    return ec ? 0 : static_cast<std::size_t>(std::min<std::uintmax_t>(size * 128, 4ull << 30));
+}
+
+ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeProgress& progress) {
     const auto t_start = Clock::now();
+    auto report = [&](std::string_view stage, float fraction) {
+        if (progress) {
+            progress(stage, fraction);
+        }
+    };
     ParamResult r;
+    report("reading", 0.0f);
     r.mesh = geometry::read_mesh(request.mesh);
+    report("cleaning", 0.5f * kLoadShare);
     const long input_vertices = static_cast<long>(r.mesh.V.rows());
     geometry::CleanOptions clean_options;
     clean_options.components = request.components;
@@ -82,7 +96,9 @@ ParamResult run_param(const ParamRequest& request) {
         }
         options.root = cleaned;
     }
-    r.param = geometry::parameterize(r.mesh, options);
+    r.param = geometry::parameterize(r.mesh, options, [&](std::string_view stage, float f) {
+        report(stage, kLoadShare + (1.0f - kLoadShare) * f);
+    });
     r.total_ms = ms_since(t_start);
     return r;
 }

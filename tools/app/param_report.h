@@ -23,6 +23,9 @@ namespace ramus::app {
 /// Call once, early, before the big allocations. `expected_bytes`: a size to pre-reserve with
 /// MADV_HUGEPAGE (0 = only the mallopt settings).
 void prepare_heap(std::size_t expected_bytes);
+/// What `ramus param` reserves for a mesh file (prepare_heap): ~2 KiB per triangle covers the
+/// factorizations and temporaries of the pipeline (a binary PLY holds ~16 B per triangle).
+std::size_t param_heap_bytes(const std::filesystem::path& mesh);
 
 struct ParamRequest {
     std::filesystem::path mesh;
@@ -44,7 +47,11 @@ struct ParamResult {
 
 /// Runs the pipeline. Throws geometry errors (IoError, InvalidInput, ...) with one-line messages;
 /// std::invalid_argument for a root out of range or removed by cleaning.
-ParamResult run_param(const ParamRequest& request);
+/// `progress` (optional) gets the stage and the fraction done: reading and cleaning the mesh take
+/// the first kLoadShare of it, parameterize the rest.
+ParamResult run_param(const ParamRequest& request,
+                      const geometry::ParameterizeProgress& progress = {});
+inline constexpr float kLoadShare = 0.1f;
 
 /// The report object of DESIGN.md plus a "cleaning" section (counts of what clean_mesh did).
 nlohmann::json param_report_json(const ParamResult& result);

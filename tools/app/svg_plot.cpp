@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace ramus::app {
@@ -17,34 +18,79 @@ using svg::nice_step;
 
 } // namespace
 
+// One axis: a linear one from 0 to a nice value above the largest, or a logarithmic one over
+// the decades that hold the values.
+struct Axis {
+    bool log = false;
+    double lo = 0.0, hi = 1.0, step = 1.0;
+
+    Axis(bool logarithmic, const std::vector<double>& values) : log(logarithmic) {
+        double vmin = std::numeric_limits<double>::infinity(), vmax = 0.0;
+        for (const double v : values) {
+            if (std::isfinite(v) && (!log || v > 0.0)) {
+                vmin = std::min(vmin, v);
+                vmax = std::max(vmax, v);
+            }
+        }
+        if (log) {
+            if (!(vmax > 0.0)) {
+                vmin = 1.0;
+                vmax = 10.0;
+            }
+            lo = std::pow(10.0, std::floor(std::log10(vmin)));
+            hi = std::pow(10.0, std::ceil(std::log10(vmax)));
+            if (!(hi > lo)) {
+                hi = lo * 10.0;
+            }
+            return;
+        }
+        hi = vmax > 0.0 ? vmax : 1.0;
+        step = nice_step(hi, 6);
+        hi = std::ceil(hi / step * 1.02) * step;
+    }
+    [[nodiscard]] bool shows(double v) const { return std::isfinite(v) && (!log || v > 0.0); }
+    /// v's place along the axis, 0 at its start and 1 at its end.
+    [[nodiscard]] double at(double v) const {
+        return log ? std::log10(v / lo) / std::log10(hi / lo) : v / hi;
+    }
+    [[nodiscard]] std::vector<double> ticks() const {
+        std::vector<double> out;
+        if (log) {
+            for (double t = lo; t <= hi * (1.0 + 1e-9); t *= 10.0) {
+                out.push_back(t);
+            }
+        } else {
+            for (double t = 0.0; t <= hi + 1e-9; t += step) {
+                out.push_back(t);
+            }
+        }
+        return out;
+    }
+};
+
 std::string render_svg(const SvgPlot& plot) {
     const double W = 800, H = 500, left = 70, right = 170, top = 40, bottom = 60;
-    double xmax = 0.0, ymax = 0.0;
+    std::vector<double> xs_seen, ys_seen;
     for (const auto& s : plot.series) {
         for (const auto& p : s.points) {
-            xmax = std::max(xmax, p.x);
-            ymax = std::max(ymax, p.y);
+            xs_seen.push_back(p.x);
+            ys_seen.push_back(p.y);
         }
     }
     for (const auto& r : plot.references) {
-        xmax = std::max(xmax, r.point.x);
-        ymax = std::max(ymax, r.point.y);
+        xs_seen.push_back(r.point.x);
+        ys_seen.push_back(r.point.y);
     }
-    if (!(xmax > 0.0)) {
-        xmax = 1.0;
-    }
-    if (!(ymax > 0.0)) {
-        ymax = 1.0;
-    }
-    const double xs = nice_step(xmax, 6), ys = nice_step(ymax, 6);
-    xmax = std::ceil(xmax / xs * 1.02) * xs;
-    ymax = std::ceil(ymax / ys * 1.02) * ys;
+    const Axis ax(plot.log_x, xs_seen), ay(plot.log_y, ys_seen);
     const double pw = W - left - right, ph = H - top - bottom;
     auto X = [&](double x) {
-        return left + x / xmax * pw;
+        return left + ax.at(x) * pw;
     };
     auto Y = [&](double y) {
-        return top + ph - y / ymax * ph;
+        return top + ph - ay.at(y) * ph;
+    };
+    auto shown = [&](const PlotPoint& p) {
+        return ax.shows(p.x) && ay.shows(p.y);
     };
     static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                                    "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
@@ -57,13 +103,13 @@ std::string render_svg(const SvgPlot& plot) {
          "\" y=\"22\" text-anchor=\"middle\" "
          "font-size=\"15\">" +
          escape(plot.title) + "</text>\n";
-    for (double x = 0.0; x <= xmax + 1e-9; x += xs) {
+    for (const double x : ax.ticks()) {
         o += "<line x1=\"" + fmt("%.1f", X(x)) + "\" y1=\"" + fmt("%.1f", top) + "\" x2=\"" +
              fmt("%.1f", X(x)) + "\" y2=\"" + fmt("%.1f", top + ph) + "\" stroke=\"#e0e0e0\"/>\n";
         o += "<text x=\"" + fmt("%.1f", X(x)) + "\" y=\"" + fmt("%.1f", top + ph + 16) +
              "\" text-anchor=\"middle\">" + fmt("%g", x) + "</text>\n";
     }
-    for (double y = 0.0; y <= ymax + 1e-9; y += ys) {
+    for (const double y : ay.ticks()) {
         o += "<line x1=\"" + fmt("%.1f", left) + "\" y1=\"" + fmt("%.1f", Y(y)) + "\" x2=\"" +
              fmt("%.1f", left + pw) + "\" y2=\"" + fmt("%.1f", Y(y)) + "\" stroke=\"#e0e0e0\"/>\n";
         o += "<text x=\"" + fmt("%.1f", left - 6) + "\" y=\"" + fmt("%.1f", Y(y) + 4) +
@@ -82,11 +128,17 @@ std::string render_svg(const SvgPlot& plot) {
         const char* c = colors[i % 8];
         std::string pts;
         for (const auto& p : s.points) {
+            if (!shown(p)) {
+                continue;
+            }
             pts += fmt("%.1f", X(p.x)) + "," + fmt("%.1f", Y(p.y)) + " ";
         }
         o += "<polyline fill=\"none\" stroke=\"" + std::string(c) +
              "\" stroke-width=\"2\" points=\"" + pts + "\"/>\n";
         for (const auto& p : s.points) {
+            if (!shown(p)) {
+                continue;
+            }
             o += "<circle cx=\"" + fmt("%.1f", X(p.x)) + "\" cy=\"" + fmt("%.1f", Y(p.y)) +
                  "\" r=\"3.5\" fill=\"" + c + "\"/>\n";
         }
@@ -98,6 +150,9 @@ std::string render_svg(const SvgPlot& plot) {
         legend_y += 20;
     }
     for (const auto& r : plot.references) {
+        if (!shown(r.point)) {
+            continue;
+        }
         const double x = X(r.point.x), y = Y(r.point.y);
         o += "<path d=\"M" + fmt("%.1f", x - 5) + "," + fmt("%.1f", y - 5) + " L" +
              fmt("%.1f", x + 5) + "," + fmt("%.1f", y + 5) + " M" + fmt("%.1f", x - 5) + "," +
