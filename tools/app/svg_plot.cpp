@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -93,7 +94,8 @@ std::string render_svg(const SvgPlot& plot) {
         return ax.shows(p.x) && ay.shows(p.y);
     };
     static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                   "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+                                   "#ff7f0e", "#8c564b", "#e377c2", "#17becf",
+                                   "#7f7f7f", "#bcbd22", "#000000", "#aec7e8"};
 
     std::string o;
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"800\" height=\"500\" "
@@ -125,7 +127,7 @@ std::string render_svg(const SvgPlot& plot) {
     double legend_y = top + 10;
     for (std::size_t i = 0; i < plot.series.size(); ++i) {
         const auto& s = plot.series[i];
-        const char* c = colors[i % 8];
+        const char* c = colors[i % std::size(colors)];
         std::string pts;
         for (const auto& p : s.points) {
             if (!shown(p)) {
