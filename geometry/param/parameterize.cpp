@@ -83,6 +83,20 @@ void Parameterization::update_features() {
     timings.features = ms_since(t0);
 }
 
+VesselTree Parameterization::vessel_tree(const Mesh& mesh, const VesselTreeOptions& options) const {
+    if (!shared_ || mesh.V.rows() != shared_->vertex_count || mesh.F.rows() != shared_->F.rows()) {
+        throw InvalidInput("vessel tree: the mesh is not the one parameterized");
+    }
+    Eigen::VectorXd curvature(shared_->vertex_count);
+    for (const Component& c : shared_->components) {
+        const Eigen::VectorXd& k = c.solver->principal_curvature();
+        for (Eigen::Index v = 0; v < k.size(); ++v) {
+            curvature[c.to_global(int(v))] = k[v];
+        }
+    }
+    return extract_vessel_tree(mesh, U, roots, source_set, curvature, options);
+}
+
 Parameterization Parameterization::reroot(int vertex, bool features) const {
     const auto t0 = Clock::now();
     const int c = component_of(vertex);

@@ -22,6 +22,7 @@
 // consistently and outwardly oriented, manifold).
 #include "geometry/features/root_detection.h"
 #include "geometry/features/u_critical_points.h"
+#include "geometry/features/vessel_tree.h"
 #include "geometry/io/write_mesh.h" // Feature codes
 #include "geometry/mesh/mesh.h"
 #include "geometry/param/u_coordinate.h"
@@ -94,6 +95,10 @@ public:
     [[nodiscard]] int component_of(int vertex) const;
     /// The kept solver of a component (factorizations, curvature; e.g. for its timings).
     [[nodiscard]] const UCoordinateSolver& solver(int component) const;
+    /// The vessel tree from the current U (geometry/features/vessel_tree.h) on `mesh`, the mesh
+    /// parameterized (its curvature is the solvers'; InvalidInput for another vertex count).
+    [[nodiscard]] VesselTree vessel_tree(const Mesh& mesh,
+                                         const VesselTreeOptions& options = {}) const;
 
 private:
     friend Parameterization parameterize(const Mesh&, const ParameterizeOptions&,

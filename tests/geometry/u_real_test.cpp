@@ -10,6 +10,7 @@
 #include "tests/support/shared_data.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -97,6 +98,10 @@ INSTANTIATE_TEST_SUITE_P(
 struct EndCase {
     const char* name;
     double min_matched; // fraction of root detection's ends matched (0.9 = the goal)
+    // The vessel tree's end nodes against the same ends (issue 16): recall and precision as
+    // measured (1.0 where every end is found; coronary_tree_closed misses the same capped stub as
+    // the U end-points, pulmonary 45 of 46), so a regression fails.
+    double min_tree_recall = 0.0, min_tree_precision = 0.0;
 };
 
 class UEndsRealMesh : public ::testing::TestWithParam<EndCase> {};
@@ -121,32 +126,39 @@ TEST_P(UEndsRealMesh, UEndPointsMatchRootDetectionEnds) {
             ends.push_back(e);
         }
     }
-    struct Candidate {
-        double distance;
-        std::size_t end, u_end;
-    };
-    std::vector<Candidate> candidates;
-    for (std::size_t i = 0; i < ends.size(); ++i) {
-        for (std::size_t j = 0; j < p.feature_endpoints.size(); ++j) {
-            const int a = ends[i], b = p.feature_endpoints[j];
-            const int loop = loop_of[static_cast<std::size_t>(a)];
-            const bool same_loop = loop >= 0 && loop == loop_of[static_cast<std::size_t>(b)];
-            const double d = same_loop ? 0.0 : (mesh.V.row(a) - mesh.V.row(b)).norm();
-            if (d <= limit) {
-                candidates.push_back({d, i, j});
+    // One to one, nearest first: `found` vertices matching root detection's ends.
+    auto match = [&](const std::vector<int>& found, std::vector<char>& end_used) {
+        struct Candidate {
+            double distance;
+            std::size_t end, found;
+        };
+        std::vector<Candidate> candidates;
+        for (std::size_t i = 0; i < ends.size(); ++i) {
+            for (std::size_t j = 0; j < found.size(); ++j) {
+                const int a = ends[i], b = found[j];
+                const int loop = loop_of[static_cast<std::size_t>(a)];
+                const bool same_loop = loop >= 0 && loop == loop_of[static_cast<std::size_t>(b)];
+                const double d = same_loop ? 0.0 : (mesh.V.row(a) - mesh.V.row(b)).norm();
+                if (d <= limit) {
+                    candidates.push_back({d, i, j});
+                }
             }
         }
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
-    std::vector<char> end_used(ends.size(), 0), u_used(p.feature_endpoints.size(), 0);
-    int matched = 0;
-    for (const Candidate& m : candidates) {
-        if (!end_used[m.end] && !u_used[m.u_end]) {
-            end_used[m.end] = u_used[m.u_end] = 1;
-            ++matched;
+        std::sort(candidates.begin(), candidates.end(),
+                  [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+        end_used.assign(ends.size(), 0);
+        std::vector<char> found_used(found.size(), 0);
+        int matched = 0;
+        for (const Candidate& m : candidates) {
+            if (!end_used[m.end] && !found_used[m.found]) {
+                end_used[m.end] = found_used[m.found] = 1;
+                ++matched;
+            }
         }
-    }
+        return matched;
+    };
+    std::vector<char> end_used;
+    const int matched = match(p.feature_endpoints, end_used);
     std::printf("[u-ends] %s: %d of %zu root-detection ends matched by a U end-point (%zu U "
                 "end-points, %zu unmatched)\n",
                 c.name, matched, ends.size(), p.feature_endpoints.size(),
@@ -159,17 +171,51 @@ TEST_P(UEndsRealMesh, UEndPointsMatchRootDetectionEnds) {
     }
     ASSERT_FALSE(ends.empty());
     EXPECT_GE(double(matched), c.min_matched * double(ends.size()));
+
+    // The vessel tree from U (issue 16) on the same parameterization: its end nodes against
+    // root detection's ends, by the same rule.
+    const auto t0 = std::chrono::steady_clock::now();
+    const VesselTree tree = p.vessel_tree(mesh);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<int> tree_ends;
+    double centerline_length = 0.0;
+    for (const VesselNode& node : tree.nodes) {
+        if (node.kind == VesselNodeKind::end) {
+            tree_ends.push_back(node.vertex);
+        }
+    }
+    for (const VesselBranch& b : tree.branches) {
+        centerline_length += b.length;
+    }
+    std::vector<char> tree_used;
+    const int tree_matched = match(tree_ends, tree_used);
+    const double recall = double(tree_matched) / double(ends.size());
+    const double precision =
+        tree_ends.empty() ? 0.0 : double(tree_matched) / double(tree_ends.size());
+    std::printf("[tree] %s: %zu nodes (%d junctions, %d ends), %zu branches, centre lines %.4g, "
+                "%.1f ms; ends vs root detection: recall %.3f precision %.3f\n",
+                c.name, tree.nodes.size(), tree.count(VesselNodeKind::junction),
+                tree.count(VesselNodeKind::end), tree.branches.size(), centerline_length, ms,
+                recall, precision);
+    EXPECT_GE(recall, c.min_tree_recall);
+    EXPECT_GE(precision, c.min_tree_precision);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RealMeshes, UEndsRealMesh,
-    ::testing::Values(EndCase{"aorta_bifurcation_closed", 0.9},
-                      EndCase{"aorta_bifurcation_open", 0.9}, EndCase{"aortic_arch_open", 0.9},
-                      EndCase{"carotid_bifurcation_open", 0.9}, EndCase{"cerebral_tree_open", 0.9},
-                      EndCase{"coronary_aneurysms_capped", 0.9},
-                      EndCase{"coronary_tree_closed", 0.875}, EndCase{"fertility", 0.0},
-                      EndCase{"octopus", 0.9}, EndCase{"pulmonary_tree_capped", 0.9}),
-    [](const ::testing::TestParamInfo<EndCase>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(RealMeshes, UEndsRealMesh,
+                         ::testing::Values(EndCase{"aorta_bifurcation_closed", 0.9, 1.0, 1.0},
+                                           EndCase{"aorta_bifurcation_open", 0.9, 1.0, 1.0},
+                                           EndCase{"aortic_arch_open", 0.9, 1.0, 1.0},
+                                           EndCase{"carotid_bifurcation_open", 0.9, 1.0, 1.0},
+                                           EndCase{"cerebral_tree_open", 0.9, 1.0, 1.0},
+                                           EndCase{"coronary_aneurysms_capped", 0.9, 1.0, 1.0},
+                                           EndCase{"coronary_tree_closed", 0.875, 0.875, 1.0},
+                                           EndCase{"fertility", 0.0, 0.0, 0.0},
+                                           EndCase{"octopus", 0.9, 1.0, 0.875},
+                                           EndCase{"pulmonary_tree_capped", 0.9, 0.97, 1.0}),
+                         [](const ::testing::TestParamInfo<EndCase>& info) {
+                             return std::string(info.param.name);
+                         });
 
 } // namespace
 } // namespace ramus::geometry
