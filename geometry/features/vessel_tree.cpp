@@ -422,6 +422,13 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
             members[static_cast<std::size_t>(tree.branch[v])].push_back(static_cast<int>(v));
         }
     }
+    std::vector<std::vector<int>> faces_of(static_cast<std::size_t>(branch_count));
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+        const int b = tree.branch[mesh.F(f, 0)];
+        if (b >= 0 && tree.branch[mesh.F(f, 1)] == b && tree.branch[mesh.F(f, 2)] == b) {
+            faces_of[static_cast<std::size_t>(b)].push_back(static_cast<int>(f));
+        }
+    }
     struct Slices {
         double u_low = 0.0, u_high = 0.0, thickness = 1.0, median_radius = 0.0;
         std::vector<Eigen::Vector3d> centroid;
@@ -446,35 +453,106 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
         const int count = std::max(
             1, static_cast<int>(std::ceil(span / (options.slice_radii * s.median_radius))));
         s.thickness = span > 0.0 ? span / count : 1.0;
-        std::vector<Eigen::Vector3d> sum(static_cast<std::size_t>(count), Eigen::Vector3d::Zero());
-        std::vector<int> members_in(static_cast<std::size_t>(count), 0);
+        // Each slice's cross-section: the level set of U at the slice's centre on the branch's
+        // faces, a closed curve around the vessel; its length-weighted centroid is the centre-line
+        // point and the curve's mean distance to it the radius (independent of how the vertices
+        // fall into slices). Where the curve misses a slice (a thin end), its vertices' mean.
+        const auto count_u = static_cast<std::size_t>(count);
+        std::vector<Eigen::Vector3d> curve_sum(count_u, Eigen::Vector3d::Zero()),
+            vertex_sum(count_u, Eigen::Vector3d::Zero());
+        std::vector<double> curve_length(count_u, 0.0);
+        std::vector<int> members_in(count_u, 0), rim_crossings(count_u, 0);
+        struct Segment {
+            Eigen::Vector3d mid;
+            double length;
+            std::size_t slice;
+        };
+        std::vector<Segment> segments;
+        for (const int f : faces_of[static_cast<std::size_t>(b)]) {
+            const int a[3] = {mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2)};
+            const double u[3] = {U[a[0]], U[a[1]], U[a[2]]};
+            const double lo = std::min({u[0], u[1], u[2]}), hi = std::max({u[0], u[1], u[2]});
+            if (!(span > 0.0) || !(hi > lo)) {
+                continue;
+            }
+            const int k0 =
+                std::max(0, static_cast<int>(std::ceil((lo - s.u_low) / s.thickness - 0.5)));
+            const int k1 = std::min(
+                count - 1, static_cast<int>(std::floor((hi - s.u_low) / s.thickness - 0.5)));
+            for (int k = k0; k <= k1; ++k) {
+                const double c = s.u_low + (k + 0.5) * s.thickness;
+                if (!(lo < c && c < hi)) {
+                    continue;
+                }
+                Eigen::Vector3d p[2];
+                int found = 0;
+                for (int e = 0; e < 3 && found < 2; ++e) {
+                    const int i0 = e, i1 = (e + 1) % 3;
+                    if ((u[i0] < c) != (u[i1] < c)) {
+                        const int edge_id = topo.face_edges()(f, e);
+                        if (edge_id >= 0 && topo.is_boundary_edge(edge_id)) {
+                            ++rim_crossings[static_cast<std::size_t>(k)];
+                        }
+                        const double t = (c - u[i0]) / (u[i1] - u[i0]);
+                        p[found++] = mesh.V.row(a[i0]).transpose() +
+                                     t * (mesh.V.row(a[i1]) - mesh.V.row(a[i0])).transpose();
+                    }
+                }
+                if (found == 2) {
+                    const double len = (p[1] - p[0]).norm();
+                    const Eigen::Vector3d mid = 0.5 * (p[0] + p[1]);
+                    curve_sum[static_cast<std::size_t>(k)] += len * mid;
+                    curve_length[static_cast<std::size_t>(k)] += len;
+                    segments.push_back({mid, len, static_cast<std::size_t>(k)});
+                }
+            }
+        }
         auto slice_of = [&](int v) {
             const int k =
                 span > 0.0 ? static_cast<int>(std::floor((U[v] - s.u_low) / s.thickness)) : 0;
-            return std::clamp(k, 0, count - 1);
+            return static_cast<std::size_t>(std::clamp(k, 0, count - 1));
         };
         for (const int v : vs) {
-            const int k = slice_of(v);
-            sum[static_cast<std::size_t>(k)] += mesh.V.row(v).transpose();
-            ++members_in[static_cast<std::size_t>(k)];
+            vertex_sum[slice_of(v)] += mesh.V.row(v).transpose();
+            ++members_in[slice_of(v)];
         }
-        std::vector<double> dist(static_cast<std::size_t>(count), 0.0);
+        std::vector<Eigen::Vector3d> centre(count_u);
+        std::vector<char> by_curve(count_u, 0);
+        for (std::size_t k = 0; k < count_u; ++k) {
+            if (curve_length[k] > 0.0) {
+                centre[k] = curve_sum[k] / curve_length[k];
+                by_curve[k] = 1;
+            } else if (members_in[k] > 0) {
+                centre[k] = vertex_sum[k] / members_in[k];
+            }
+        }
+        std::vector<double> dist(count_u, 0.0);
+        for (const Segment& seg : segments) {
+            dist[seg.slice] += seg.length * (seg.mid - centre[seg.slice]).norm();
+        }
         for (const int v : vs) {
-            const int k = slice_of(v);
-            dist[static_cast<std::size_t>(k)] +=
-                (mesh.V.row(v).transpose() -
-                 sum[static_cast<std::size_t>(k)] / members_in[static_cast<std::size_t>(k)])
-                    .norm();
+            const std::size_t k = slice_of(v);
+            if (!by_curve[k]) {
+                dist[k] += (mesh.V.row(v).transpose() - centre[k]).norm();
+            }
         }
-        for (int k = 0; k < count; ++k) {
-            if (members_in[static_cast<std::size_t>(k)] == 0) {
+        // A level set that runs into an open rim (near a clipped end whose rim is no level set
+        // of U) is an arc, not a cross-section: left out while closed ones remain.
+        const bool any_closed = [&] {
+            for (std::size_t k = 0; k < count_u; ++k) {
+                if (by_curve[k] && rim_crossings[k] == 0) {
+                    return true;
+                }
+            }
+            return false;
+        }();
+        for (std::size_t k = 0; k < count_u; ++k) {
+            if ((!by_curve[k] && members_in[k] == 0) || (any_closed && rim_crossings[k] > 0)) {
                 continue;
             }
-            s.centroid.push_back(sum[static_cast<std::size_t>(k)] /
-                                 members_in[static_cast<std::size_t>(k)]);
-            s.radius.push_back(dist[static_cast<std::size_t>(k)] /
-                               members_in[static_cast<std::size_t>(k)]);
-            s.u_centre.push_back(s.u_low + (k + 0.5) * s.thickness);
+            s.centroid.push_back(centre[k]);
+            s.radius.push_back(by_curve[k] ? dist[k] / curve_length[k] : dist[k] / members_in[k]);
+            s.u_centre.push_back(s.u_low + (static_cast<double>(k) + 0.5) * s.thickness);
         }
     }
     // Node positions. Roots: the source set's centroid (when the root is in it), else the root
@@ -502,8 +580,8 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
         if (node.kind == VesselNodeKind::root &&
             std::find(source_set.begin(), source_set.end(), node.vertex) != source_set.end()) {
             node.position = source_centroid;
-        } else if (node.kind == VesselNodeKind::end &&
-                   loop_of[static_cast<std::size_t>(node.vertex)] >= 0) {
+        } else if (loop_of[static_cast<std::size_t>(node.vertex)] >= 0) {
+            // A clipped end (an end, or a root given as one vertex of its rim): the rim's centre.
             node.position = loop_centroid[static_cast<std::size_t>(
                 loop_of[static_cast<std::size_t>(node.vertex)])];
         }
@@ -642,10 +720,18 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
             options.junction_margin_radii * node_radius[static_cast<std::size_t>(br.from)];
         const double trim_to =
             options.junction_margin_radii * node_radius[static_cast<std::size_t>(br.to)];
+        // A root that is one vertex (a user's, a rounded end's): U's first level sets are rings
+        // around that vertex, not cross-sections, for about two radii.
+        const bool vertex_root =
+            from.kind == VesselNodeKind::root &&
+            std::find(source_set.begin(), source_set.end(), from.vertex) == source_set.end();
+        const double trim_root = 2.0 * options.junction_margin_radii * s.median_radius;
         std::vector<std::size_t> kept_slices;
         for (std::size_t k = 0; k < s.centroid.size(); ++k) {
-            const bool near_from = from.kind == VesselNodeKind::junction &&
-                                   (s.centroid[k] - from.position).norm() < trim_from;
+            const double from_distance = (s.centroid[k] - from.position).norm();
+            const bool near_from =
+                (from.kind == VesselNodeKind::junction && from_distance < trim_from) ||
+                (vertex_root && from_distance < trim_root);
             // Below a junction the level sets run on past the branching point up to the crotch
             // (~1–2 radii): those cross-sections are cut too.
             const Eigen::Vector3d& into = into_junction[static_cast<std::size_t>(br.to)];

@@ -17,9 +17,11 @@
 //
 // Branches are the surface patches swept between two nodes: each vertex belongs to the branch its
 // component was growing when the sweep reached it (patches left in pieces by the union are
-// rejoined to the neighbouring branch they touch most). Centre lines: a branch's vertices binned
-// by U into slices slice_radii × its median radius thick; each slice's centroid is a centre-line
-// point and its mean distance to the slice's vertices the radius there. The polyline runs from the
+// rejoined to the neighbouring branch they touch most). Centre lines: a branch's U range cut into
+// slices slice_radii × its median radius thick; at each slice's centre value the level set of U
+// on the branch's faces is a cross-section curve, whose length-weighted centroid is a centre-line
+// point and whose mean distance to it the radius there (curves that run into an open rim are
+// arcs, not cross-sections, and are left out). The polyline runs from the
 // branch's start node (root: the source set's centroid or the root vertex; junction: the last
 // centre-line point of the branch below it) to its end node (an end: the maximum's vertex, the
 // apex of a rounded tip or the centre of a flat cap). branch_u is the arc length along the centre

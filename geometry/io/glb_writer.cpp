@@ -106,7 +106,10 @@ void write_glb(const std::filesystem::path& path, const Mesh& mesh, const WriteO
         data.clear();
         for (Eigen::Index i = 0; i < nv; ++i) {
             const double v = (*f.values)[i];
-            store(data, f.is_feature ? static_cast<float>(feature_byte(v)) : static_cast<float>(v),
+            store(data,
+                  f.type == FieldType::uint8   ? static_cast<float>(feature_byte(v))
+                  : f.type == FieldType::int32 ? static_cast<float>(id_int(v))
+                                               : static_cast<float>(v),
                   false);
         }
         std::string attribute = "_" + f.name;

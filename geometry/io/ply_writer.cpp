@@ -24,7 +24,10 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh, const WriteO
     out += "element vertex " + std::to_string(nv) + "\n";
     out += "property float x\nproperty float y\nproperty float z\n";
     for (const OutputField& f : fields) {
-        out += std::string("property ") + (f.is_feature ? "uchar " : "float ") + f.name + "\n";
+        const char* type = f.type == FieldType::uint8   ? "uchar "
+                           : f.type == FieldType::int32 ? "int "
+                                                        : "float ";
+        out += std::string("property ") + type + f.name + "\n";
     }
     out += "element face " + std::to_string(nf) + "\n";
     out += "property list uchar int vertex_indices\n";
@@ -42,8 +45,10 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh, const WriteO
             }
             for (const OutputField& f : fields) {
                 out += ' ';
-                if (f.is_feature) {
+                if (f.type == FieldType::uint8) {
                     append_number(out, static_cast<int>(feature_byte((*f.values)[i])));
+                } else if (f.type == FieldType::int32) {
+                    append_number(out, id_int((*f.values)[i]));
                 } else {
                     append_number(out, static_cast<float>((*f.values)[i]));
                 }
@@ -66,8 +71,10 @@ void write_ply(const std::filesystem::path& path, const Mesh& mesh, const WriteO
                 store(out, static_cast<float>(mesh.V(i, k)), false);
             }
             for (const OutputField& f : fields) {
-                if (f.is_feature) {
+                if (f.type == FieldType::uint8) {
                     out += static_cast<char>(feature_byte((*f.values)[i]));
+                } else if (f.type == FieldType::int32) {
+                    store(out, id_int((*f.values)[i]), false);
                 } else {
                     store(out, static_cast<float>((*f.values)[i]), false);
                 }

@@ -60,11 +60,21 @@ void write_vtk(const std::filesystem::path& path, const Mesh& mesh, const WriteO
         out += "POINT_DATA " + std::to_string(nv) + "\n";
     }
     for (const OutputField& f : fields) {
-        out += "SCALARS " + f.name + (f.is_feature ? " unsigned_char 1\n" : " float 1\n");
+        const char* type = f.type == FieldType::uint8   ? " unsigned_char 1\n"
+                           : f.type == FieldType::int32 ? " int 1\n"
+                                                        : " float 1\n";
+        out += "SCALARS " + f.name + type;
         out += "LOOKUP_TABLE default\n";
         for (Eigen::Index i = 0; i < nv; ++i) {
             const double v = (*f.values)[i];
-            if (f.is_feature) {
+            if (f.type == FieldType::int32) {
+                if (ascii) {
+                    append_number(out, id_int(v));
+                    out += '\n';
+                } else {
+                    store(out, id_int(v), true);
+                }
+            } else if (f.type == FieldType::uint8) {
                 const std::uint8_t b = feature_byte(v);
                 if (ascii) {
                     append_number(out, static_cast<int>(b));

@@ -66,6 +66,14 @@ Mesh with_param_fields(Mesh mesh, const ParamFields& fields) {
         }
         mesh.vertex_fields[kFeatureField] = std::move(feature);
     }
+    if (fields.branch.size() > 0) {
+        check(fields.branch.size(), kBranchField);
+        mesh.vertex_fields[kBranchField] = fields.branch.cast<double>();
+    }
+    if (fields.branch_u.size() > 0) {
+        check(fields.branch_u.size(), kBranchUField);
+        mesh.vertex_fields[kBranchUField] = fields.branch_u;
+    }
     return mesh;
 }
 

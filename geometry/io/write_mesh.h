@@ -6,12 +6,14 @@
 //
 // Formats, chosen by extension in write_mesh:
 //  .ply  binary little endian (ascii with WriteOptions::ascii): vertex `float x, y, z`, then
-//        `float geodesic`, `float u`, `uchar feature` when present (in that order), faces
-//        `list uchar int vertex_indices`. With extra_fields, other fields follow as float.
+//        `float geodesic`, `float u`, `uchar feature`, `int branch`, `float branch_u` when
+//        present (in that order), faces `list uchar int vertex_indices`. With extra_fields,
+//        other fields follow as float.
 //  .vtk  legacy VTK POLYDATA (BINARY big endian, or ASCII) with POINT_DATA SCALARS arrays
-//        geodesic (float), u (float), feature (unsigned_char) for ParaView.
+//        geodesic (float), u (float), feature (unsigned_char), branch (int), branch_u (float)
+//        for ParaView.
 //  .glb  glTF 2.0 binary: POSITION, indices (uint32), TEXCOORD_0 = (U, G), and the custom
-//        attributes _U, _GEODESIC, _FEATURE (float scalars).
+//        attributes _U, _GEODESIC, _FEATURE, _BRANCH, _BRANCH_U (float scalars).
 //  .obj  `v` positions, `vt` = (u, geodesic) per vertex with faces `f a/a b/b c/c`, and a
 //        "# ramus: vt = (u, geodesic)" comment so read_obj names the fields again. No feature.
 //  .off  positions and triangles only.   .stl  binary STL, positions only (a triangle soup).
@@ -26,6 +28,8 @@ namespace ramus::geometry {
 inline constexpr const char* kGeodesicField = "geodesic"; ///< G, heat-method geodesic distance
 inline constexpr const char* kUField = "u";               ///< U, the paper's first coordinate
 inline constexpr const char* kFeatureField = "feature";   ///< a Feature value per vertex
+inline constexpr const char* kBranchField = "branch";     ///< vessel-tree branch id (−1: none)
+inline constexpr const char* kBranchUField = "branch_u";  ///< arc length along the branch
 
 /// Per-vertex feature flags of `ramus param` (DESIGN.md): stored as uchar in PLY.
 enum class Feature : std::uint8_t { none = 0, end_point = 1, branch_point = 2, root = 3 };
@@ -35,6 +39,8 @@ struct ParamFields {
     Eigen::VectorXd geodesic;          ///< G
     Eigen::VectorXd u;                 ///< U
     std::vector<std::uint8_t> feature; ///< Feature values 0..3
+    Eigen::VectorXi branch;            ///< vessel-tree branch ids (geometry/features/vessel_tree.h)
+    Eigen::VectorXd branch_u;          ///< arc length from the branch's start
 };
 
 struct WriteOptions {

@@ -45,10 +45,10 @@ TEST(BenchGeometryScale, OneRowPerLevelWithEveryStage) {
     ASSERT_TRUE(std::getline(in, line));
     const std::vector<std::string> header = split(line);
     const std::vector<std::string> expected = {
-        "mesh",        "level",         "vertices",       "triangles",
-        "load_ms",     "root_proxy_ms", "contraction_ms", "sphere_test_ms",
-        "geodesic_ms", "curvature_ms",  "field_ms",       "poisson_ms",
-        "features_ms", "total_ms",      "new_source_ms",  "peak_rss_mib"};
+        "mesh",          "level",          "vertices",       "triangles",   "load_ms",
+        "root_proxy_ms", "contraction_ms", "sphere_test_ms", "geodesic_ms", "curvature_ms",
+        "field_ms",      "poisson_ms",     "features_ms",    "tree_ms",     "total_ms",
+        "new_source_ms", "peak_rss_mib"};
     ASSERT_EQ(header, expected);
     std::vector<std::vector<std::string>> rows;
     while (std::getline(in, line)) {
@@ -65,9 +65,9 @@ TEST(BenchGeometryScale, OneRowPerLevelWithEveryStage) {
             EXPECT_GE(std::stod(row[c]), 0.0) << header[c];
         }
         EXPECT_GT(std::stod(row[8]), 0.0);  // geodesic
-        EXPECT_GT(std::stod(row[15]), 0.0); // memory
+        EXPECT_GT(std::stod(row[16]), 0.0); // memory
         // The total covers the stages that run one after the other.
-        EXPECT_GE(std::stod(row[13]), std::stod(row[4]) + std::stod(row[8]));
+        EXPECT_GE(std::stod(row[14]), std::stod(row[4]) + std::stod(row[8]) + std::stod(row[13]));
     }
     std::ifstream plot(svg);
     const std::string text((std::istreambuf_iterator<char>(plot)), {});

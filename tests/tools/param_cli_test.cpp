@@ -3,6 +3,7 @@
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
 #include "geometry/shapes/primitives.h"
+#include "geometry/shapes/tube_tree.h"
 #include "tests/support/run_ramus.h"
 #include "tests/support/shared_data.h"
 
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
@@ -57,7 +59,8 @@ TEST_F(ParamCli, WritesThePlyAndTheReportOfTheDesign) {
                         out.string() + " --report " + report.string()),
               0);
 
-    // PLY: binary little endian, float x y z geodesic u, uchar feature, list uchar int faces.
+    // PLY: binary little endian, float x y z geodesic u, uchar feature, int branch, float
+    // branch_u, list uchar int faces.
     std::ifstream ply(out, std::ios::binary);
     std::string header, line;
     while (std::getline(ply, line) && line != "end_header") {
@@ -66,7 +69,8 @@ TEST_F(ParamCli, WritesThePlyAndTheReportOfTheDesign) {
     EXPECT_NE(header.find("format binary_little_endian 1.0"), std::string::npos) << header;
     for (const char* p :
          {"property float x", "property float y", "property float z", "property float geodesic",
-          "property float u", "property uchar feature", "property list uchar int vertex_indices"}) {
+          "property float u", "property uchar feature", "property int branch",
+          "property float branch_u", "property list uchar int vertex_indices"}) {
         EXPECT_NE(header.find(p), std::string::npos) << p << "\n" << header;
     }
     const geometry::Mesh written = geometry::read_mesh(out);
@@ -213,6 +217,50 @@ TEST_F(ParamCli, ReportNamesTheUserRootWithAllComponents) {
     EXPECT_FLOAT_EQ(float(p[1].get<double>()), float(both.V(user, 1))); // the PLY holds floats
     EXPECT_FLOAT_EQ(float(p[2].get<double>()), float(both.V(user, 2))); // the PLY holds floats
     EXPECT_GE(root, 0);
+}
+
+// DESIGN.md "param --tree FILE.json --centerlines FILE.vtk": the tree of a generated Y — one root,
+// one junction, two ends, three branches directed away from the root, each with its length,
+// radii and tortuosity — and the PLY's branch ids and branch_u (VTK reads the centre lines in
+// real_clients_test.py).
+TEST_F(ParamCli, WritesTheVesselTreeAndItsCentreLines) {
+    const geometry::TubeTree y = geometry::make_tube_tree(geometry::TubeShape::y);
+    geometry::write_mesh(dir_ / "y.ply", y.mesh);
+    const auto tree = dir_ / "tree.json", lines = dir_ / "lines.vtk", out = dir_ / "y_out.ply";
+    ASSERT_EQ(run_ramus("param " + (dir_ / "y.ply").string() + " --out " + out.string() +
+                        " --tree " + tree.string() + " --centerlines " + lines.string()),
+              0);
+    std::ifstream in(tree);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["nodes"].size(), 4u);
+    ASSERT_EQ(j["branches"].size(), 3u);
+    std::map<std::string, int> kinds;
+    for (const auto& n : j["nodes"]) {
+        ++kinds[n["kind"].get<std::string>()];
+        EXPECT_EQ(n["position"].size(), 3u);
+        EXPECT_GE(n["vertex"].get<int>(), 0);
+    }
+    EXPECT_EQ(kinds["root"], 1);
+    EXPECT_EQ(kinds["junction"], 1);
+    EXPECT_EQ(kinds["end"], 2);
+    EXPECT_EQ(j["nodes"][0]["kind"], "root");
+    for (const auto& b : j["branches"]) {
+        EXPECT_LT(b["from"].get<int>(), b["to"].get<int>()); // away from the root
+        EXPECT_GT(b["length"].get<double>(), 0.0);
+        EXPECT_LE(b["radius_min"].get<double>(), b["radius_mean"].get<double>());
+        EXPECT_LE(b["radius_mean"].get<double>(), b["radius_max"].get<double>());
+        EXPECT_GE(b["tortuosity"].get<double>(), 1.0);
+    }
+    const geometry::Mesh written = geometry::read_mesh(out);
+    const Eigen::VectorXd& branch = written.vertex_fields.at("branch");
+    const Eigen::VectorXd& branch_u = written.vertex_fields.at("branch_u");
+    EXPECT_EQ(branch.minCoeff(), 0.0);
+    EXPECT_EQ(branch.maxCoeff(), 2.0);
+    EXPECT_GE(branch_u.minCoeff(), 0.0);
+    std::ifstream vtk(lines);
+    std::string first;
+    std::getline(vtk, first);
+    EXPECT_EQ(first, "# vtk DataFile Version 3.0");
 }
 
 // DESIGN.md: long work prints progress to stderr when it is a terminal, nothing extra when not.

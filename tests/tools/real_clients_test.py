@@ -3,14 +3,15 @@
 
 `ramus param` writes a generated open tube as PLY, VTK and OBJ; meshio (python3-meshio) reads the
 PLY and the OBJ and VTK (python3-vtk9) the legacy-VTK polydata (meshio 5.0 reads no POLYDATA):
-the same points and triangles, and the per-vertex fields (geodesic, u, feature) equal across
-formats and clients. `ramus render --dump` writes the dump; OpenCV
+the same points and triangles, and the per-vertex fields (geodesic, u, feature, branch, branch_u)
+equal across formats and clients; VTK reads the vessel tree's centre lines (`--centerlines`). `ramus render --dump` writes the dump; OpenCV
 (python3-opencv) reads the PFMs and the PNGs: plain headers, the documented values (depth > 0
 exactly on surface pixels, position NaN on the background).
 
 Usage: real_clients_test.py RAMUS_BINARY. Exits 77 (ctest: skipped) with a message when a client
 is not installed, 1 on a failed check.
 """
+import json
 import math
 import os
 import subprocess
@@ -85,7 +86,7 @@ def main():
                             ("OBJ/meshio", obj_meshio.points)):
             check(other.shape == ply.points.shape and
                   np.allclose(other, ply.points, atol=1e-6), f"{name} points equal the PLY's")
-        for field in ("geodesic", "u", "feature"):
+        for field in ("geodesic", "u", "feature", "branch", "branch_u"):
             check(field in ply.point_data, f"PLY has '{field}' (meshio)")
             check(field in vtk_fields, f"VTK has '{field}' (vtk)")
             if field in ply.point_data and field in vtk_fields:
@@ -94,6 +95,37 @@ def main():
                       f"'{field}' PLY (meshio) == VTK (vtk)")
         u = np.asarray(ply.point_data.get("u", np.zeros(1))).ravel()
         check(u.min() >= 0.0 and u.max() > 5.0, f"U range {u.min()}..{u.max()}")
+
+        # The vessel tree's centre lines (issue 16) read by VTK: one polyline along the tube's
+        # axis, radius 1 (point data), branch 0 (cell data); the tree JSON says the same.
+        lines = os.path.join(d, "lines.vtk")
+        tree_json = os.path.join(d, "tree.json")
+        subprocess.run([ramus, "param", obj, "--root", "0", "--tree", tree_json,
+                        "--centerlines", lines], check=True)
+        reader = vtk.vtkPolyDataReader()
+        reader.SetFileName(lines)
+        reader.ReadAllScalarsOn()
+        reader.Update()
+        poly = reader.GetOutput()
+        check(poly.GetNumberOfLines() == 1, f"VTK reads {poly.GetNumberOfLines()} centre lines")
+        pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
+        radius = poly.GetPointData().GetArray("radius")
+        branch = poly.GetCellData().GetArray("branch")
+        check(radius is not None and branch is not None, "centre lines carry radius and branch")
+        if radius is not None and branch is not None and len(pts) > 2:
+            r = vtk_to_numpy(radius)
+            check(np.abs(r[1:-1] - 1.0).max() < 0.05, f"centre-line radius {r.min()}..{r.max()}")
+            check(int(vtk_to_numpy(branch)[0]) == 0, "centre line's branch id")
+            check(np.hypot(pts[:, 0], pts[:, 1]).max() < 0.1, "centre line on the tube's axis")
+        with open(tree_json) as f:
+            tree = json.load(f)
+        check([n["kind"] for n in tree["nodes"]] == ["root", "end"], f"tree nodes {tree['nodes']}")
+        check(len(tree["branches"]) == 1 and abs(tree["branches"][0]["length"] - 6.0) < 0.3,
+              f"tree branches {tree['branches']}")
+        if "branch_u" in ply.point_data:
+            bu = np.asarray(ply.point_data["branch_u"], dtype=np.float64).ravel()
+            check(bu.min() >= 0.0 and abs(bu.max() - tree["branches"][0]["length"]) < 1e-3,
+                  f"branch_u {bu.min()}..{bu.max()}")
 
         dump = os.path.join(d, "dump")
         png = os.path.join(d, "frame.png")

@@ -276,6 +276,7 @@ int run_param_child(const BenchArgs& args) {
                                   {"field", t.field},
                                   {"poisson", t.poisson},
                                   {"features", t.features},
+                                  {"tree", r.tree_ms},
                                   {"total", r.total_ms}}},
                                 {"new_source_ms", median(again)},
                                 {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
@@ -349,7 +350,7 @@ std::vector<std::string> default_meshes() {
 // The stages of the scale curve, as the report's timings_ms names them.
 constexpr const char* kScaleStages[] = {"load",     "root_proxy", "contraction", "sphere_test",
                                         "geodesic", "curvature",  "field",       "poisson",
-                                        "features", "total"};
+                                        "features", "tree",       "total"};
 
 // `--scale MESH`: the mesh midpoint-subdivided per level (0 = as given), each written as a binary
 // PLY and run through `ramus param`'s pipeline in a fresh process, so every size pays what a

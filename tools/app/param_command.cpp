@@ -1,6 +1,8 @@
 // `ramus param MESH [--root VERTEX|auto] [--out FILE.(ply|vtk|glb|obj)] [--report FILE.json]
-//  [--ascii] [--component largest|all] [--verbose]`: the object-space half of the paper —
-// G, U (and features) per vertex of the cleaned mesh, written with the JSON report of DESIGN.md.
+//  [--tree FILE.json] [--centerlines FILE.vtk] [--ascii] [--component largest|all] [--verbose]`:
+// the object-space half of the paper — G, U, features and the vessel tree's branch and branch_u
+// per vertex of the cleaned mesh, written with the JSON report, the tree and its centre lines as
+// DESIGN.md states them.
 #include "tools/app/commands.h"
 
 #include "geometry/error.h"
@@ -8,6 +10,7 @@
 #include "tools/app/output_files.h"
 #include "tools/app/param_report.h"
 #include "tools/app/progress_line.h"
+#include "tools/app/tree_outputs.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -25,6 +28,7 @@ struct ParamArgs {
     std::string root = "auto";
     std::string out;
     std::string report;
+    std::string tree, centerlines;
     std::string component = "largest";
     int smoothing = geometry::kDefaultFieldSmoothingIterations;
     bool ascii = false;
@@ -87,9 +91,22 @@ int run_param_command(const ParamArgs& args) {
         fields.geodesic = result.param.G;
         fields.u = result.param.U;
         fields.feature = result.param.feature;
+        fields.branch = result.tree.branch;
+        fields.branch_u = result.tree.branch_u;
         geometry::WriteOptions options;
         options.ascii = args.ascii;
         geometry::write_param_mesh(out, result.mesh, fields, options);
+    }
+    if (!args.tree.empty()) {
+        std::ofstream out(outputs.stage(args.tree));
+        out << vessel_tree_json(result.tree).dump(2) << "\n";
+        if (!(out.flush())) {
+            throw geometry::IoError("cannot write tree '" + args.tree + "'");
+        }
+    }
+    if (!args.centerlines.empty()) {
+        geometry::write_polylines_vtk(outputs.stage(args.centerlines),
+                                      centerline_polylines(result.tree));
     }
     if (!args.report.empty()) {
         std::ofstream out(outputs.stage(args.report));
@@ -99,7 +116,7 @@ int run_param_command(const ParamArgs& args) {
         }
     }
     outputs.commit();
-    if (args.out.empty() && args.report.empty()) {
+    if (args.out.empty() && args.report.empty() && args.tree.empty() && args.centerlines.empty()) {
         std::printf("%s\n", param_report_json(result).dump(2).c_str());
     }
     return 0;
@@ -118,6 +135,11 @@ void add_param_command(CLI::App& root, CommandRun& run) {
         ->capture_default_str();
     sub->add_option("--out", args->out, "output mesh with G and U (.ply .vtk .glb .obj)");
     sub->add_option("--report", args->report, "JSON report (counts, root, features, timings)");
+    sub->add_option("--tree", args->tree,
+                    "the vessel tree from U as JSON (nodes, branches: length, radii, tortuosity)");
+    sub->add_option("--centerlines", args->centerlines,
+                    "the branches' centre lines as VTK polydata (point data radius, cell data "
+                    "branch)");
     sub->add_flag("--ascii", args->ascii, "text PLY/VTK instead of binary");
     sub->add_option("--component", args->component, "largest | all")->capture_default_str();
     sub->add_option("--smoothing", args->smoothing,

@@ -99,6 +99,10 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
     r.param = geometry::parameterize(r.mesh, options, [&](std::string_view stage, float f) {
         report(stage, kLoadShare + (1.0f - kLoadShare) * f);
     });
+    report("vessel tree", 1.0f);
+    const auto t_tree = Clock::now();
+    r.tree = r.param.vessel_tree(r.mesh);
+    r.tree_ms = ms_since(t_tree);
     r.total_ms = ms_since(t_start);
     return r;
 }
@@ -138,6 +142,11 @@ nlohmann::json param_report_json(const ParamResult& r) {
     report["fallback_roots"] = p.fallback_roots; // components without detected end-points
     // Root detection's simplified proxy (extension): its triangles, 0 where none was used.
     report["root_detection"] = {{"proxy_triangles", p.root_proxy_triangles}};
+    // The vessel tree from U (extension; the whole tree: --tree FILE.json).
+    report["tree"] = {{"nodes", r.tree.nodes.size()},
+                      {"junctions", r.tree.count(geometry::VesselNodeKind::junction)},
+                      {"ends", r.tree.count(geometry::VesselNodeKind::end)},
+                      {"branches", r.tree.branches.size()}};
     const geometry::ParameterizeTimings& t = p.timings;
     report["timings_ms"] = {{"load", r.load_ms},
                             {"geodesic", t.geodesic},
@@ -149,6 +158,7 @@ nlohmann::json param_report_json(const ParamResult& r) {
                             {"root_curvature", t.root_curvature},
                             {"root_proxy", t.root_proxy},
                             {"features", t.features},
+                            {"tree", r.tree_ms},
                             {"total", r.total_ms}};
     const geometry::CleanReport& c = r.clean;
     report["cleaning"] = {{"vertices_in", c.vertices_in},

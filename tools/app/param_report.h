@@ -40,6 +40,8 @@ struct ParamResult {
     geometry::Mesh mesh; ///< cleaned; the written mesh
     geometry::CleanReport clean;
     geometry::Parameterization param; ///< G, U, roots, features on `mesh`
+    geometry::VesselTree tree;        ///< the vessel tree from U (param.vessel_tree)
+    double tree_ms = 0.0;
     long boundary_loops = 0;
     double load_ms = 0.0;  ///< read + clean
     double total_ms = 0.0; ///< the whole run

@@ -3,8 +3,11 @@
 #include "geometry/error.h"
 #include "geometry/io/write_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <utility>
 
 namespace ramus::geometry::io_detail {
 
@@ -17,16 +20,22 @@ std::vector<OutputField> output_fields(const Mesh& mesh, bool extra, const std::
                                std::to_string(mesh.V.rows()) + " vertices");
         }
     }
-    for (const char* name : {kGeodesicField, kUField, kFeatureField}) {
+    const std::pair<const char*, FieldType> named[] = {{kGeodesicField, FieldType::float32},
+                                                       {kUField, FieldType::float32},
+                                                       {kFeatureField, FieldType::uint8},
+                                                       {kBranchField, FieldType::int32},
+                                                       {kBranchUField, FieldType::float32}};
+    for (const auto& [name, type] : named) {
         const auto it = mesh.vertex_fields.find(name);
         if (it != mesh.vertex_fields.end()) {
-            out.push_back({name, &it->second, std::string(name) == kFeatureField});
+            out.push_back({name, &it->second, type});
         }
     }
     if (extra) {
         for (const auto& [name, values] : mesh.vertex_fields) {
-            if (name == kGeodesicField || name == kUField || name == kFeatureField ||
-                name.empty()) {
+            const bool listed = std::any_of(std::begin(named), std::end(named),
+                                            [&](const auto& n) { return name == n.first; });
+            if (listed || name.empty()) {
                 continue;
             }
             std::string clean = name;
@@ -35,7 +44,7 @@ std::vector<OutputField> output_fields(const Mesh& mesh, bool extra, const std::
                     c = '_';
                 }
             }
-            out.push_back({clean, &values, false});
+            out.push_back({clean, &values, FieldType::float32});
         }
     }
     return out;
@@ -49,6 +58,14 @@ std::uint8_t feature_byte(double value) {
         return 255;
     }
     return static_cast<std::uint8_t>(std::lround(value));
+}
+
+std::int32_t id_int(double value) {
+    if (std::isnan(value)) {
+        return -1;
+    }
+    const double limit = static_cast<double>(std::numeric_limits<std::int32_t>::max());
+    return static_cast<std::int32_t>(std::lround(std::clamp(value, -limit, limit)));
 }
 
 void check_writable(const Mesh& mesh, const std::string& file) {

@@ -8,18 +8,27 @@
 
 namespace ramus::geometry::io_detail {
 
+/// How a field is stored where the format has types (glTF stores every field as float).
+enum class FieldType {
+    float32,
+    uint8, ///< the feature flags (feature_byte)
+    int32, ///< ids (the vessel tree's branch; −1 = none)
+};
+
 struct OutputField {
     std::string name;              // property / array name as written
     const Eigen::VectorXd* values; // length #V
-    bool is_feature;               // written as an unsigned byte where the format allows
+    FieldType type;
 };
 
-/// geodesic, u, feature (those present), then, with `extra`, every other field by name (names
-/// with whitespace get '_'). Checks lengths; throws InvalidInput naming `file`.
+/// geodesic, u, feature, branch, branch_u (those present), then, with `extra`, every other field
+/// by name (names with whitespace get '_'). Checks lengths; throws InvalidInput naming `file`.
 std::vector<OutputField> output_fields(const Mesh& mesh, bool extra, const std::string& file);
 
 /// Feature value as a byte (rounded, clamped to 0..255; NaN gives 0).
 std::uint8_t feature_byte(double value);
+/// Id value as an int32 (rounded, clamped; NaN gives −1).
+std::int32_t id_int(double value);
 
 /// Shortest text that reads back as exactly `value`.
 template <typename T>
