@@ -27,8 +27,8 @@ struct CompositeUniforms {
 };
 static_assert(sizeof(CompositeUniforms) == 21 * 16);
 static_assert((kStyleUv | kStyleU | kStyleV | kStyleIsolines | kStyleHatching | kStyleGlow |
-               kStyleContour | kStyleDecals | kStyleTexture | kStyleStipple | kStyleScalar) ==
-                  RAMUS_STYLE_ALL,
+               kStyleContour | kStyleDecals | kStyleTexture | kStyleStipple | kStyleScalar |
+               kStyleBranches) == RAMUS_STYLE_ALL,
               "StyleBits must name every bit of RAMUS_STYLE_ALL");
 
 void require(bool ok, const char* what) {

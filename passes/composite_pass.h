@@ -53,6 +53,8 @@ enum StyleBits : std::uint32_t {
     kStyleTexture = RAMUS_STYLE_TEXTURE,   ///< RGBA texture by (U, V) (Fig. 23)
     kStyleStipple = RAMUS_STYLE_STIPPLE,   ///< stipple dots by (U, V) (Fig. 21)
     kStyleScalar = RAMUS_STYLE_SCALAR, ///< per-vertex scalar colour map, unshaded, legend (Fig. 17)
+    /// One colour per vessel-tree branch (the scalar holds branch ids, rastered flat), shaded.
+    kStyleBranches = RAMUS_STYLE_BRANCHES,
 };
 
 enum class ColourMap : std::uint32_t {

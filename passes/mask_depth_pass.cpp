@@ -64,6 +64,13 @@ MaskDepthKernels::MaskDepthKernels(engine::Context& context)
               .vertex_binding(1, sizeof(float))
               .vertex_attribute(3, 1, VK_FORMAT_R32_SFLOAT, 0)
               .color_formats({kNormalFormat, kLinearDepthFormat, kAttributeFormat, kScalarFormat})
+              .build(context)),
+      flat_scalar_pipeline_(
+          raster_builder()
+              .shaders("mesh_scalar_flat.vert", "mesh_scalar_flat.frag")
+              .vertex_binding(1, sizeof(float))
+              .vertex_attribute(3, 1, VK_FORMAT_R32_SFLOAT, 0)
+              .color_formats({kNormalFormat, kLinearDepthFormat, kAttributeFormat, kScalarFormat})
               .build(context)) {}
 
 engine::Buffer upload_vertex_scalar(engine::Context& context, std::span<const float> values) {
@@ -117,8 +124,9 @@ MaskDepthOutputs add_mask_depth_pass(engine::RenderGraph& graph, const MaskDepth
 
     const RasterPush push{params.camera.view, params.camera.projection};
     const engine::GpuMesh* mesh = inputs.mesh;
-    const engine::Pipeline* pipeline =
-        with_scalar ? &kernels.scalar_pipeline() : &kernels.pipeline();
+    const engine::Pipeline* pipeline = !with_scalar         ? &kernels.pipeline()
+                                       : inputs.flat_scalar ? &kernels.flat_scalar_pipeline()
+                                                            : &kernels.scalar_pipeline();
     graph.add_pass(
         "mask_depth", engine::PassKind::Graphics,
         [&](engine::PassBuilder& b) {

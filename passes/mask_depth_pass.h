@@ -10,11 +10,12 @@
 //                     coverage every later pass tests)
 //         attribute  (colour attachment, R32_SFLOAT: interpolated per-vertex attribute; 0
 //                     background)
-//         scalar     (colour attachment, R32_SFLOAT: interpolated per-vertex scalar; 0
-//                     background; only when a scalar is given)
+//         scalar     (colour attachment, R32_SFLOAT: interpolated per-vertex scalar, or flat with
+//                     MaskDepthInputs::flat_scalar; 0 background; only when a scalar is given)
 //         depth_buffer (depth attachment, D32_SFLOAT, cleared to 1; LESS test)
 // All frame-relative transients of the graph. Queue: graphics. Shaders: mesh.{vert,frag}, with a
-// scalar mesh_scalar.{vert,frag} (one raster feeds the composite's scalar: no second pass).
+// scalar mesh_scalar.{vert,frag} or mesh_scalar_flat.{vert,frag} (one raster feeds the
+// composite's scalar: no second pass).
 // No culling (open tubes show their inside); no multisampling, so the result is deterministic.
 #include "engine/graph/render_graph.h"
 #include "engine/scene/orbit_camera.h"
@@ -53,9 +54,11 @@ public:
     explicit MaskDepthKernels(engine::Context& context);
     const engine::Pipeline& pipeline() const noexcept { return pipeline_; }
     const engine::Pipeline& scalar_pipeline() const noexcept { return scalar_pipeline_; }
+    /// The scalar not interpolated (categorical ids: the `branches` style).
+    const engine::Pipeline& flat_scalar_pipeline() const noexcept { return flat_scalar_pipeline_; }
 
 private:
-    engine::Pipeline pipeline_, scalar_pipeline_;
+    engine::Pipeline pipeline_, scalar_pipeline_, flat_scalar_pipeline_;
 };
 
 struct MaskDepthInputs {
@@ -65,6 +68,8 @@ struct MaskDepthInputs {
     /// Optional: one float per vertex (upload_vertex_scalar) imported into the graph; when valid
     /// the pass also writes the "scalar" target.
     engine::BufferHandle scalar;
+    /// The scalar is categorical (ids): each triangle takes its provoking vertex's value.
+    bool flat_scalar = false;
 };
 
 struct MaskDepthParams {

@@ -241,6 +241,10 @@ void main() {
             albedo = style_to_linear(style_colour_map(kColourMap, s_t));
             unshaded = true;
         }
+        if (on(RAMUS_STYLE_BRANCHES)) {
+            // The scalar holds the vertex's branch id, rastered flat (no blend between ids).
+            albedo = style_to_linear(style_branch_colour(imageLoad(scalar_image, p).r));
+        }
         if (on(RAMUS_STYLE_TEXTURE)) {
             const vec4 t = texture(texture_image, style_texture_coord(u, v, P.tex.xy));
             albedo = mix(albedo, style_to_linear(t.rgb), t.a * P.tex.z);

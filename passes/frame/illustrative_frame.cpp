@@ -69,6 +69,8 @@ FrameGeometry add_frame_geometry(engine::RenderGraph& graph, FrameKernels& kerne
         sb.buffer = scene.scalar;
         sb.size = scene.scalar_bytes;
         out.mesh.scalar = graph.import_buffer("scalar.vertices", sb);
+        // Branch ids are categories: each triangle keeps one (no blend between ids).
+        out.mesh.flat_scalar = (style.params.styles & passes::kStyleBranches) != 0;
     }
     out.mask_depth = passes::add_mask_depth_pass(graph, kernels.mask_depth, {camera}, out.mesh);
     passes::ContourParams cp;
@@ -106,8 +108,8 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
         (sp.styles & passes::kStyleHatching) != 0 && sp.hatching.scalar_drives_variation;
     const bool dash_scalar = (sp.styles & passes::kStyleContour) != 0 && sp.contour.dashed &&
                              sp.contour.dash_follows_scalar;
-    const bool needs_scalar =
-        (sp.styles & passes::kStyleScalar) != 0 || hatching_scalar || dash_scalar;
+    const bool needs_scalar = (sp.styles & (passes::kStyleScalar | passes::kStyleBranches)) != 0 ||
+                              hatching_scalar || dash_scalar;
     FrameScene raster_scene = scene;
     if (!needs_scalar) {
         raster_scene.scalar = VK_NULL_HANDLE;

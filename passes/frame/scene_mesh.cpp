@@ -1,7 +1,9 @@
 #include "passes/frame/scene_mesh.h"
 #include "engine/core/error.h"
 
+#include "geometry/io/write_mesh.h"
 #include "geometry/mesh/mesh_scale.h"
+#include "passes/composite_pass.h"
 
 #include <cmath>
 #include <fstream>
@@ -92,6 +94,11 @@ engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh
     return engine::GpuMesh(context, vertices, indices);
 }
 
+std::string style_scalar_spec(const StyleSettings& settings) {
+    return (settings.params.styles & passes::kStyleBranches) != 0 ? geometry::kBranchField
+                                                                  : settings.scalar;
+}
+
 std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::string& spec) {
     const auto n = static_cast<std::size_t>(mesh.V.rows());
     const auto from_field = [&](const Eigen::VectorXd& f) {
@@ -105,9 +112,11 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
         return out;
     };
     if (spec.empty()) {
-        // "feature" (param's 0/1/2/3 point classes) is categorical, not a scalar field.
+        // "feature" (param's 0/1/2/3 point classes) and "branch" (tree ids) are categorical,
+        // branch_u is the tree's own coordinate: none is the default scalar field.
         for (const auto& [name, field] : mesh.vertex_fields) {
-            if (name != "u" && name != "feature") {
+            if (name != geometry::kUField && name != geometry::kFeatureField &&
+                name != geometry::kBranchField && name != geometry::kBranchUField) {
                 return from_field(field);
             }
         }
@@ -118,6 +127,10 @@ std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::
     }
     if (const auto it = mesh.vertex_fields.find(spec); it != mesh.vertex_fields.end()) {
         return from_field(it->second);
+    }
+    if (spec == geometry::kBranchField) {
+        throw engine::Error("the branches style needs the vessel tree's 'branch' vertex field: "
+                            "render a PLY written by `ramus param`, or add --features auto");
     }
     std::ifstream in(spec);
     if (!in) {

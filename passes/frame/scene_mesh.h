@@ -3,6 +3,7 @@
 // one attribute (U), 32-bit indices, and the per-vertex scalar of the `scalar` style.
 #include "engine/scene/gpu_mesh.h"
 #include "geometry/mesh/mesh.h"
+#include "passes/frame/style_settings.h"
 
 #include <cstdint>
 #include <string>
@@ -36,5 +37,9 @@ engine::GpuMesh upload_mesh(engine::Context& context, const geometry::Mesh& mesh
 /// "u", else zeros. Throws std::invalid_argument for an unknown field, an unreadable file or a
 /// wrong count.
 std::vector<float> resolve_vertex_scalar(const geometry::Mesh& mesh, const std::string& spec);
+
+/// The scalar spec a style reads: the `branches` style colours by the vessel tree's branch ids
+/// (the "branch" field; it takes the frame's one scalar), every other style settings.scalar.
+std::string style_scalar_spec(const StyleSettings& settings);
 
 } // namespace ramus::frame

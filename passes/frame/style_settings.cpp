@@ -33,7 +33,8 @@ const std::vector<std::pair<std::string, std::uint32_t>>& style_table() {
         {"decals", passes::kStyleDecals},
         {"texture", passes::kStyleTexture},
         {"stipple", passes::kStyleStipple},
-        {"scalar", passes::kStyleScalar}};
+        {"scalar", passes::kStyleScalar},
+        {"branches", passes::kStyleBranches}};
     return t;
 }
 
@@ -243,7 +244,7 @@ std::vector<Entry> make_entries() {
     const float pos = 1e-6f;
     e.push_back({{"style", StyleKind::styles, "hatching",
                   "styles to compose: uv,u,v,isolines,hatching,glow,contour,decals,texture,"
-                  "stipple,scalar (or shaded)"},
+                  "stipple,scalar,branches (or shaded)"},
                  [](StyleSettings& o, std::string_view v) {
                      try {
                          o.params.styles = parse_style_list(v);

@@ -26,7 +26,7 @@
 namespace ramus::frame {
 
 /// Style names in --style (comma separated): uv, u, v, isolines, hatching, glow, contour, decals,
-/// texture, stipple, scalar; "shaded" is the plain shaded surface (no bits). Throws
+/// texture, stipple, scalar, branches; "shaded" is the plain shaded surface (no bits). Throws
 /// std::invalid_argument naming an unknown style or for an empty list.
 std::uint32_t parse_style_list(std::string_view list);
 /// The names of the bits, comma separated (inverse of parse_style_list; "shaded" for 0).

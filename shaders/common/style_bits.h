@@ -17,7 +17,8 @@
 #define RAMUS_STYLE_TEXTURE (1u << 8)
 #define RAMUS_STYLE_STIPPLE (1u << 9)
 #define RAMUS_STYLE_SCALAR (1u << 10)
-#define RAMUS_STYLE_ALL ((1u << 11) - 1u)
+#define RAMUS_STYLE_BRANCHES (1u << 11)
+#define RAMUS_STYLE_ALL ((1u << 12) - 1u)
 
 // Contour margin options (ContourStyle, kContourFlags).
 #define RAMUS_CONTOUR_CHROMA (1u << 0)

@@ -38,6 +38,19 @@ vec3 style_coolwarm(float t) {
     return t < 0.5 ? mix(low, mid, 2.0 * t) : mix(mid, high, 2.0 * t - 1.0);
 }
 
+/// A categorical colour per branch id (the `branches` style): hues a golden-ratio turn apart, so
+/// neighbouring ids (a parent and its children, numbered breadth first) never look alike; id < 0
+/// (no branch) is grey.
+vec3 style_branch_colour(float id) {
+    if (id < -0.5) {
+        return vec3(0.6);
+    }
+    const float h = fract(0.13 + 0.6180340 * round(id));
+    const float s = 0.55 + 0.2 * fract(0.5 * round(id)); // alternate saturation too
+    const vec3 k = clamp(abs(mod(h * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+    return 0.92 * mix(vec3(1.0), k, s);
+}
+
 /// Display-encoded colour of t in [0, 1] under map id.
 vec3 style_colour_map(uint id, float t) {
     if (id == RAMUS_COLOUR_MAP_INFERNO) {

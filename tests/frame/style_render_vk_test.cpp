@@ -105,3 +105,81 @@ TEST_F(StyleRenderVk, DumpFilesAreConsistent) {
     EXPECT_EQ(j["style"]["styles"].get<std::string>(), "hatching,glow,contour");
     std::filesystem::remove_all(dir);
 }
+
+// The `branches` style: one colour per branch id, rastered flat. A tube whose lower half is
+// branch 0 and upper half branch 5: every pixel below the cut has one chromaticity, every pixel
+// above another, and no pixel shows the ids in between (an interpolated scalar would paint bands
+// of ids 1-4 across the triangles that straddle the cut).
+TEST_F(StyleRenderVk, BranchesColourEachBranchFlat) {
+    ramus::geometry::Mesh mesh = ramus::geometry::make_cylinder(1.0, 8.0, 48, 16, true);
+    const double z_mid = 0.5 * (mesh.V.col(2).minCoeff() + mesh.V.col(2).maxCoeff());
+    Eigen::VectorXd branch(mesh.V.rows());
+    for (Eigen::Index v = 0; v < branch.size(); ++v) {
+        branch[v] = mesh.V(v, 2) < z_mid ? 0.0 : 5.0;
+    }
+    mesh.vertex_fields["branch"] = branch;
+    mesh.vertex_fields["u"] = mesh.V.col(2);
+    const auto dir = std::filesystem::temp_directory_path() / "ramus_style_branches_test";
+    std::filesystem::remove_all(dir);
+    ramus::frame::StyleSettings style;
+    ramus::frame::set_style_parameter(style, "style", "branches");
+    ramus::frame::set_style_parameter(style, "shading", "none"); // the albedo itself
+    EXPECT_EQ(ramus::frame::style_scalar_spec(style), "branch");
+    ramus::frame::RenderedFrame frame;
+    {
+        const auto gpu = ramus::frame::upload_mesh(context(), mesh, "u");
+        ramus::frame::FrameRenderer renderer(context());
+        const auto scalar =
+            ramus::frame::resolve_vertex_scalar(mesh, ramus::frame::style_scalar_spec(style));
+        frame = renderer.render_styled(gpu, scalar, ramus::frame::FrameOptions{}, style, dir);
+    }
+    const auto position = ramus::engine::image::read_pfm(dir / "position.pfm");
+    const auto mask = ramus::engine::read_png_rgba(dir / "mask.png");
+    ASSERT_EQ(position.width, frame.width);
+    auto chroma = [&](std::size_t i) {
+        const double r = frame.rgba[4 * i], g = frame.rgba[4 * i + 1], b = frame.rgba[4 * i + 2];
+        const double s = std::max(r + g + b, 1.0);
+        return Eigen::Vector2d(r / s, g / s);
+    };
+    std::vector<Eigen::Vector2d> low, high;
+    std::vector<std::size_t> near_cut;
+    for (std::size_t y = 0; y < frame.height; ++y) {
+        for (std::size_t x = 0; x < frame.width; ++x) {
+            const std::size_t i = y * frame.width + x;
+            const std::size_t d = i; // read_pfm and the frame: top row first
+            if (mask.pixels[4 * d] != 128) {
+                continue;
+            }
+            const double z = position.pixels[3 * d + 2];
+            if (z < z_mid - 0.7) {
+                low.push_back(chroma(i));
+            } else if (z > z_mid + 0.7) {
+                high.push_back(chroma(i));
+            } else {
+                near_cut.push_back(i);
+            }
+        }
+    }
+    ASSERT_GT(low.size(), 500u);
+    ASSERT_GT(high.size(), 500u);
+    auto mean = [](const std::vector<Eigen::Vector2d>& v) {
+        Eigen::Vector2d m = Eigen::Vector2d::Zero();
+        for (const auto& c : v) {
+            m += c;
+        }
+        return Eigen::Vector2d(m / static_cast<double>(v.size()));
+    };
+    const Eigen::Vector2d a = mean(low), b = mean(high);
+    EXPECT_GT((a - b).norm(), 0.05); // two distinct colours
+    for (const auto& c : low) {
+        ASSERT_LT((c - a).norm(), 0.02);
+    }
+    for (const auto& c : high) {
+        ASSERT_LT((c - b).norm(), 0.02);
+    }
+    // Across the cut every pixel is one of the two colours, none in between.
+    for (const std::size_t i : near_cut) {
+        const Eigen::Vector2d c = chroma(i);
+        EXPECT_LT(std::min((c - a).norm(), (c - b).norm()), 0.02) << i;
+    }
+}

@@ -34,7 +34,7 @@ TEST(StyleSettings, StyleListRoundTrips) {
         EXPECT_EQ(all & bit, 0u) << name;
         all |= bit;
     }
-    EXPECT_EQ(ramus::frame::style_names().size(), 11u);
+    EXPECT_EQ(ramus::frame::style_names().size(), 12u);
     EXPECT_THROW(ramus::frame::parse_style_list("hatching,sparkles"), std::invalid_argument);
     EXPECT_THROW(ramus::frame::parse_style_list(" , "), std::invalid_argument);
 }

@@ -220,6 +220,7 @@ BenchMesh load_mesh(const std::string& spec, const Options& opt) {
         m.label = std::filesystem::path(spec).filename().string();
         m.mesh = std::move(result.mesh);
         m.mesh.vertex_fields["u"] = result.param.U;
+        m.mesh.vertex_fields[geometry::kBranchField] = result.tree.branch.cast<double>();
         m.options.camera.up = parse_up_axis(opt.up);
         m.options.vessel_radius = geometry::measure_mesh(m.mesh.V, m.mesh.F).radius;
     }
@@ -411,8 +412,9 @@ int run_bench(const Options& opt) {
                 options.height = size.height;
                 for (const StyleEntry& style : styles) {
                     const std::vector<float> scalar =
-                        m.scalar.empty() ? resolve_vertex_scalar(m.mesh, style.settings.scalar)
-                                         : m.scalar;
+                        m.scalar.empty()
+                            ? resolve_vertex_scalar(m.mesh, style_scalar_spec(style.settings))
+                            : m.scalar;
                     const Row row =
                         summarize(m, size, style,
                                   time_frames(renderer, gpu, scalar, options, style.settings,

@@ -103,6 +103,7 @@ int run_render(const RenderArgs& args) {
         }
         mesh = std::move(result.mesh);
         mesh.vertex_fields["u"] = result.param.U;
+        mesh.vertex_fields[geometry::kBranchField] = result.tree.branch.cast<double>();
     } else {
         mesh = geometry::read_mesh(args.mesh);
         if (!args.features.empty()) {
@@ -125,7 +126,7 @@ int run_render(const RenderArgs& args) {
     {
         const engine::GpuMesh gpu_mesh = upload_mesh(context, mesh, args.attribute);
         const std::vector<float> scalar =
-            styled ? resolve_vertex_scalar(mesh, style.scalar) : std::vector<float>{};
+            styled ? resolve_vertex_scalar(mesh, style_scalar_spec(style)) : std::vector<float>{};
         FrameRenderer renderer(context);
         if (args.repeat < 1 || args.repeat > 1000) {
             throw std::invalid_argument("--repeat must be within 1..1000");

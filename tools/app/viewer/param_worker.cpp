@@ -1,5 +1,6 @@
 #include "tools/app/viewer/param_worker.h"
 
+#include "geometry/io/write_mesh.h"
 #include "geometry/mesh/clean.h"
 #include "geometry/param/parameterize.h"
 
@@ -97,6 +98,12 @@ void ParamWorker::run(geometry::Mesh input) {
             auto shown = std::make_shared<geometry::Mesh>(*mesh);
             shown->vertex_fields["u"] = param.U;
             shown->vertex_fields["geodesic"] = param.G;
+            {
+                // The vessel tree of this U (the `branches` style colours by it).
+                const geometry::VesselTree tree = param.vessel_tree(*mesh);
+                shown->vertex_fields[geometry::kBranchField] = tree.branch.cast<double>();
+                shown->vertex_fields[geometry::kBranchUField] = tree.branch_u;
+            }
             ParamSnapshot snap;
             snap.mesh = shown;
             snap.source = source;

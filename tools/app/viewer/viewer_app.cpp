@@ -605,7 +605,7 @@ void Viewer::save_style() {
 }
 
 const std::vector<float>& Viewer::scalar() {
-    const std::string& spec = style_.options().scalar;
+    const std::string spec = style_scalar_spec(style_.options());
     if (scalar_mesh_ != mesh_.get() || scalar_spec_ != spec) {
         scalar_mesh_ = mesh_.get();
         scalar_spec_ = spec;
