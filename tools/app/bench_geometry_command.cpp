@@ -208,6 +208,10 @@ int run_child(const BenchArgs& args) {
             roots = {{"error", e.what()}};
         }
     }
+    // The vessel tree from the first run's U (issue 16: <= 0.2 s extra on the pulmonary tree).
+    const auto t_tree = Clock::now();
+    const geometry::VesselTree tree = first.vessel_tree(mesh);
+    const double tree_ms = ms_since(t_tree);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     nlohmann::json out = {
@@ -239,6 +243,8 @@ int run_child(const BenchArgs& args) {
           {"ordering", setup.ordering},
           {"factorize", setup.factorize}}},
         {"root_detection", roots},
+        {"tree_ms", tree_ms},
+        {"tree_branches", tree.branches.size()},
         {"first_peak_rss_mib", static_cast<double>(first_usage.ru_maxrss) / 1024.0},
         {"peak_rss_mib", static_cast<double>(usage.ru_maxrss) / 1024.0}};
     std::printf("%s\n", out.dump().c_str());
@@ -515,22 +521,23 @@ int run_bench(const BenchArgs& args) {
     std::printf(
         "\nsetup and new source, ms (warm medians; newsrc = heat + normalize + phi + field + "
         "poisson)\n");
-    std::printf("%-26s %8s | %-10s %-5s %7s | %7s %7s %7s | %7s %7s %7s %7s %7s | %7s\n", "mesh",
-                "vertices", "backend", "order", "nnzL/n", "ops", "order", "factor", "heat", "norm",
-                "phi", "field", "pois", "newsrc");
+    std::printf("%-26s %8s | %-10s %-5s %7s | %7s %7s %7s | %7s %7s %7s %7s %7s | %7s | %7s %5s\n",
+                "mesh", "vertices", "backend", "order", "nnzL/n", "ops", "order", "factor", "heat",
+                "norm", "phi", "field", "pois", "newsrc", "tree", "brnch");
     for (const nlohmann::json& j : rows) {
         const auto& s = j["setup"];
         const auto& n = j["new_source"];
         const double verts = std::max(1.0, j["vertices"].get<double>());
         std::printf(
             "%-26s %8ld | %-10s %-5s %7.1f | %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f %7.1f "
-            "| %7.1f\n",
+            "| %7.1f | %7.1f %5ld\n",
             j["name"].get<std::string>().c_str(), j["vertices"].get<long>(),
             j["backend"].get<std::string>().c_str(), j["ordering"].get<std::string>().c_str(),
             j["factor_nonzeros"].get<double>() / verts, s["operators"].get<double>(),
             s["ordering"].get<double>(), s["factorize"].get<double>(), n["heat"].get<double>(),
             n["normalize"].get<double>(), n["phi"].get<double>(), n["field"].get<double>(),
-            n["poisson"].get<double>(), j["new_source_ms"].get<double>());
+            n["poisson"].get<double>(), j["new_source_ms"].get<double>(),
+            j["tree_ms"].get<double>(), j["tree_branches"].get<long>());
     }
     if (args.root_detection) {
         std::printf("\nroot detection and U features, ms (one run after the U runs; "
@@ -563,7 +570,8 @@ int run_bench(const BenchArgs& args) {
                 "ordering (amd, or nd = nested dissection); nnzL/n = factor entries per vertex; "
                 "MiB1 = peak resident memory after the first run, as `ramus param` has "
                 "it; MiB = "
-                "after all runs)\n");
+                "after all runs; tree = the vessel tree from the first U, brnch = its "
+                "branches)\n");
     return failures == 0 ? 0 : 1;
 }
 

@@ -98,14 +98,14 @@ void ParamWorker::run(geometry::Mesh input) {
             auto shown = std::make_shared<geometry::Mesh>(*mesh);
             shown->vertex_fields["u"] = param.U;
             shown->vertex_fields["geodesic"] = param.G;
-            {
-                // The vessel tree of this U (the `branches` style colours by it).
-                const geometry::VesselTree tree = param.vessel_tree(*mesh);
-                shown->vertex_fields[geometry::kBranchField] = tree.branch.cast<double>();
-                shown->vertex_fields[geometry::kBranchUField] = tree.branch_u;
-            }
+            // The vessel tree of this U (the `branches` style colours by it; the centre lines and
+            // nodes are glyphs).
+            auto tree = std::make_shared<geometry::VesselTree>(param.vessel_tree(*mesh));
+            shown->vertex_fields[geometry::kBranchField] = tree->branch.cast<double>();
+            shown->vertex_fields[geometry::kBranchUField] = tree->branch_u;
             ParamSnapshot snap;
             snap.mesh = shown;
+            snap.tree = std::move(tree);
             snap.source = source;
             snap.root = root;
             snap.solve_ms = solve_ms;

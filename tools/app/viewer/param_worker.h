@@ -5,6 +5,7 @@
 // Afterwards it waits for new sources (picked vertices): each costs Parameterization::reroot
 // (back-substitutions), then the features.
 // The render thread polls take_result(); all Vulkan work stays on the render thread.
+#include "geometry/features/vessel_tree.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/param/u_coordinate.h"
 
@@ -22,6 +23,8 @@ namespace ramus::app::viewer {
 struct ParamSnapshot {
     /// The cleaned mesh (vertex indices below refer to it) with "u" and "geodesic" fields.
     std::shared_ptr<const geometry::Mesh> mesh;
+    /// The vessel tree of this U (geometry/features/vessel_tree.h): centre lines and nodes.
+    std::shared_ptr<const geometry::VesselTree> tree;
     int source = -1;
     std::vector<int> endpoints;       ///< U features (paper 4.1)
     std::vector<int> branch_points;   ///< U features

@@ -231,6 +231,9 @@ public:
         case GLFW_KEY_J:
             save_style();
             break;
+        case GLFW_KEY_T: // the vessel tree: centre lines and node glyphs together
+            show_centerlines_ = show_tree_nodes_ = !(show_centerlines_ || show_tree_nodes_);
+            break;
         case GLFW_KEY_ESCAPE:
         case GLFW_KEY_Q:
             window_->request_close();
@@ -285,7 +288,9 @@ private:
     VkExtent2D last_extent_{0, 0};
     std::vector<int> endpoints_, branch_points_;
     int root_ = -1, source_ = -1;
+    std::shared_ptr<const geometry::VesselTree> tree_; // of the U on screen
     bool show_endpoints_ = true, show_branch_points_ = true, show_root_ = true;
+    bool show_centerlines_ = false, show_tree_nodes_ = false;
     bool show_ui_ = true, vsync_ = true, save_requested_ = false;
     enum class Drag { none, orbit, pan };
     Drag drag_ = Drag::none;
@@ -471,6 +476,7 @@ void Viewer::take_param_result() {
     }
     root_ = snap->root;
     source_ = snap->source;
+    tree_ = snap->tree;
     last_solve_ms_ = snap->solve_ms;
     if (snap->first) {
         colour_by_u_ = true;
@@ -517,6 +523,41 @@ void Viewer::draw_glyphs() {
         glyph(root_, glyph_colour(MarkerKind::root, 255), 7.0f);
         if (source_ != root_)
             glyph(source_, IM_COL32(255, 255, 255, 255), 6.0f);
+    }
+    if (tree_ && (show_centerlines_ || show_tree_nodes_)) {
+        const auto project = [&](const Eigen::Vector3d& x) {
+            return project_point(last_camera_, glm::vec3(x.x(), x.y(), x.z()), last_extent_.width,
+                                 last_extent_.height);
+        };
+        if (show_centerlines_) {
+            // Over the surface (the lines run inside the vessels): dark with a light halo.
+            for (const geometry::VesselBranch& b : tree_->branches) {
+                for (std::size_t i = 1; i < b.centerline.size(); ++i) {
+                    const auto a = project(b.centerline[i - 1]), c = project(b.centerline[i]);
+                    if (a && c) {
+                        list->AddLine({a->x, a->y}, {c->x, c->y}, IM_COL32(255, 255, 255, 200),
+                                      4.0f);
+                        list->AddLine({a->x, a->y}, {c->x, c->y}, IM_COL32(20, 20, 20, 255), 2.0f);
+                    }
+                }
+            }
+        }
+        if (show_tree_nodes_) {
+            for (const geometry::VesselNode& n : tree_->nodes) {
+                const auto p = project(n.position);
+                if (!p) {
+                    continue;
+                }
+                const MarkerKind kind = n.kind == geometry::VesselNodeKind::root ? MarkerKind::root
+                                        : n.kind == geometry::VesselNodeKind::junction
+                                            ? MarkerKind::branch_point
+                                            : MarkerKind::end_point;
+                list->AddRectFilled({p->x - 4.0f, p->y - 4.0f}, {p->x + 4.0f, p->y + 4.0f},
+                                    glyph_colour(kind, 255));
+                list->AddRect({p->x - 4.0f, p->y - 4.0f}, {p->x + 4.0f, p->y + 4.0f},
+                              IM_COL32(0, 0, 0, 255), 0.0f, 0, 1.5f);
+            }
+        }
     }
 }
 
@@ -585,6 +626,14 @@ void Viewer::build_ui() {
         ImGui::Checkbox("branch points", &show_branch_points_);
         ImGui::SameLine();
         ImGui::Checkbox("root", &show_root_);
+        // The vessel tree from U (geometry/features/vessel_tree.h): squares at its nodes.
+        ImGui::Checkbox("centre lines (T)", &show_centerlines_);
+        ImGui::SameLine();
+        ImGui::Checkbox("tree nodes", &show_tree_nodes_);
+        if (tree_) {
+            ImGui::SameLine();
+            ImGui::TextDisabled("(%zu branches)", tree_->branches.size());
+        }
     }
     if (!status_.empty()) {
         ImGui::TextUnformatted(status_.c_str());
