@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     ramus::app::add_render_command(app, run);
     ramus::app::add_view_command(app, run);
     ramus::app::add_demo_command(app, run);
+    ramus::app::add_batch_command(app, run);
     CLI::App* bench = app.add_subcommand("bench", "benchmarks (printed figures, CSV, SVG)");
     bench->require_subcommand(1);
     ramus::app::add_bench_geometry_command(*bench, run);

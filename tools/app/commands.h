@@ -16,6 +16,7 @@ void add_param_command(CLI::App& root, CommandRun& run);
 void add_render_command(CLI::App& root, CommandRun& run);
 void add_view_command(CLI::App& root, CommandRun& run);
 void add_demo_command(CLI::App& root, CommandRun& run);
+void add_batch_command(CLI::App& root, CommandRun& run);
 /// `bench` is a parent command; bench_geometry, bench_jfa and bench_frame add themselves under it.
 void add_bench_geometry_command(CLI::App& bench, CommandRun& run);
 void add_bench_jfa_command(CLI::App& bench, CommandRun& run);
