@@ -73,6 +73,17 @@ if(RAMUS_NODE)
         ENVIRONMENT "NODE_PATH=${PROJECT_SOURCE_DIR}/.clients/node_modules")
 endif()
 
+# The Python module (python/): pytest over tests/python, against the built module and binary.
+if(TARGET ramus_python)
+    add_test(NAME python_module
+        COMMAND ${RAMUS_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.py
+                ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    # Serial: one test times two threads against one after the other.
+    set_tests_properties(python_module PROPERTIES LABELS vulkan SKIP_RETURN_CODE 77 TIMEOUT 600
+        RUN_SERIAL TRUE
+        ENVIRONMENT "PYTHONPATH=${RAMUS_PYTHON_MODULE_DIR};RAMUS_BINARY=$<TARGET_FILE:ramus>")
+endif()
+
 # An embedding program: links only ramus::geometry and ramus::frame (the library API).
 add_executable(ramus_frame_consumer consumer/frame_consumer.cpp)
 target_link_libraries(ramus_frame_consumer PRIVATE ramus::geometry ramus::frame)

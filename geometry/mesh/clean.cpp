@@ -283,6 +283,23 @@ std::vector<double> patch_volumes(const RowPoints& V, const FaceMatrix& F, const
 
 } // namespace
 
+int cleaned_vertex_index(const CleanReport& report, long input_vertices, long v,
+                         const std::string& what) {
+    if (v < 0 || v >= input_vertices) {
+        throw InvalidInput(what + " " + std::to_string(v) + " is out of range (the mesh has " +
+                           std::to_string(input_vertices) + " vertices)");
+    }
+    const int cleaned = report.vertex_map.size() == input_vertices
+                            ? report.vertex_map[static_cast<Eigen::Index>(v)]
+                            : static_cast<int>(v);
+    if (cleaned < 0) {
+        throw InvalidInput(what + " " + std::to_string(v) +
+                           " was removed by cleaning (unreferenced vertex or a dropped component; "
+                           "keep every component)");
+    }
+    return cleaned;
+}
+
 CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
     validate_mesh(mesh, "mesh");
     CleanReport report;

@@ -66,6 +66,12 @@ struct CleanReport {
     [[nodiscard]] std::string to_string() const;
 };
 
+/// The cleaned mesh's index of input vertex `v` (report.vertex_map; the identity when the map is
+/// not of `input_vertices` entries), for a root given in the input's numbering. Throws
+/// InvalidInput "<what> V is out of range ..." or "<what> V was removed by cleaning ...".
+[[nodiscard]] int cleaned_vertex_index(const CleanReport& report, long input_vertices, long v,
+                                       const std::string& what = "vertex");
+
 /// Cleans `mesh` in place. Throws InvalidInput for unusable input (see validate_mesh) and
 /// TopologyError when no triangle survives or an edge stays on three or more faces.
 CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options = {});

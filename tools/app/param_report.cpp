@@ -80,21 +80,8 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
     geometry::ParameterizeOptions options;
     options.u = request.options;
     if (request.root) {
-        const long given = *request.root;
-        if (given < 0 || given >= input_vertices) {
-            throw geometry::InvalidInput("--root " + std::to_string(given) +
-                                         " is out of range (the mesh has " +
-                                         std::to_string(input_vertices) + " vertices)");
-        }
-        const int cleaned = std::size_t(r.clean.vertex_map.size()) == std::size_t(input_vertices)
-                                ? r.clean.vertex_map[std::size_t(given)]
-                                : static_cast<int>(given);
-        if (cleaned < 0) {
-            throw geometry::InvalidInput("--root " + std::to_string(given) +
-                                         " was removed by cleaning (unreferenced vertex or a "
-                                         "dropped component; try --component all)");
-        }
-        options.root = cleaned;
+        options.root =
+            geometry::cleaned_vertex_index(r.clean, input_vertices, *request.root, "--root");
     }
     r.param = geometry::parameterize(r.mesh, options, [&](std::string_view stage, float f) {
         report(stage, kLoadShare + (1.0f - kLoadShare) * f);
