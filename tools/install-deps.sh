@@ -15,6 +15,7 @@ packages=(
     xvfb xauth
     python3
     python3-numpy python3-opencv python3-meshio python3-vtk9
+    python3-dev pybind11-dev python3-pytest python3-distributed
     clang-14 libclang-rt-14-dev
 )
 missing=()
