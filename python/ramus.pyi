@@ -47,6 +47,21 @@ def parameterize(
 ) -> Parameterization:
     """Cleans and parameterizes a mesh as `ramus param` does. ValueError on bad input."""
 
+def write_mesh(
+    path: str,
+    V: npt.ArrayLike,
+    F: npt.ArrayLike,
+    fields: dict[str, npt.ArrayLike] = ...,
+    ascii: bool = False,
+) -> None:
+    """Writes a mesh by extension with per-vertex fields."""
+
+def write_param(path: str, parameterization: Parameterization) -> None:
+    """The file `ramus param --out` writes."""
+
+def write_centerlines(path: str, parameterization: Parameterization) -> None:
+    """The VTK polydata `ramus param --centerlines` writes."""
+
 def render(
     V: npt.ArrayLike,
     F: npt.ArrayLike,

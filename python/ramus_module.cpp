@@ -5,7 +5,9 @@
 #include "engine/core/error.h"
 #include "engine/vulkan/context.h"
 #include "geometry/error.h"
+#include "geometry/io/polyline_writer.h"
 #include "geometry/io/read_mesh.h"
+#include "geometry/io/write_mesh.h"
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/mesh_scale.h"
 #include "geometry/param/parameterize.h"
@@ -281,6 +283,61 @@ PYBIND11_MODULE(ramus, m) {
             },
             py::arg("vertex"),
             "U and G from a new source vertex (of the cleaned mesh) on the kept factorizations.");
+
+    m.def(
+        "write_mesh",
+        [](const std::string& path, const DoubleArray& V, const IntArray& F, py::dict fields,
+           bool ascii) {
+            geometry::Mesh mesh = mesh_from(V, F);
+            for (const auto& [key, value] : fields) {
+                const DoubleArray a = py::cast<DoubleArray>(value);
+                if (a.ndim() != 1 || a.shape(0) != mesh.V.rows()) {
+                    throw geometry::InvalidInput("field '" + py::cast<std::string>(key) +
+                                                 "' needs one value per vertex");
+                }
+                mesh.vertex_fields[py::cast<std::string>(key)] =
+                    Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
+            }
+            geometry::WriteOptions options;
+            options.ascii = ascii;
+            options.extra_fields = true;
+            py::gil_scoped_release release;
+            geometry::write_mesh(path, mesh, options);
+        },
+        py::arg("path"), py::arg("V"), py::arg("F"), py::arg("fields") = py::dict(),
+        py::arg("ascii") = false,
+        "Writes a mesh by extension (.ply .vtk .glb .obj .off .stl) with per-vertex fields, as "
+        "`ramus param --out` does (geodesic, u, feature, branch, branch_u typed as there).");
+
+    m.def(
+        "write_param",
+        [](const std::string& path, const PyParameterization& p) {
+            geometry::ParamFields fields;
+            fields.geodesic = p.param.G;
+            fields.u = p.param.U;
+            fields.feature = p.param.feature;
+            fields.branch = p.tree.branch;
+            fields.branch_u = p.tree.branch_u;
+            py::gil_scoped_release release;
+            geometry::write_param_mesh(path, *p.mesh, fields);
+        },
+        py::arg("path"), py::arg("parameterization"),
+        "Writes the cleaned mesh with G, U, the features and the tree's branch fields: the "
+        "same file as `ramus param --out`.");
+
+    m.def(
+        "write_centerlines",
+        [](const std::string& path, const PyParameterization& p) {
+            std::vector<geometry::RadiusPolyline> lines;
+            for (std::size_t b = 0; b < p.tree.branches.size(); ++b) {
+                lines.push_back({p.tree.branches[b].centerline,
+                                 p.tree.branches[b].centerline_radius, static_cast<int>(b)});
+            }
+            py::gil_scoped_release release;
+            geometry::write_polylines_vtk(path, lines);
+        },
+        py::arg("path"), py::arg("parameterization"),
+        "Writes the vessel tree's centre lines as VTK polydata (as `ramus param --centerlines`).");
 
     m.def(
         "parameterize",
