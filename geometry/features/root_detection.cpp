@@ -6,6 +6,7 @@
 #include "geometry/mesh/mesh_scale.h"
 #include "geometry/mesh/simplify.h"
 #include "geometry/mesh/topology.h"
+#include "geometry/mesh/union_find.h"
 #include "geometry/operators/triangle_geometry.h"
 
 #include <Eigen/Geometry>
@@ -50,18 +51,9 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
                                                    PointRows, 3, std::uint32_t>;
 using Matches = std::vector<std::pair<std::uint32_t, double>>;
 
-int find(std::vector<int>& parent, int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-        parent[static_cast<std::size_t>(x)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-        x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-}
-
 void unite(std::vector<int>& parent, int a, int b) {
-    a = find(parent, a);
-    b = find(parent, b);
+    a = find_root(parent, a);
+    b = find_root(parent, b);
     if (a != b) {
         parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
     }
@@ -317,7 +309,7 @@ std::vector<Endpoint> rounded_ends(const Mesh& mesh, const Topology& topo,
     }
     std::unordered_map<int, std::vector<int>> clusters;
     for (const int i : cand) {
-        clusters[find(parent, i)].push_back(i);
+        clusters[find_root(parent, i)].push_back(i);
     }
     std::vector<int> roots;
     for (const auto& [root, members] : clusters) {

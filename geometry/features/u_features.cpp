@@ -4,6 +4,7 @@
 #include "geometry/error.h"
 #include "geometry/features/edge_length.h"
 #include "geometry/mesh/topology.h"
+#include "geometry/mesh/union_find.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,15 +14,6 @@
 namespace ramus::geometry {
 
 namespace {
-
-int find(std::vector<int>& parent, int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-        parent[static_cast<std::size_t>(x)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-        x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-}
 
 // Clusters of features closer than max(R_a, R_b); a sweep over x keeps the pair search
 // near-linear. `same_group` (optional, per vertex, −1 = none): features with the same id always
@@ -48,8 +40,8 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
         }
     }
     auto unite = [&](std::size_t a, std::size_t b) {
-        const int ra = find(parent, static_cast<int>(a));
-        const int rb = find(parent, static_cast<int>(b));
+        const int ra = find_root(parent, static_cast<int>(a));
+        const int rb = find_root(parent, static_cast<int>(b));
         const int ga = group[static_cast<std::size_t>(ra)];
         const int gb = group[static_cast<std::size_t>(rb)];
         if (ra == rb || (ga >= 0 && gb >= 0 && ga != gb)) {
@@ -100,7 +92,7 @@ std::vector<std::vector<int>> cluster(const Mesh& mesh, const std::vector<int>& 
     std::vector<std::vector<int>> groups;
     std::vector<int> group_of(k, -1);
     for (std::size_t i = 0; i < k; ++i) {
-        const int root = find(parent, static_cast<int>(i));
+        const int root = find_root(parent, static_cast<int>(i));
         if (group_of[static_cast<std::size_t>(root)] < 0) {
             group_of[static_cast<std::size_t>(root)] = static_cast<int>(groups.size());
             groups.emplace_back();

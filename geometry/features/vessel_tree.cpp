@@ -4,6 +4,7 @@
 #include "geometry/error.h"
 #include "geometry/features/edge_length.h"
 #include "geometry/mesh/topology.h"
+#include "geometry/mesh/union_find.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -37,15 +38,6 @@ int VesselTree::count(VesselNodeKind kind) const {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-int find(std::vector<int>& parent, int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-        parent[static_cast<std::size_t>(x)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-        x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-}
 
 double median_of(std::vector<double> values) {
     if (values.empty()) {
@@ -81,7 +73,7 @@ struct Sweep {
         arc_alias.push_back(static_cast<int>(arcs.size()) - 1);
         return static_cast<int>(arcs.size()) - 1;
     }
-    int arc_of(int a) { return find(arc_alias, a); }
+    int arc_of(int a) { return find_root(arc_alias, a); }
 };
 
 } // namespace
@@ -165,7 +157,7 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
         touching.clear();
         for (const int w : topo.one_ring(v)) {
             if (parent[static_cast<std::size_t>(w)] >= 0) {
-                touching.push_back(find(parent, w));
+                touching.push_back(find_root(parent, w));
             }
         }
         std::sort(touching.begin(), touching.end());
@@ -226,7 +218,8 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
                 if (loop >= 0 && loop != source_loop) {
                     own_rim = true;
                     for (const int w : topo.boundary_loops()[static_cast<std::size_t>(loop)]) {
-                        if (parent[static_cast<std::size_t>(w)] >= 0 && find(parent, w) == elder) {
+                        if (parent[static_cast<std::size_t>(w)] >= 0 &&
+                            find_root(parent, w) == elder) {
                             own_rim = false;
                             break;
                         }
@@ -274,11 +267,11 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
     std::vector<int> root_of_comp(static_cast<std::size_t>(n), -1);
     for (const int r : roots) {
         if (parent[static_cast<std::size_t>(r)] >= 0) {
-            root_of_comp[static_cast<std::size_t>(find(parent, r))] = r;
+            root_of_comp[static_cast<std::size_t>(find_root(parent, r))] = r;
         }
     }
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
-        const int c = find(parent, *it);
+        const int c = find_root(parent, *it);
         if (root_of_comp[static_cast<std::size_t>(c)] == -1) {
             root_of_comp[static_cast<std::size_t>(c)] = *it;
         }

@@ -1,6 +1,7 @@
 #include "geometry/mesh/topology.h"
 
 #include "geometry/error.h"
+#include "geometry/mesh/union_find.h"
 
 #include <algorithm>
 #include <numeric>
@@ -12,16 +13,6 @@ namespace {
 
 bool degenerate(const FaceMatrix& F, Eigen::Index f) {
     return F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2);
-}
-
-// Union-find with path halving.
-int find_root(std::vector<int>& parent, int x) {
-    while (parent[static_cast<std::size_t>(x)] != x) {
-        parent[static_cast<std::size_t>(x)] =
-            parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-        x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
 }
 
 } // namespace
