@@ -58,6 +58,9 @@ endif()
 
 include(RamusModuleCheck)
 ramus_check_module_links()
+if(NOT RAMUS_SANITIZE AND NOT RAMUS_FUZZ AND NOT RAMUS_TSAN)
+    include(RamusInstall)
+endif()
 
 if(RAMUS_FUZZ)
     add_subdirectory(tests/fuzz)

@@ -21,7 +21,8 @@ endif()
 
 add_library(ramus_common INTERFACE)
 target_link_libraries(ramus_common INTERFACE ramus_warnings ramus_sanitizers)
-target_include_directories(ramus_common INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(ramus_common INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include/ramus>)
 
 # ramus_module_library(name dir): a static library of every .cpp under dir (a module grows file
 # by file; an empty module still yields a linkable library).

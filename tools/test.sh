@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds Ramus and runs the whole test suite: once in Release, then the unit tests once more
+# Builds Ramus and runs the whole test suite: once in Release (then the installed package: the
+# examples/cpp program built against `cmake --install` alone, and the installed Python module),
+# then the unit tests once more
 # under AddressSanitizer + UndefinedBehaviorSanitizer (RAMUS_SKIP_SANITIZE=1 skips that run),
 # then every libFuzzer target briefly (RAMUS_FUZZ_SECONDS each, default 10; 0 skips) and the
 # ThreadSanitizer run of the viewer's background parameterization (RAMUS_SKIP_TSAN=1 skips it).
@@ -9,6 +11,24 @@ jobs=$(nproc)
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DRAMUS_BUILD_TESTS=ON >/dev/null
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
+# The installed package: `cmake --install`, then a program built against it alone (examples/cpp)
+# renders a PNG (77: no Vulkan device), and the installed Python module imports.
+prefix=$(mktemp -d)
+cmake --install build --prefix "$prefix" >/dev/null
+cmake -S examples/cpp -B build-example -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build build-example -j "$jobs"
+example_status=0
+(cd build-example && ./ramus_example) || example_status=$?
+if [[ $example_status != 0 && $example_status != 77 ]]; then
+    echo "test.sh: the installed-package example failed ($example_status)" >&2
+    exit 1
+fi
+if [[ -d "$prefix/lib/python3/dist-packages" ]]; then
+    PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c \
+        "import ramus; print('installed module:', ramus.__doc__.split(':')[0])"
+fi
+rm -rf "$prefix"
 if [[ "${RAMUS_SKIP_SANITIZE:-0}" != 1 ]]; then
     # Release flags (no -g) keep the instrumented build within CI's time; only what the unit
     # tests need is built (the Vulkan tests run once, above, under the validation layer).
