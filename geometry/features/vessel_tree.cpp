@@ -290,7 +290,9 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
     std::vector<int> node_id(sweep.nodes.size(), -1), arc_id(sweep.arcs.size(), -1);
     std::vector<std::vector<int>> arcs_from(sweep.nodes.size());
     for (std::size_t a = 0; a < sweep.arcs.size(); ++a) {
-        if (sweep.arc_of(static_cast<int>(a)) == static_cast<int>(a)) {
+        // (Every live arc ends somewhere: at a junction or a root; the check keeps a broken
+        // invariant from indexing out of range.)
+        if (sweep.arc_of(static_cast<int>(a)) == static_cast<int>(a) && sweep.arcs[a].bottom >= 0) {
             arcs_from[static_cast<std::size_t>(sweep.arcs[a].bottom)].push_back(
                 static_cast<int>(a));
         }
