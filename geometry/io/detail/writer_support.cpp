@@ -33,8 +33,9 @@ std::vector<OutputField> output_fields(const Mesh& mesh, bool extra, const std::
     }
     if (extra) {
         for (const auto& [name, values] : mesh.vertex_fields) {
+            const std::string& field = name; // (a structured binding cannot be captured in C++17)
             const bool listed = std::any_of(std::begin(named), std::end(named),
-                                            [&](const auto& n) { return name == n.first; });
+                                            [&](const auto& n) { return field == n.first; });
             if (listed || name.empty()) {
                 continue;
             }
