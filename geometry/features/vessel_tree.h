@@ -10,9 +10,11 @@
 // a merge: the component whose maximum is highest lives on (the elder rule), each younger one
 // dies there with persistence U(its maximum) − U(merge vertex). Real meshes give U small wiggles
 // (noise maxima, split tips, a saccular aneurysm's sac): a younger component is a branch only
-// when its persistence reaches persistence_radii × its own vessel radius (the young component's
-// mean 1/κ, κ the larger absolute principal curvature: a tube's 1/r; the radius at the merge
-// where it has no curved vertex), else it is absorbed into the elder's branch. A merge with at
+// when its persistence reaches persistence_radii × the local vessel radius — the larger of the
+// radius at the merge (median 1/κ over its one-ring) and the young component's own mean 1/κ, κ
+// the larger absolute principal curvature: a tube's 1/r — or when its maximum lies on a boundary
+// loop of its own (a clipped end, however short the stub the clip left); else it is absorbed
+// into the elder's branch. A merge with at
 // least one branch is a junction; the components left at the end meet at their roots.
 //
 // Branches are the surface patches swept between two nodes: each vertex belongs to the branch its
