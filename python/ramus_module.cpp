@@ -312,12 +312,7 @@ PYBIND11_MODULE(ramus, m) {
     m.def(
         "write_param",
         [](const std::string& path, const PyParameterization& p) {
-            geometry::ParamFields fields;
-            fields.geodesic = p.param.G;
-            fields.u = p.param.U;
-            fields.feature = p.param.feature;
-            fields.branch = p.tree.branch;
-            fields.branch_u = p.tree.branch_u;
+            const geometry::ParamFields fields = geometry::param_fields(p.param, p.tree);
             py::gil_scoped_release release;
             geometry::write_param_mesh(path, *p.mesh, fields);
         },
@@ -328,11 +323,8 @@ PYBIND11_MODULE(ramus, m) {
     m.def(
         "write_centerlines",
         [](const std::string& path, const PyParameterization& p) {
-            std::vector<geometry::RadiusPolyline> lines;
-            for (std::size_t b = 0; b < p.tree.branches.size(); ++b) {
-                lines.push_back({p.tree.branches[b].centerline,
-                                 p.tree.branches[b].centerline_radius, static_cast<int>(b)});
-            }
+            const std::vector<geometry::RadiusPolyline> lines =
+                geometry::centerline_polylines(p.tree);
             py::gil_scoped_release release;
             geometry::write_polylines_vtk(path, lines);
         },

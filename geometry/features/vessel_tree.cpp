@@ -30,6 +30,16 @@ const char* to_string(VesselNodeKind kind) {
     return "end";
 }
 
+std::vector<RadiusPolyline> centerline_polylines(const VesselTree& tree) {
+    std::vector<RadiusPolyline> lines;
+    lines.reserve(tree.branches.size());
+    for (std::size_t b = 0; b < tree.branches.size(); ++b) {
+        const VesselBranch& br = tree.branches[b];
+        lines.push_back({br.centerline, br.centerline_radius, static_cast<int>(b)});
+    }
+    return lines;
+}
+
 int VesselTree::count(VesselNodeKind kind) const {
     return static_cast<int>(std::count_if(nodes.begin(), nodes.end(),
                                           [&](const VesselNode& n) { return n.kind == kind; }));

@@ -28,6 +28,7 @@
 // centre-line point of the branch below it) to its end node (an end: the maximum's vertex, the
 // apex of a rounded tip or the centre of a flat cap). branch_u is the arc length along the centre
 // line at each vertex's U (0 at the branch's start, its length at its end).
+#include "geometry/io/polyline_writer.h"
 #include "geometry/mesh/mesh.h"
 
 #include <Eigen/Core>
@@ -89,5 +90,9 @@ struct VesselTree {
                                              const std::vector<int>& source_set,
                                              const Eigen::VectorXd& principal_curvature,
                                              const VesselTreeOptions& options = {});
+
+/// The branches' centre lines as polylines for write_polylines_vtk: one per branch, its radius
+/// per point, id = branch id (what `ramus param --centerlines` writes).
+[[nodiscard]] std::vector<RadiusPolyline> centerline_polylines(const VesselTree& tree);
 
 } // namespace ramus::geometry

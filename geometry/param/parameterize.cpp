@@ -83,6 +83,16 @@ void Parameterization::update_features() {
     timings.features = ms_since(t0);
 }
 
+ParamFields param_fields(const Parameterization& p, const VesselTree& tree) {
+    ParamFields fields;
+    fields.geodesic = p.G;
+    fields.u = p.U;
+    fields.feature = p.feature;
+    fields.branch = tree.branch;
+    fields.branch_u = tree.branch_u;
+    return fields;
+}
+
 VesselTree Parameterization::vessel_tree(const Mesh& mesh, const VesselTreeOptions& options) const {
     if (!shared_ || mesh.V.rows() != shared_->vertex_count || mesh.F.rows() != shared_->F.rows()) {
         throw InvalidInput("vessel tree: the mesh is not the one parameterized");

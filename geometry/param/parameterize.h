@@ -108,6 +108,10 @@ private:
     std::shared_ptr<const Shared> shared_; ///< the mesh, its components and their solvers
 };
 
+/// The per-vertex outputs of `ramus param --out` (G, U, feature codes, the tree's branch and
+/// branch_u) for write_param_mesh.
+[[nodiscard]] ParamFields param_fields(const Parameterization& p, const VesselTree& tree);
+
 /// Parameterizes a cleaned mesh. Throws InvalidInput for an empty mesh or a root out of range;
 /// solver errors as SolverError.
 [[nodiscard]] Parameterization parameterize(const Mesh& mesh,

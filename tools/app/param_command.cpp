@@ -87,15 +87,10 @@ int run_param_command(const ParamArgs& args) {
     OutputFiles outputs;
     if (!args.out.empty()) {
         const std::filesystem::path out = outputs.stage(args.out);
-        geometry::ParamFields fields;
-        fields.geodesic = result.param.G;
-        fields.u = result.param.U;
-        fields.feature = result.param.feature;
-        fields.branch = result.tree.branch;
-        fields.branch_u = result.tree.branch_u;
         geometry::WriteOptions options;
         options.ascii = args.ascii;
-        geometry::write_param_mesh(out, result.mesh, fields, options);
+        geometry::write_param_mesh(out, result.mesh,
+                                   geometry::param_fields(result.param, result.tree), options);
     }
     if (!args.tree.empty()) {
         std::ofstream out(outputs.stage(args.tree));
@@ -106,7 +101,7 @@ int run_param_command(const ParamArgs& args) {
     }
     if (!args.centerlines.empty()) {
         geometry::write_polylines_vtk(outputs.stage(args.centerlines),
-                                      centerline_polylines(result.tree));
+                                      geometry::centerline_polylines(result.tree));
     }
     if (!args.report.empty()) {
         std::ofstream out(outputs.stage(args.report));

@@ -26,14 +26,4 @@ nlohmann::json vessel_tree_json(const geometry::VesselTree& tree) {
     return {{"nodes", nodes}, {"branches", branches}};
 }
 
-std::vector<geometry::RadiusPolyline> centerline_polylines(const geometry::VesselTree& tree) {
-    std::vector<geometry::RadiusPolyline> lines;
-    lines.reserve(tree.branches.size());
-    for (std::size_t b = 0; b < tree.branches.size(); ++b) {
-        const geometry::VesselBranch& br = tree.branches[b];
-        lines.push_back({br.centerline, br.centerline_radius, static_cast<int>(b)});
-    }
-    return lines;
-}
-
 } // namespace ramus::app
