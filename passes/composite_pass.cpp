@@ -89,6 +89,7 @@ CompositeShape composite_shape(const CompositeParams& p) {
     shape.contour |= c.arrows ? RAMUS_CONTOUR_ARROWS : 0;
     shape.contour |= c.world_width ? RAMUS_CONTOUR_WORLD : 0;
     shape.contour |= c.dash_follows_scalar ? RAMUS_CONTOUR_DASH_SCALAR : 0;
+    shape.v_from_image = p.v_from_image ? 1u : 0u;
     return shape;
 }
 
@@ -222,6 +223,7 @@ const engine::Pipeline& CompositeKernels::composite(const CompositeShape& shape)
                                  .specialize({1, shape.shading})
                                  .specialize({2, shape.colour_map})
                                  .specialize({3, shape.contour})
+                                 .specialize({4, shape.v_from_image})
                                  .build(*context_);
         it = pipelines_.emplace(shape, std::move(p)).first;
     }
@@ -262,6 +264,7 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
             "pixel scale must be non-negative and non-zero");
     ImageHandle out =
         graph.create_image("composite", engine::ImageDesc::frame_relative(kCompositeFormat));
+    require(!params.v_from_image || inputs.v.valid(), "v_from_image needs a V image");
     const CompositeUniforms uniforms = pack(params);
     const CompositeShape shape = composite_shape(params);
     kernels.composite(shape); // compiled while the graph is declared, not while it records
@@ -291,10 +294,12 @@ engine::ImageHandle add_composite_pass(engine::RenderGraph& graph, CompositeKern
     const Data& data = graph.add_pass<Data>(
         "composite", engine::PassKind::Compute,
         [&](engine::PassBuilder& b, Data& d) {
-            // The order of composite.comp's bindings 0..7.
+            // The order of composite.comp's bindings 0..8; without a V image the depth stands in
+            // for it (an R32F the shader does not read then).
             const std::array<ImageHandle, kCompositeInputImages> in = {
-                inputs.normal, inputs.depth, inputs.u,      inputs.v_depth,
-                inputs.seeds,  inputs.keys,  inputs.scalar, inputs.contour_uv};
+                inputs.normal,  inputs.depth,      inputs.u,
+                inputs.v_depth, inputs.seeds,      inputs.keys,
+                inputs.scalar,  inputs.contour_uv, params.v_from_image ? inputs.v : inputs.depth};
             for (std::size_t i = 0; i < in.size(); ++i) {
                 d.in[i] = b.read(in[i], Access::StorageRead);
             }

@@ -7,7 +7,8 @@
 // add_composite_pass ("composite", compute, composite.comp, 64x1 workgroups):
 //   Reads:  normal, depth, U attribute, scalar (mask_depth_pass), contour depth, contour_uv
 //           (contour_pass), seeds + keys (jfa_pass); all storage. V is computed from the seed and
-//           its key as v_resolve_pass computes it (the V image is for dumps and other readers).
+//           its key as v_resolve_pass computes it, or, with CompositeParams::v_from_image, read
+//           from a V image (the coherent V).
 //   Writes: "composite" (RGBA8_UNORM, display-encoded with gamma 2 like the shade pass; alpha 1
 //           on the structure, the background alpha elsewhere, raised by the glow)
 // With a region (CompositeParams::region) the frame is first cleared to the background colour
@@ -140,6 +141,9 @@ struct CompositeParams {
     /// surface and contour pixel (the frame passes the JFA's region). Ignored (the whole frame)
     /// with the glow or the scalar legend, which draw on the background.
     engine::PixelRegion region;
+    /// V is read from CompositeInputs::v instead of computed from the seeds (the contour margins,
+    /// the glow and the line widths keep the seeds').
+    bool v_from_image = false;
 };
 
 /// The scalar legend's label of a value: printf %.3g (fewer digits while longer than 8
@@ -153,10 +157,10 @@ std::uint32_t legend_label_codes(float value);
 /// layers outside 1..8, ...).
 void validate_composite_params(const CompositeParams& params);
 
-/// composite.comp's bindings: the storage images it reads (0..7, CompositeInputs' order), then
+/// composite.comp's bindings: the storage images it reads (0..8, CompositeInputs' order), then
 /// the texture, the output and the uniforms.
-inline constexpr std::uint32_t kCompositeInputImages = 8;
-inline constexpr std::uint32_t kTextureBinding = 8, kOutputBinding = 9, kUniformBinding = 10;
+inline constexpr std::uint32_t kCompositeInputImages = 9;
+inline constexpr std::uint32_t kTextureBinding = 9, kOutputBinding = 10, kUniformBinding = 11;
 
 /// What selects a composite pipeline: composite.comp's specialization constants (bits of
 /// shaders/common/style_bits.h). Each shape is its own pipeline, with the code of the styles it
@@ -165,7 +169,8 @@ struct CompositeShape {
     std::uint32_t styles = 0;
     std::uint32_t shading = 1;
     std::uint32_t colour_map = 0;
-    std::uint32_t contour = 0; ///< RAMUS_CONTOUR_* of params.contour
+    std::uint32_t contour = 0;      ///< RAMUS_CONTOUR_* of params.contour
+    std::uint32_t v_from_image = 0; ///< params.v_from_image
     auto operator<=>(const CompositeShape&) const = default;
 };
 
@@ -208,6 +213,9 @@ struct CompositeInputs {
     engine::ImageHandle seeds, keys; ///< JfaOutputs
     engine::ImageHandle scalar;      ///< MaskDepthOutputs::scalar (required: raster with one)
     engine::ImageHandle contour_uv;  ///< ContourOutputs::contour_uv
+    /// V (R32F) where CompositeParams::v_from_image (e.g. the coherent V of v_coherent_pass.h);
+    /// otherwise unused (may be invalid).
+    engine::ImageHandle v;
 };
 
 /// Declares "composite" writing the new image "composite". Validates params (see above) and

@@ -32,8 +32,9 @@ layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D seed_image;
 layout(set = 0, binding = 5, r32f) uniform readonly image2D key_image;
 layout(set = 0, binding = 6, r32f) uniform readonly image2D scalar_image;
 layout(set = 0, binding = 7, rg32f) uniform readonly image2D contour_uv_image;
-layout(set = 0, binding = 8) uniform sampler2D texture_image;
-layout(set = 0, binding = 9, rgba8) uniform writeonly image2D out_image;
+layout(set = 0, binding = 8, r32f) uniform readonly image2D v_image; // with kVFromImage
+layout(set = 0, binding = 9) uniform sampler2D texture_image;
+layout(set = 0, binding = 10, rgba8) uniform writeonly image2D out_image;
 // The style shape (passes::CompositeShape) as specialization constants: the compiler drops the
 // code of every style a pipeline does not draw. lavapipe runs a skipped branch masked at its full
 // cost, so a style that uniform flags switched off would still cost its price per pixel.
@@ -41,8 +42,9 @@ layout(constant_id = 0) const uint kStyles = 0u;       // common/style_bits.h RA
 layout(constant_id = 1) const uint kShading = 1u;      // 0: unshaded albedo
 layout(constant_id = 2) const uint kColourMap = 0u;    // RAMUS_COLOUR_MAP_*
 layout(constant_id = 3) const uint kContourFlags = 0u; // RAMUS_CONTOUR_*
+layout(constant_id = 4) const uint kVFromImage = 0u;    // 1: V from v_image (the coherent V)
 
-layout(set = 0, binding = 10, std140) uniform Params {
+layout(set = 0, binding = 11, std140) uniform Params {
     vec4 base_colour;   // rgb linear, a ambient
     vec4 background;    // rgb linear, a alpha
     vec4 camera;        // tan_half_fov x y, pixel scale (d_p = z * z_ + w)
@@ -224,8 +226,9 @@ void main() {
         const float u = imageLoad(u_image, p).r;
         const float s_t = scalar_t(imageLoad(scalar_image, p).r);
         const float dp = pixel_size(has_seed ? z_seed : z);
-        // V (paper Eq. 4) as v_resolve.comp computes it, from the same seed and key.
-        const float v = has_seed ? d_c * dp : 0.0;
+        // V (paper Eq. 4) as v_resolve.comp computes it, from the same seed and key, or the
+        // coherent V carried between frames (v_coherent.comp).
+        const float v = kVFromImage != 0u ? imageLoad(v_image, p).r : (has_seed ? d_c * dp : 0.0);
         bool unshaded = kShading == 0u;
         vec3 albedo = P.base_colour.rgb;
         if (on(RAMUS_STYLE_U)) {

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     ramus::app::add_bench_geometry_command(*bench, run);
     ramus::app::add_bench_jfa_command(*bench, run);
     ramus::app::add_bench_frame_command(*bench, run);
+    ramus::app::add_bench_coherence_command(*bench, run);
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {

@@ -10,6 +10,14 @@
 
 namespace ramus::engine {
 
+OrbitCameraSpec orbit_frame(const OrbitCameraSpec& start, float orbit_deg, int index, int frames) {
+    OrbitCameraSpec spec = start;
+    if (frames > 0) {
+        spec.azimuth_deg += orbit_deg * static_cast<float>(index + 1) / static_cast<float>(frames);
+    }
+    return spec;
+}
+
 CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, float aspect) {
     if (!(aspect > 0.0f) || !std::isfinite(aspect)) {
         throw Error("camera aspect ratio must be positive");
@@ -75,6 +83,15 @@ CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, f
                                         double(cam.near_plane), double(cam.far_plane)));
     cam.projection[1][1] *= -1.0f; // Vulkan clip space: y points down.
     return cam;
+}
+
+OrbitCameraSpec with_framed_distance(const OrbitCameraSpec& spec, const Bounds& bounds,
+                                     float aspect) {
+    OrbitCameraSpec fixed = spec;
+    if (!(spec.distance > 0.0f)) {
+        fixed.distance = orbit_camera(spec, bounds, aspect).distance;
+    }
+    return fixed;
 }
 
 } // namespace ramus::engine

@@ -43,6 +43,17 @@ struct CameraMatrices {
     float center_depth = 0.0f;
 };
 
+/// Frame `index` (0-based) of an orbit by `orbit_deg` in total over `frames` frames: the azimuth
+/// advances by orbit_deg / frames per frame and the last frame is at the full angle (as the
+/// viewer's `--frames N --orbit DEG`, which turns its camera by that step before each frame).
+OrbitCameraSpec orbit_frame(const OrbitCameraSpec& start, float orbit_deg, int index, int frames);
+
+/// `spec` with its distance fixed at the one orbit_camera frames the bounds at from spec's view
+/// (unchanged when spec.distance > 0): an orbit sequence keeps one distance, where framing each
+/// view anew would zoom a little from frame to frame.
+OrbitCameraSpec with_framed_distance(const OrbitCameraSpec& spec, const Bounds& bounds,
+                                     float aspect);
+
 /// Throws Error for a non-positive aspect ratio or a non-finite spec (offset included).
 CameraMatrices orbit_camera(const OrbitCameraSpec& spec, const Bounds& bounds, float aspect);
 

@@ -6,6 +6,7 @@
 #include "engine/vulkan/transfer.h"
 
 #include "passes/frame/style_settings.h"
+#include "passes/frame/surface_sample.h"
 
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -39,6 +40,7 @@ FrameDump add_frame_dump(engine::Context& context, engine::RenderGraph& graph,
     dump.mesh_triangles = scene.mesh->index_count() / 3;
     dump.vessel_radius = scene.vessel_radius;
     dump.style = style.params;
+    dump.style.v_from_image = view.coherent != nullptr;
     std::vector<engine::BufferHandle> handles;
     for (std::size_t i = 0; i < sources.size(); ++i) {
         dump.buffers.emplace_back(context, sources[i].second, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -78,41 +80,26 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
     const int w = int(width), h = int(height);
     const std::size_t n = std::size_t(width) * height;
     std::vector<std::uint8_t> mask(n);
-    std::memcpy(mask.data(), dump.buffers[0].mapped(), n);
+    std::memcpy(mask.data(), dump.buffers[kDumpMask].mapped(), n);
     // mask.png: 0 background, 128 surface, 255 contour.
     for (std::uint8_t& m : mask) {
         m = m >= 192 ? 255 : (m >= 64 ? 128 : 0);
     }
     engine::write_png(dir / "mask.png", width, height, 1, mask);
     std::vector<float> f(n);
-    std::memcpy(f.data(), dump.buffers[1].mapped(), 4 * n);
+    std::memcpy(f.data(), dump.buffers[kDumpDepth].mapped(), 4 * n);
     engine::image::write_pfm(dir / "depth.pfm", w, h, f);
     // position.pfm: the pixel centre's ray at the surface's linear depth, in world space.
     const engine::CameraMatrices& cam = dump.camera;
-    const glm::mat4 view_to_world = glm::inverse(cam.view);
-    const glm::mat4 clip_to_view = glm::inverse(cam.projection);
-    std::vector<float> position(3 * n, std::numeric_limits<float>::quiet_NaN());
-    for (std::size_t i = 0; i < n; ++i) {
-        const float z = f[i];
-        if (!(z > 0.0f)) {
-            continue;
-        }
-        const float ndc_x = (float(i % width) + 0.5f) / float(width) * 2.0f - 1.0f;
-        const float ndc_y = (float(i / width) + 0.5f) / float(height) * 2.0f - 1.0f;
-        // A point on the pixel's ray (any depth), scaled onto the plane at view depth z.
-        glm::vec4 v = clip_to_view * glm::vec4(ndc_x, ndc_y, 0.5f, 1.0f);
-        glm::vec3 ray = glm::vec3(v) / v.w;
-        const glm::vec3 p_view = ray * (z / -ray.z);
-        const glm::vec3 p = glm::vec3(view_to_world * glm::vec4(p_view, 1.0f));
-        position[3 * i] = p.x;
-        position[3 * i + 1] = p.y;
-        position[3 * i + 2] = p.z;
-    }
+    const std::vector<glm::vec3> positions = surface_sample(dump).position;
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+    std::vector<float> position(3 * n);
+    std::memcpy(position.data(), positions.data(), 4 * 3 * n);
     engine::image::write_pfm(dir / "position.pfm", w, h, position, 3);
-    std::memcpy(f.data(), dump.buffers[2].mapped(), 4 * n);
+    std::memcpy(f.data(), dump.buffers[kDumpContourDepth].mapped(), 4 * n);
     engine::image::write_pfm(dir / "contour_depth.pfm", w, h, f);
     std::vector<std::uint32_t> seeds(n);
-    std::memcpy(seeds.data(), dump.buffers[3].mapped(), 4 * n);
+    std::memcpy(seeds.data(), dump.buffers[kDumpSeeds].mapped(), 4 * n);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t s = seeds[i];
         const float dx = float(s & 0xffffu) - float(i % width);
@@ -121,9 +108,9 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
                                 : std::sqrt(dx * dx + dy * dy);
     }
     engine::image::write_pfm(dir / "seed.pfm", w, h, f);
-    std::memcpy(f.data(), dump.buffers[4].mapped(), 4 * n);
+    std::memcpy(f.data(), dump.buffers[kDumpV].mapped(), 4 * n);
     engine::image::write_pfm(dir / "v.pfm", w, h, f);
-    std::memcpy(f.data(), dump.buffers[5].mapped(), 4 * n);
+    std::memcpy(f.data(), dump.buffers[kDumpU].mapped(), 4 * n);
     engine::image::write_pfm(dir / "u.pfm", w, h, f);
 
     using nlohmann::json;
@@ -156,7 +143,9 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
         {"seed.pfm",
          {{"holds", "distance to the chosen JFA seed"}, {"units", "pixels"}, {"none", "+inf"}}},
         {"v.pfm",
-         {{"holds", "V: distance to the nearest contour, scaled at the contour's depth"},
+         {{"holds", "V the frame was drawn with: distance to the nearest contour, scaled at the "
+                    "contour's depth (v_mode frame), or carried from the previous frames "
+                    "(coherent)"},
           {"units", "world"},
           {"contour", 0},
           {"none", "+inf"}}},
@@ -180,6 +169,7 @@ void write_frame_dump(const FrameDump& dump, const std::filesystem::path& dir) {
                  {"bounds", {vec3(dump.mesh_bounds.min), vec3(dump.mesh_bounds.max)}},
                  {"vessel_radius", dump.vessel_radius}};
     j["style"] = {{"styles", style_list_name(st.styles)},
+                  {"v_mode", st.v_from_image ? "coherent" : "frame"},
                   {"u_max", st.u_max},
                   {"v_max", st.v_max},
                   {"u_spacing", st.u_spacing},

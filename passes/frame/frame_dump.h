@@ -14,6 +14,16 @@
 
 namespace ramus::frame {
 
+/// FrameDump::buffers, in this order.
+enum DumpBuffer : std::size_t {
+    kDumpMask,
+    kDumpDepth,
+    kDumpContourDepth,
+    kDumpSeeds,
+    kDumpV,
+    kDumpU
+};
+
 /// Host-visible copies of the dumped images, filled by the frame's "dump" pass, and what
 /// dump.json says about the frame.
 struct FrameDump {

@@ -9,6 +9,7 @@
 #include "engine/vulkan/pipeline.h"
 #include "engine/vulkan/transfer.h"
 #include "passes/frame/frame_dump.h"
+#include "passes/frame/v_history.h"
 
 #include <algorithm>
 #include <cstring>
@@ -133,6 +134,7 @@ struct FrameRenderer::Pending {
     engine::CameraMatrices camera;
     std::filesystem::path dump_dir;
     std::optional<FrameDump> dump;
+    bool surface = false;
 };
 
 FrameRenderer::FrameRenderer(engine::Context& context)
@@ -243,10 +245,22 @@ std::uint64_t FrameRenderer::submit_styled(const engine::GpuMesh& mesh,
     }
     engine::FrameSlot& slot = loop_->begin();
     graph_->reset();
+    std::optional<CoherentVFrame> coherent;
+    if (style.v_mode == VMode::coherent) {
+        if (!history_) {
+            history_ = std::make_unique<VHistory>(context_);
+        }
+        coherent = history_->begin_frame(*graph_, view.camera, view.extent, style.v_blend,
+                                         float(kHistoryDepthRadii * scene.vessel_radius));
+        view.coherent = &*coherent;
+    } else if (history_) {
+        history_->reset(); // back to coherent later: start afresh
+    }
     const FrameOutputs out = add_illustrative_frame(*graph_, kernels_, scene, view, resolved);
-    if (!dump.empty()) {
+    if (!dump.empty() || options.surface_sample) {
         pending->dump = add_frame_dump(context_, *graph_, out, scene, view, resolved);
         pending->dump_dir = dump;
+        pending->surface = options.surface_sample;
     }
     return finish_submit(options, target, out.colour, slot, std::move(pending));
 }
@@ -312,8 +326,11 @@ RenderedFrame FrameRenderer::take(std::uint64_t frame) {
         out.gpu_timings = slot.timestamps->results();
         out.gpu_ms = slot.timestamps->span_ms();
     }
-    if (p->dump) {
+    if (p->dump && !p->dump_dir.empty()) {
         write_frame_dump(*p->dump, p->dump_dir);
+    }
+    if (p->dump && p->surface) {
+        out.surface = surface_sample(*p->dump);
     }
     out.wall_ms = ms_between(p->start, Clock::now());
     return out;
@@ -361,29 +378,40 @@ std::string FrameRenderer::graphviz() const {
     return graph_->to_graphviz();
 }
 
-std::vector<RenderedFrame> render_pipelined(FrameRenderer& renderer, int count,
-                                            const std::function<std::uint64_t(int)>& submit,
-                                            std::size_t max_in_flight) {
+void render_pipelined(FrameRenderer& renderer, int count,
+                      const std::function<std::uint64_t(int)>& submit,
+                      const std::function<void(int, RenderedFrame&)>& taken,
+                      std::size_t max_in_flight) {
     if (max_in_flight < 1 || max_in_flight > engine::kFramesInFlight) {
         throw engine::Error("frames in flight must be 1.." +
                             std::to_string(engine::kFramesInFlight));
     }
-    std::vector<RenderedFrame> out;
     std::vector<std::uint64_t> in_flight;
     std::vector<Clock::time_point> done;
+    int next_taken = 0;
     for (int i = 0; i < count; ++i) {
         in_flight.push_back(submit(i));
         while (!in_flight.empty() && (in_flight.size() == max_in_flight || i + 1 == count)) {
-            out.push_back(renderer.take(in_flight.front()));
+            RenderedFrame frame = renderer.take(in_flight.front());
             in_flight.erase(in_flight.begin());
             done.push_back(Clock::now());
             const std::size_t k = done.size() - 1;
             const std::size_t span = std::min(k, max_in_flight);
             if (span > 0) {
-                out.back().wall_ms = ms_between(done[k - span], done[k]) / double(span);
+                frame.wall_ms = ms_between(done[k - span], done[k]) / double(span);
             }
+            taken(next_taken++, frame);
         }
     }
+}
+
+std::vector<RenderedFrame> render_pipelined(FrameRenderer& renderer, int count,
+                                            const std::function<std::uint64_t(int)>& submit,
+                                            std::size_t max_in_flight) {
+    std::vector<RenderedFrame> out;
+    render_pipelined(
+        renderer, count, submit,
+        [&](int, RenderedFrame& frame) { out.push_back(std::move(frame)); }, max_in_flight);
     return out;
 }
 

@@ -16,6 +16,7 @@
 #include "geometry/mesh/mesh_scale.h"
 #include "passes/frame/illustrative_frame.h"
 #include "passes/frame/style_settings.h"
+#include "passes/frame/surface_sample.h"
 
 #include <array>
 #include <chrono>
@@ -40,6 +41,9 @@ struct FrameOptions {
     /// r̄ (MeshScale::radius) the world-unit style defaults derive from; 0: measured from the GPU
     /// mesh (read back once per mesh).
     double vessel_radius = 0.0;
+    /// Styled frames: take() returns the frame's SurfaceSample (depth, V, positions; the
+    /// temporal metric's input), read back like a dump.
+    bool surface_sample = false;
 };
 
 /// An image outside the graph the frame ends in (e.g. the acquired swapchain image): the colour
@@ -69,7 +73,10 @@ struct RenderedFrame {
     double wall_ms = 0.0; ///< submit_*() start to the end of take() (no PNG encoding)
     double cpu_ms = 0.0;  ///< the CPU time submit_*() took (declare, compile, record, submit)
     engine::CameraMatrices camera;
+    std::optional<SurfaceSample> surface; ///< with FrameOptions::surface_sample
 };
+
+class VHistory;
 
 class FrameRenderer {
 public:
@@ -144,6 +151,7 @@ private:
     std::function<void(VkCommandBuffer)> record_after_;
     engine::FrameSubmitSync sync_{};
     std::vector<std::unique_ptr<Pending>> pending_;
+    std::unique_ptr<VHistory> history_;          // the coherent V's, made on first use
     std::unique_ptr<engine::RenderGraph> graph_; // after backend_: destroyed first
 };
 
@@ -155,6 +163,12 @@ private:
 std::vector<RenderedFrame> render_pipelined(FrameRenderer& renderer, int count,
                                             const std::function<std::uint64_t(int)>& submit,
                                             std::size_t max_in_flight = engine::kFramesInFlight);
+/// The same, handing each frame to `taken` (its index, in order) as soon as it is taken instead of
+/// keeping them: a long sequence need not fit in memory.
+void render_pipelined(FrameRenderer& renderer, int count,
+                      const std::function<std::uint64_t(int)>& submit,
+                      const std::function<void(int, RenderedFrame&)>& taken,
+                      std::size_t max_in_flight = engine::kFramesInFlight);
 
 /// Writes a rendered frame as PNG (creating the parent directory), throws engine::Error.
 void write_frame_png(const std::filesystem::path& path, const RenderedFrame& frame);

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "passes/frame/screen_region.h"
+#include "passes/frame/v_history.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@ namespace ramus::frame {
 
 FrameKernels::FrameKernels(engine::Context& context)
     : mask_depth(context), shade(context), contour(context), jfa(context), v_resolve(context),
-      composite(context) {}
+      v_coherent(context), composite(context) {}
 
 ResolvedStyle resolve_style(const StyleSettings& settings, const FrameScene& scene,
                             const FrameView& view) {
@@ -143,6 +144,13 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
                                        {jo.seeds, jo.keys});
 
     passes::CompositeParams params = style.params;
+    if (view.coherent != nullptr) {
+        out.v.v = passes::add_v_coherent_pass(graph, kernels.v_coherent, view.coherent->params,
+                                              {out.v.v, md.depth, view.coherent->read},
+                                              view.coherent->write)
+                      .v;
+        params.v_from_image = true;
+    }
     params.tan_half_fov_x = camera.tan_half_fov_x;
     params.tan_half_fov_y = camera.tan_half_fov_y;
     params.pixel_scale = scale.scale;
@@ -154,7 +162,7 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
         graph, kernels.composite, params,
         {md.normal, md.depth, md.attribute, co.contour_depth, jo.seeds, jo.keys,
          // Unread without a scalar style: any R32F image.
-         needs_scalar ? md.scalar : md.attribute, co.contour_uv});
+         needs_scalar ? md.scalar : md.attribute, co.contour_uv, out.v.v});
     return out;
 }
 

@@ -13,6 +13,7 @@
 #include "passes/jfa_pass.h"
 #include "passes/mask_depth_pass.h"
 #include "passes/shade_pass.h"
+#include "passes/v_coherent_pass.h"
 #include "passes/v_resolve_pass.h"
 
 namespace ramus::engine {
@@ -30,6 +31,7 @@ struct FrameKernels {
     passes::ContourKernels contour;
     passes::JfaKernels jfa;
     passes::VResolveKernels v_resolve;
+    passes::VCoherentKernels v_coherent;
     passes::CompositeKernels composite;
 };
 
@@ -43,10 +45,15 @@ struct FrameScene {
     double vessel_radius = 1.0;                 ///< r̄ (mesh_scale.h), > 0
 };
 
+struct CoherentVFrame;
+
 /// The camera and target size of one frame.
 struct FrameView {
     VkExtent2D extent{0, 0};
     engine::CameraMatrices camera; ///< center_depth is the JFA's and the glow's reference depth
+    /// The coherent V (v-mode coherent): the history this frame reads and writes (v_history.h);
+    /// null: V per frame, the paper's.
+    const CoherentVFrame* coherent = nullptr;
 };
 
 /// Every value the frame's passes need, automatic ones filled in.
@@ -70,8 +77,9 @@ struct FrameOutputs {
     passes::MaskDepthOutputs mask_depth;
     passes::ContourOutputs contour;
     passes::JfaOutputs jfa;
-    /// The V image: the composite computes V from the seeds itself, so the graph culls this pass
-    /// unless a later pass reads it (a dump, a reader of V).
+    /// The V image the frame is drawn with: per frame, the composite computes V from the seeds
+    /// itself, so the graph culls this pass unless a later pass reads it (a dump, a reader of V);
+    /// with FrameView::coherent, the coherent V (v_coherent_pass.h), which the composite reads.
     passes::VResolveOutputs v;
 };
 

@@ -252,6 +252,16 @@ std::vector<Entry> make_entries() {
                          bad("style", err.what());
                      }
                  }});
+    choice("v-mode", "frame",
+           "V per frame from the contours (the paper's) or coherent: carried on the surface "
+           "between frames while the camera moves (equal to the per-frame V once it stops; history "
+           "dropped on a camera jump)",
+           {"frame", "coherent"}, [](StyleSettings& o, std::size_t i) {
+               o.v_mode = i == 0 ? VMode::frame : VMode::coherent;
+           });
+    real("v-blend", 0.05f,
+         "coherent V: share of the per-frame V taken each frame the camera moves (1: per frame)",
+         1e-3f, 1.0f, {0.01f, 1.0f}, [](StyleSettings& o) -> float& { return o.v_blend; });
     choice("shading", "blinn", "surface shading: blinn (headlight Blinn-Phong) or none",
            {"blinn", "none"}, [](StyleSettings& o, std::size_t i) { o.params.shading = i == 0; });
     e.push_back({{"texture", StyleKind::text, "built-in brick",

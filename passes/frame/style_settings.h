@@ -34,12 +34,19 @@ std::string style_list_name(std::uint32_t styles);
 /// All style names, in the documented order.
 const std::vector<std::string>& style_names();
 
+/// How V is computed each frame: per frame from the contours (the paper's), or coherent —
+/// carried on the surface from the previous frame and pulled towards the per-frame V
+/// (passes/v_coherent_pass.h, frame/v_history.h).
+enum class VMode { frame, coherent };
+
 struct StyleSettings {
     /// Explicit values. Fields that have an automatic counterpart below are overwritten by
     /// resolve_style().
     passes::CompositeParams params;
     std::filesystem::path texture; ///< --texture PNG; empty: the built-in brick texture
     std::string scalar;            ///< --scalar NAME|FILE; empty: first extra field, else U
+    VMode v_mode = VMode::frame;   ///< --v-mode
+    float v_blend = 0.05f;         ///< --v-blend: coherent V's pull per moving frame, (0, 1]
 
     // Automatic from the frame (nullopt: resolve_style decides).
     std::optional<float> u_max;              ///< the mesh's maximum U

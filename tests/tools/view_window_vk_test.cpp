@@ -410,3 +410,54 @@ TEST_F(ViewWindow, SavedStyleRendersLikeTheViewer) {
     EXPECT_GE(c.psnr, 40.0);
     EXPECT_LE(c.failing, 0.001);
 }
+
+TEST_F(ViewWindow, CoherentVSwitchedLiveSettlesToThePerFrameV) {
+    REQUIRE_VIEWER_ENV();
+    using namespace ramus;
+    const fs::path dir = fresh_dir("coherent");
+    geometry::Mesh mesh = geometry::make_demo_vessel_tree().mesh;
+    const double zmin = mesh.V.col(2).minCoeff();
+    mesh.vertex_fields["u"] = (mesh.V.col(2).array() - zmin).matrix();
+    const fs::path ply = dir / "tree_u.ply";
+    geometry::write_mesh(ply, mesh);
+    {
+        // Coherent V switched on live, the camera dragged (V carried between frames), then
+        // still for four frames: the last one must show the per-frame V of its view.
+        std::ofstream script(dir / "script.txt");
+        script << "1 style style hatching\n"
+                  "2 style v-mode coherent\n"
+                  "3 drag 8 0\n"
+                  "4 drag 8 0\n"
+                  "5 drag 8 0\n";
+    }
+    const fs::path shot = dir / "shot.png";
+    const ViewRun r =
+        run_view(dir, "'" + ply.string() +
+                          "' --up z --size 320x240 --frames 9 --param off --validate --script '" +
+                          (dir / "script.txt").string() + "' --screenshot '" + shot.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("VUID"), std::string::npos) << r.err;
+    const PrintedView v = parse_printed(r.out);
+    ASSERT_EQ(v.frame, "styled") << r.out;
+    const geometry::Mesh back = geometry::read_mesh(ply);
+    ramus::frame::FrameOptions fo = ramus::frame::demo_frame_options(320, 240);
+    fo.camera.azimuth_deg = float(v.az);
+    fo.camera.elevation_deg = float(v.el);
+    fo.camera.distance = v.distance;
+    fo.camera.target_offset = v.offset;
+    const ramus::frame::StyleSettings style =
+        ramus::frame::make_style_settings({}, {{"style", "hatching"}});
+    ramus::frame::RenderedFrame ref;
+    {
+        const engine::GpuMesh gpu = ramus::frame::upload_mesh(context(), back);
+        ramus::frame::FrameRenderer renderer(context());
+        ref = renderer.render_styled(gpu, ramus::frame::resolve_vertex_scalar(back, ""), fo, style);
+    }
+    const engine::Rgba8Image image = engine::read_png_rgba(shot);
+    ASSERT_EQ(image.width, 320u);
+    const Compare c = compare(image.pixels, ref.rgba, std::size_t{320} * 240);
+    RecordProperty("psnr_db", std::to_string(c.psnr));
+    EXPECT_GT(c.covered, 0.03);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_LE(c.failing, 0.001);
+}

@@ -40,6 +40,7 @@
 #include "passes/frame/frame_renderer.h"
 #include "passes/frame/scene_mesh.h"
 #include "passes/frame/style_settings.h"
+#include "tools/app/bench_mesh.h"
 #include "tools/app/cli_options.h"
 #include "tools/app/param_report.h"
 #include "tools/app/svg_bars.h"
@@ -77,15 +78,6 @@ struct Options {
 struct StyleEntry {
     std::string name; ///< as given, trimmed
     StyleSettings settings;
-};
-
-/// One mesh ready to render: its frame options (camera, r̄), the mesh with "u" and the scalar.
-struct BenchMesh {
-    std::string name; ///< `demo` or the path as given
-    std::string label;
-    geometry::Mesh mesh;
-    std::vector<float> scalar; ///< empty: resolve_vertex_scalar per style
-    FrameOptions options;
 };
 
 struct Row {
@@ -200,36 +192,6 @@ void merge_names(std::vector<std::string>& names, const std::vector<std::string>
 /// The plot's segment of a pass: the JFA steps (jfa.stepI.kK, varying with the size) merged.
 std::string plot_segment(const std::string& pass) {
     return pass.rfind("jfa.step", 0) == 0 ? std::string("jfa.steps") : pass;
-}
-
-BenchMesh load_mesh(const std::string& spec, const Options& opt) {
-    BenchMesh m;
-    m.name = spec;
-    if (spec == "demo") {
-        DemoScene scene = make_demo_scene(geometry::make_demo_vessel_tree());
-        m.label = "demo";
-        m.mesh = std::move(scene.mesh);
-        m.scalar = std::move(scene.scalar);
-        m.options = demo_frame_options(0, 0);
-        m.options.vessel_radius = scene.scale.radius;
-    } else {
-        ParamRequest request;
-        request.mesh = spec;
-        request.components = geometry::ComponentSelection::all;
-        ParamResult result = run_param(request);
-        m.label = std::filesystem::path(spec).filename().string();
-        m.mesh = std::move(result.mesh);
-        m.mesh.vertex_fields["u"] = result.param.U;
-        m.mesh.vertex_fields[geometry::kBranchField] = result.tree.branch.cast<double>();
-        m.options.camera.up = parse_up_axis(opt.up);
-        m.options.vessel_radius = geometry::measure_mesh(m.mesh.V, m.mesh.F).radius;
-    }
-    if (!opt.camera.empty()) {
-        const engine::UpAxis up = m.options.camera.up;
-        m.options.camera = parse_camera(opt.camera);
-        m.options.camera.up = up;
-    }
-    return m;
 }
 
 /// One warm-up frame and `frames` timed frames, pipelined as `ramus render --repeat`.
@@ -392,7 +354,7 @@ int run_bench(const Options& opt) {
     }
     std::vector<BenchMesh> meshes;
     for (const std::string& spec : specs) {
-        meshes.push_back(load_mesh(spec, opt));
+        meshes.push_back(load_bench_mesh(spec, opt.up, opt.camera));
     }
 
     engine::Context context(engine::ContextConfig{}.validation(opt.validate));

@@ -21,5 +21,6 @@ void add_batch_command(CLI::App& root, CommandRun& run);
 void add_bench_geometry_command(CLI::App& bench, CommandRun& run);
 void add_bench_jfa_command(CLI::App& bench, CommandRun& run);
 void add_bench_frame_command(CLI::App& bench, CommandRun& run);
+void add_bench_coherence_command(CLI::App& bench, CommandRun& run);
 
 } // namespace ramus::app

@@ -1,4 +1,5 @@
-// `ramus render MESH --out FILE.png [--size WxH] [--camera az,el[,dist]] [--attribute NAME]
+// `ramus render MESH --out FILE.png|DIR [--size WxH] [--camera az,el[,dist]] [--attribute NAME]
+//               [--frames N --orbit DEG]
 //               [--verbose] [--validate] [--graph FILE.dot]
 //               [--style a,b,... --style-file F --shading blinn|none --texture FILE
 //                --scalar NAME|FILE --KEY VALUE ...] [--features auto|FILE.ply --marker-size PX]`
@@ -20,10 +21,13 @@
 #include "passes/frame/scene_mesh.h"
 #include "tools/app/cli_options.h"
 #include "tools/app/param_report.h"
+#include "tools/app/progress_line.h"
 #include "tools/app/repeat_timings.h"
 #include "tools/app/style_flags.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +53,8 @@ struct RenderArgs {
     std::string features;
     double marker_size = 0.0;
     int repeat = 1;
+    int frames = 0;
+    double orbit = 0.0;
     bool verbose = false;
     bool validate = false;
     StyleFlags style;
@@ -66,6 +72,60 @@ bool wants_style(const StyleFlags& flags) {
     return false;
 }
 
+// `--frames N --orbit DEG`: N frames orbiting the camera (engine::orbit_frame), written as
+// OUT/frame_NNN.png as they are taken (two in flight), each with its dump folder
+// DUMP/frame_NNN/ under --dump, and one progress line on a terminal.
+void render_sequence(const RenderArgs& args, FrameRenderer& renderer,
+                     const engine::GpuMesh& gpu_mesh, const std::vector<float>& scalar,
+                     const FrameOptions& options, const StyleSettings& style, bool styled,
+                     const geometry::Mesh& mesh, const std::vector<FeatureMarker>& markers) {
+    const std::filesystem::path out_dir(args.out);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir)) {
+        throw engine::Error("cannot create the sequence folder " + args.out);
+    }
+    const int digits = std::max(3, int(std::to_string(args.frames - 1).size()));
+    const auto name = [digits](int i) {
+        char text[32];
+        std::snprintf(text, sizeof text, "frame_%0*d", digits, i);
+        return std::string(text);
+    };
+    ProgressLine progress("render");
+    const engine::OrbitCameraSpec start = engine::with_framed_distance(
+        options.camera, gpu_mesh.bounds(), float(options.width) / float(options.height));
+    const auto submit = [&](int i) {
+        FrameOptions frame_options = options;
+        frame_options.camera = engine::orbit_frame(start, float(args.orbit), i, args.frames);
+        const std::filesystem::path dump = args.dump.empty()
+                                               ? std::filesystem::path{}
+                                               : std::filesystem::path(args.dump) / name(i);
+        return styled
+                   ? renderer.submit_styled(gpu_mesh, scalar, frame_options, style, nullptr, dump)
+                   : renderer.submit_shaded(gpu_mesh, frame_options);
+    };
+    double wall_ms = 0.0, gpu_ms = 0.0;
+    render_pipelined(renderer, args.frames, submit, [&](int i, RenderedFrame& frame) {
+        if (!args.features.empty()) {
+            OverlayOptions overlay;
+            overlay.radius_px = args.marker_size;
+            draw_feature_overlay(frame, frame.camera, mesh, markers, overlay);
+        }
+        write_frame_png(out_dir / (name(i) + ".png"), frame);
+        wall_ms += frame.wall_ms;
+        gpu_ms += frame.gpu_ms;
+        progress.update("frame " + std::to_string(i + 1) + "/" + std::to_string(args.frames),
+                        double(i + 1) / double(args.frames));
+    });
+    progress.finish();
+    if (args.verbose) {
+        std::fprintf(stderr, "ramus: %d frames %ux%u, mean %.2f ms (wall), %.2f ms (gpu)\n",
+                     args.frames, options.width, options.height, wall_ms / args.frames,
+                     gpu_ms / args.frames);
+    }
+    std::printf("%s\n", args.out.c_str());
+}
+
 int run_render(const RenderArgs& args) {
     // Cheap argument checks first, so bad input fails before any device work.
     FrameOptions options;
@@ -78,6 +138,19 @@ int run_render(const RenderArgs& args) {
     options.camera.up = parse_up_axis(args.up);
     const bool styled = wants_style(args.style) || !args.dump.empty();
     const StyleSettings style = styled ? resolve_style_options(args.style) : StyleSettings{};
+    if (args.frames < 0 || args.frames > 100000) {
+        throw std::invalid_argument("--frames must be within 0..100000");
+    }
+    if (!std::isfinite(args.orbit) || std::abs(args.orbit) > 36000.0) {
+        throw std::invalid_argument("--orbit must be a finite angle within ±36000 degrees");
+    }
+    if (args.frames == 0 && args.orbit != 0.0) {
+        throw std::invalid_argument("--orbit needs --frames N");
+    }
+    if (args.frames > 0 && (args.repeat != 1 || !args.graph.empty())) {
+        throw std::invalid_argument(
+            "--frames renders a sequence: --repeat and --graph do not apply");
+    }
     if (!(args.marker_size >= 0.0 && args.marker_size <= 200.0)) {
         throw std::invalid_argument("--marker-size must be within 0..200 pixels");
     }
@@ -130,6 +203,15 @@ int run_render(const RenderArgs& args) {
         FrameRenderer renderer(context);
         if (args.repeat < 1 || args.repeat > 1000) {
             throw std::invalid_argument("--repeat must be within 1..1000");
+        }
+        if (args.frames > 0) {
+            render_sequence(args, renderer, gpu_mesh, scalar, options, style, styled, mesh,
+                            markers);
+            if (args.validate && context.validation_message_count() > 0) {
+                throw engine::VulkanError(std::to_string(context.validation_message_count()) +
+                                          " Vulkan validation messages");
+            }
+            return 0;
         }
         RenderedFrame frame;
         std::vector<RenderedFrame> repeats;
@@ -199,7 +281,9 @@ void add_render_command(CLI::App& root, CommandRun& run) {
     CLI::App* sub = root.add_subcommand("render", "render a mesh headless into a PNG");
     sub->add_option("mesh", args->mesh, "mesh file (.obj .ply .stl .off .gltf .glb .vtk)")
         ->required();
-    sub->add_option("--out", args->out, "output PNG file")->required();
+    sub->add_option("--out", args->out,
+                    "output PNG file (with --frames: the folder of frame_NNN.png)")
+        ->required();
     sub->add_option("--size", args->size, "image size WIDTHxHEIGHT (default 1280x720)");
     sub->add_option("--camera", args->camera,
                     "orbit camera azimuth,elevation[,distance] (degrees; default 30,20, framed)");
@@ -209,13 +293,19 @@ void add_render_command(CLI::App& root, CommandRun& run) {
     sub->add_option("--graph", args->graph, "write the frame's render graph as Graphviz dot");
     sub->add_option("--repeat", args->repeat,
                     "render N times and print median GPU/wall times (timing; default 1)");
+    sub->add_option("--frames", args->frames,
+                    "render a sequence of N frames orbiting the camera (--orbit) into the --out "
+                    "folder; with --dump, a dump folder per frame (DIR/frame_NNN/)");
+    sub->add_option("--orbit", args->orbit,
+                    "with --frames: orbit the camera's azimuth by DEG degrees in total (the last "
+                    "frame at the full angle)");
     sub->add_flag("--verbose", args->verbose, "print the device, per-pass GPU times");
     sub->add_flag("--validate", args->validate,
                   "enable the Khronos validation layer; any message is an error");
     sub->add_option(
         "--dump", args->dump,
-        "with a style: write mask.png, depth.pfm, contour_depth.pfm, seed.pfm, v.pfm, u.pfm "
-        "into DIR");
+        "write mask.png, depth.pfm, contour_depth.pfm, seed.pfm, v.pfm, u.pfm, position.pfm and "
+        "dump.json into DIR (with --frames: DIR/frame_NNN/)");
     sub->add_option("--features", args->features,
                     "mark end-points, branch points and the root: 'auto' (run root detection, U "
                     "and U features) or a PLY with feature flags (ramus param --out)");
