@@ -14,7 +14,8 @@ using engine::ImageHandle;
 
 struct Push {
     float to_previous_clip[16];
-    float ray[4]; // ray x, ray y, blend, tolerance
+    float ray[4];     // ray x, ray y, blend, tolerance
+    float v_scale[4]; // pixel scale, offset; key depth_ref, 2a
     std::int32_t size[2];
     std::uint32_t history_valid;
 };
@@ -38,7 +39,7 @@ VCoherentParams coherent_params(const engine::CameraMatrices& camera,
 
 VCoherentKernels::VCoherentKernels(engine::Context& context) : context_(&context) {
     engine::DescriptorLayoutBuilder lb;
-    for (std::uint32_t i = 0; i < 5; ++i) {
+    for (std::uint32_t i = 0; i < 6; ++i) {
         lb.binding(i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT);
     }
     layout_ = lb.build(context);
@@ -52,12 +53,12 @@ VCoherentKernels::VCoherentKernels(engine::Context& context) : context_(&context
     }
 }
 
-VkDescriptorSet VCoherentKernels::next_set(const std::array<VkImageView, 5>& views) {
+VkDescriptorSet VCoherentKernels::next_set(const std::array<VkImageView, 6>& views) {
     frame_ = (frame_ + 1) % kFramesInFlight;
     pools_[frame_].reset();
     VkDescriptorSet set = pools_[frame_].allocate(layout_.get());
     engine::DescriptorWriter w;
-    for (std::uint32_t i = 0; i < 5; ++i) {
+    for (std::uint32_t i = 0; i < 6; ++i) {
         w.storage_image(i, views[i]);
     }
     w.update(*context_, set);
@@ -77,7 +78,17 @@ VCoherentOutputs add_v_coherent_pass(engine::RenderGraph& graph, VCoherentKernel
     if (!(params.depth_tolerance >= 0.0f) || !std::isfinite(params.depth_tolerance)) {
         throw engine::Error("v_coherent: depth tolerance must be finite and >= 0");
     }
+    const PixelScale ps = params.pixel_scale;
+    if (!std::isfinite(ps.scale) || !std::isfinite(ps.offset) || ps.scale < 0.0f ||
+        ps.offset < 0.0f || (ps.scale == 0.0f && ps.offset == 0.0f) ||
+        !(params.key_depth_ref > 0.0f) || !(params.key_exponent >= 0.0f)) {
+        throw engine::Error("v_coherent: invalid pixel scale or key encoding");
+    }
     Push push{};
+    push.v_scale[0] = ps.scale;
+    push.v_scale[1] = ps.offset;
+    push.v_scale[2] = params.key_depth_ref;
+    push.v_scale[3] = 2.0f * params.key_exponent;
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) {
             push.to_previous_clip[4 * c + r] = params.to_previous_clip[c][r]; // column-major
@@ -93,12 +104,13 @@ VCoherentOutputs add_v_coherent_pass(engine::RenderGraph& graph, VCoherentKernel
     ImageHandle v =
         graph.create_image("v.coherent", engine::ImageDesc::frame_relative(VK_FORMAT_R32_SFLOAT));
     struct Data {
-        ImageHandle v_frame, depth, history, v, history_out;
+        ImageHandle seeds, keys, depth, history, v, history_out;
     };
     const Data& data = graph.add_pass<Data>(
         "v.coherent", engine::PassKind::Compute,
         [&](engine::PassBuilder& b, Data& d) {
-            d.v_frame = b.read(inputs.v, Access::StorageRead);
+            d.seeds = b.read(inputs.seeds, Access::StorageRead);
+            d.keys = b.read(inputs.keys, Access::StorageRead);
             d.depth = b.read(inputs.depth, Access::StorageRead);
             d.history = b.read(inputs.history, Access::StorageRead);
             d.v = b.write(v, Access::StorageWrite);
@@ -107,8 +119,8 @@ VCoherentOutputs add_v_coherent_pass(engine::RenderGraph& graph, VCoherentKernel
         [&kernels, push, extent](engine::PassContext& ctx, const Data& d) {
             VkCommandBuffer cmd = ctx.command_buffer();
             const VkDescriptorSet set = kernels.next_set(
-                {ctx.image_view(d.v_frame), ctx.image_view(d.depth), ctx.image_view(d.history),
-                 ctx.image_view(d.v), ctx.image_view(d.history_out)});
+                {ctx.image_view(d.seeds), ctx.image_view(d.depth), ctx.image_view(d.history),
+                 ctx.image_view(d.v), ctx.image_view(d.history_out), ctx.image_view(d.keys)});
             const auto& p = kernels.pipeline();
             p.bind(cmd);
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout(), 0, 1, &set, 0,

@@ -7,14 +7,16 @@
 // no history) it is this frame's V. The history is a pair of images that lives across frames
 // (frame/v_history.h imports them): this pass reads the previous frame's and writes this one's.
 //
-// Reads:  v (R32F, v_resolve_pass), depth (R32F linear view depth, 0 on the background,
-//         mask_depth_pass), history (RG32F: the previous frame's V and depth)
+// Reads:  seeds + keys (jfa_pass: this frame's V, computed as v_resolve_pass does), depth (R32F
+//         linear view depth, 0 on the background, mask_depth_pass), history (RG32F: the
+//         previous frame's V and depth)
 // Writes: "v.coherent" (R32F, the V the composite reads), history_out (RG32F: V and depth)
 // Queue:  compute. Shader: v_coherent.comp (64x1 workgroups). Perspective cameras only.
 #include "engine/graph/render_graph.h"
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
 #include "engine/vulkan/pipeline.h"
+#include "passes/v_resolve_pass.h"
 
 #include <glm/glm.hpp>
 
@@ -43,6 +45,10 @@ struct VCoherentParams {
     float depth_tolerance = 0.0f;
     /// False: no usable history (first frame, a cut), V = this frame's V.
     bool history_valid = false;
+    /// This frame's V from the seeds, as VResolveParams.
+    PixelScale pixel_scale{};
+    float key_depth_ref = 1.0f;
+    float key_exponent = 3.0f;
 };
 
 /// The parameters for a frame of `camera` after one of `previous` (perspective cameras).
@@ -50,7 +56,7 @@ VCoherentParams coherent_params(const engine::CameraMatrices& camera,
                                 const engine::CameraMatrices& previous, VkExtent2D extent);
 
 struct VCoherentInputs {
-    engine::ImageHandle v, depth, history;
+    engine::ImageHandle seeds, keys, depth, history;
 };
 
 struct VCoherentOutputs {
@@ -65,7 +71,7 @@ public:
     VCoherentKernels(const VCoherentKernels&) = delete;
     VCoherentKernels& operator=(const VCoherentKernels&) = delete;
 
-    VkDescriptorSet next_set(const std::array<VkImageView, 5>& views);
+    VkDescriptorSet next_set(const std::array<VkImageView, 6>& views);
     const engine::Pipeline& pipeline() const { return pipeline_; }
 
 private:
@@ -77,8 +83,8 @@ private:
 };
 
 /// Declares "v.coherent" writing `history_out` (an RG32F image of the frame's size, e.g. an
-/// import). Throws engine::Error for a zero extent, a blend outside (0, 1] or a negative
-/// tolerance.
+/// import). Throws engine::Error for a zero extent, a blend outside (0, 1], a negative tolerance
+/// or an invalid pixel scale or key encoding.
 VCoherentOutputs add_v_coherent_pass(engine::RenderGraph& graph, VCoherentKernels& kernels,
                                      const VCoherentParams& params, const VCoherentInputs& inputs,
                                      engine::ImageHandle history_out);

@@ -2,20 +2,25 @@
 // The coherent V (passes/v_coherent_pass.h): each surface pixel's world point is carried into the
 // previous frame (its camera), where the previous frame's V on the same surface (four texels
 // whose stored depth matches the point's depth there, bilinear) is the history; V moves from it
-// towards this frame's V by `blend` (1 where there is no history: disocclusions, the first frame
+// towards this frame's V (from the JFA seed, as v_resolve.comp) by `blend` (1 where there is no history: disocclusions, the first frame
 // after a cut). Writes the V the composite reads and this frame's (V, depth) as the next history.
+
+#extension GL_GOOGLE_include_directive : require
+#include "common/jfa_common.glsl"
 
 layout(local_size_x = 64, local_size_y = 1) in;
 
-layout(set = 0, binding = 0, r32f) uniform readonly image2D v_frame;   // v_resolve.comp
+layout(set = 0, binding = 0, r32ui) uniform readonly uimage2D seed_image; // jfa_pass
 layout(set = 0, binding = 1, r32f) uniform readonly image2D depth_img; // linear depth, 0 = none
 layout(set = 0, binding = 2, rg32f) uniform readonly image2D history_in;
 layout(set = 0, binding = 3, r32f) uniform writeonly image2D v_out;
 layout(set = 0, binding = 4, rg32f) uniform writeonly image2D history_out;
+layout(set = 0, binding = 5, r32f) uniform readonly image2D key_image; // jfa_pass
 
 layout(push_constant) uniform Push {
     mat4 to_previous_clip; // this frame's view space -> the previous frame's clip space
     vec4 ray;              // x, y: view-space ray slope per NDC unit; z: blend; w: tolerance
+    vec4 v_scale;          // this frame's V (v_resolve.comp): pixel scale x, y; depth_ref; 2a
     ivec2 size;
     uint history_valid;
 } pc;
@@ -25,7 +30,10 @@ void main() {
     if (p.x >= pc.size.x || p.y >= pc.size.y) {
         return;
     }
-    const float vf = imageLoad(v_frame, p).r;
+    const uint seed = imageLoad(seed_image, p).x;
+    const float key =
+        seed == JFA_NO_SEED ? 0.0 : imageLoad(key_image, min(jfa_unpack(seed), pc.size - 1)).x;
+    const float vf = jfa_v(p, seed, key, pc.v_scale.xy, pc.v_scale.z, pc.v_scale.w);
     const float z = imageLoad(depth_img, p).r;
     float v = vf;
     if (z > 0.0 && pc.history_valid != 0u && !isinf(vf)) {

@@ -27,10 +27,6 @@ void main() {
         return;
     }
     const uint s = imageLoad(seed_in, p).x;
-    const ivec2 q = jfa_unpack(s);
-    const float z =
-        jfa_depth_of_weight(-imageLoad(key_img, min(q, pc.size - 1)).x, pc.depth_ref, pc.two_a);
-    const vec2 d = vec2(q - p);
-    const float v = length(d) * (pc.pixel_scale.x * z + pc.pixel_scale.y);
-    imageStore(v_out, p, vec4(s == JFA_NO_SEED ? JFA_INF : v));
+    const float key = s == JFA_NO_SEED ? 0.0 : imageLoad(key_img, min(jfa_unpack(s), pc.size - 1)).x;
+    imageStore(v_out, p, vec4(jfa_v(p, s, key, pc.pixel_scale, pc.depth_ref, pc.two_a)));
 }

@@ -145,8 +145,13 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
 
     passes::CompositeParams params = style.params;
     if (view.coherent != nullptr) {
-        out.v.v = passes::add_v_coherent_pass(graph, kernels.v_coherent, view.coherent->params,
-                                              {out.v.v, md.depth, view.coherent->read},
+        // Computes this frame's V itself (the V resolve pass stays culled).
+        passes::VCoherentParams cp = view.coherent->params;
+        cp.pixel_scale = scale;
+        cp.key_depth_ref = jo.key_depth_ref;
+        cp.key_exponent = jo.key_exponent;
+        out.v.v = passes::add_v_coherent_pass(graph, kernels.v_coherent, cp,
+                                              {jo.seeds, jo.keys, md.depth, view.coherent->read},
                                               view.coherent->write)
                       .v;
         params.v_from_image = true;

@@ -27,4 +27,15 @@ float jfa_depth_of_weight(float w, float depth_ref, float a2) {
     return a2 > 0.0 ? depth_ref * pow(w, 1.0 / a2) : w;
 }
 
+/// V (paper Eq. 4) at pixel p from its chosen seed: the pixel distance to the seed times d_p, the
+/// world size of a pixel at the seed's (the contour's) linear depth, d_p = pixel_scale.x * z +
+/// pixel_scale.y; 0 on a seed, +inf without one. `seed_key` is the key image at the seed.
+float jfa_v(ivec2 p, uint seed, float seed_key, vec2 pixel_scale, float depth_ref, float a2) {
+    if (seed == JFA_NO_SEED) {
+        return JFA_INF;
+    }
+    const float z = jfa_depth_of_weight(-seed_key, depth_ref, a2);
+    return length(vec2(jfa_unpack(seed) - p)) * (pixel_scale.x * z + pixel_scale.y);
+}
+
 #endif
