@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ramus::frame {
@@ -16,7 +17,7 @@ CoherenceMeter::CoherenceMeter(const CoherenceOptions& options)
     }
 }
 
-void CoherenceMeter::add(const SurfaceSample& a, const SurfaceSample& b) {
+void CoherenceMeter::add(const SurfaceSample& a, const SurfaceSample& b, std::vector<float>* map) {
     if (a.width != b.width || a.height != b.height) {
         throw std::invalid_argument("coherence metric: frames of different sizes");
     }
@@ -31,6 +32,9 @@ void CoherenceMeter::add(const SurfaceSample& a, const SurfaceSample& b) {
     const glm::mat4 clip = b.camera.projection * b.camera.view;
     const float w = float(b.width), h = float(b.height);
     ++pairs_;
+    if (map) {
+        map->assign(n, std::numeric_limits<float>::quiet_NaN());
+    }
     for (std::size_t i = 0; i < n; ++i) {
         if (!(a.depth[i] > 0.0f) || !std::isfinite(a.v[i])) {
             continue;
@@ -73,6 +77,9 @@ void CoherenceMeter::add(const SurfaceSample& a, const SurfaceSample& b) {
             continue;
         }
         const double dv = std::abs(double(v) - double(a.v[i])) / r;
+        if (map) {
+            (*map)[i] = float(dv);
+        }
         sum_ += dv;
         ++pixels_;
         jumps_ += dv > options_.jump ? 1 : 0;

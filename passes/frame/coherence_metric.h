@@ -36,9 +36,11 @@ class CoherenceMeter {
 public:
     /// Throws std::invalid_argument for a non-positive radius or tolerance.
     explicit CoherenceMeter(const CoherenceOptions& options);
-    /// Adds the pixels of `earlier` carried into `later`. Throws std::invalid_argument when the
+    /// Adds the pixels of `earlier` carried into `later`; with `map`, also sets it to |ΔV| / r̄ per
+    /// pixel of `earlier` (NaN where not matched). Throws std::invalid_argument when the
     /// samples' sizes differ or a buffer is short.
-    void add(const SurfaceSample& earlier, const SurfaceSample& later);
+    void add(const SurfaceSample& earlier, const SurfaceSample& later,
+             std::vector<float>* map = nullptr);
     [[nodiscard]] CoherenceStats stats() const;
 
 private:

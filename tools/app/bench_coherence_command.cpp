@@ -1,5 +1,6 @@
 // `ramus bench coherence [MESH...] [--frames N] [--orbit DEG] [--size WxH] [--style LIST]
-//                        [--v-mode frame|coherent|both] [--v-blend B] [--csv FILE] [--validate]`
+//                        [--v-mode frame|coherent|both] [--v-blend B] [--csv FILE] [--maps DIR]
+//                        [--validate]`
 // The temporal coherence of V (frame/coherence_metric.h) over an orbit sequence (the frames of
 // `ramus render --frames N --orbit DEG`): each consecutive pair's surface pixels reprojected
 // through depth and the two cameras, |ΔV| relative to the mesh's mean vessel radius r̄ (mean, 95th
@@ -8,6 +9,7 @@
 #include "tools/app/commands.h"
 
 #include "engine/core/error.h"
+#include "engine/core/png_io.h"
 #include "engine/vulkan/context.h"
 #include "passes/frame/coherence_metric.h"
 #include "passes/frame/frame_renderer.h"
@@ -18,8 +20,10 @@
 #include "tools/app/output_files.h"
 #include "tools/app/progress_line.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -41,6 +45,7 @@ struct Options {
     std::string v_mode = "both";
     std::string v_blend; ///< empty: the style's default
     std::string csv;
+    std::string maps; ///< folder of |dV| maps (PNG per mesh and mode)
     std::string up = "y";
     std::string camera;
     bool validate = false;
@@ -51,6 +56,31 @@ struct Row {
     CoherenceStats stats;
     double wall_ms = 0.0, gpu_ms = 0.0; // means over the frames after the first
 };
+
+namespace fs = std::filesystem;
+
+// |dV| / r̄ of one frame pair as a PNG: white 0 to black at kMapTop, red where it jumps (> 0.5);
+// surface pixels without a match light grey, the background white.
+constexpr float kMapTop = 0.1f;
+void write_dv_map(const fs::path& path, const SurfaceSample& s, const std::vector<float>& dv) {
+    std::vector<std::uint8_t> rgb(3 * dv.size(), 255);
+    for (std::size_t i = 0; i < dv.size(); ++i) {
+        std::uint8_t* p = &rgb[3 * i];
+        if (std::isnan(dv[i])) {
+            if (s.depth[i] > 0.0f) {
+                p[0] = p[1] = p[2] = 215;
+            }
+        } else if (dv[i] > 0.5f) {
+            p[0] = 220;
+            p[1] = p[2] = 0;
+        } else {
+            p[0] = p[1] = p[2] = std::uint8_t(255.0f * (1.0f - std::min(dv[i] / kMapTop, 1.0f)));
+        }
+    }
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    engine::write_png(path, s.width, s.height, 3, rgb);
+}
 
 Row measure(FrameRenderer& renderer, const engine::GpuMesh& gpu, const BenchMesh& m,
             const std::vector<float>& scalar, const StyleSettings& style, ImageSize size,
@@ -63,6 +93,8 @@ Row measure(FrameRenderer& renderer, const engine::GpuMesh& gpu, const BenchMesh
     co.radius = base.vessel_radius > 0.0 ? base.vessel_radius : renderer.measure(gpu).radius;
     CoherenceMeter meter(co);
     std::optional<SurfaceSample> previous;
+    std::vector<float> map;
+    const int map_pair = opt.frames / 2; // the pair (map_pair - 1, map_pair)
     Row row;
     row.label = m.label;
     row.mode = mode;
@@ -75,7 +107,11 @@ Row measure(FrameRenderer& renderer, const engine::GpuMesh& gpu, const BenchMesh
     };
     render_pipelined(renderer, opt.frames, submit, [&](int i, RenderedFrame& frame) {
         if (previous) {
-            meter.add(*previous, *frame.surface);
+            const bool keep = !opt.maps.empty() && i == map_pair;
+            meter.add(*previous, *frame.surface, keep ? &map : nullptr);
+            if (keep) {
+                write_dv_map(fs::path(opt.maps) / (m.label + "." + mode + ".png"), *previous, map);
+            }
         }
         previous = std::move(frame.surface);
         if (i > 0) {
@@ -179,6 +215,9 @@ void add_bench_coherence_command(CLI::App& bench, CommandRun& run) {
         "--v-blend", opt->v_blend,
         "coherent V's share of the per-frame V per moving frame (default: the style's)");
     sub->add_option("--csv", opt->csv, "write the rows as CSV");
+    sub->add_option("--maps", opt->maps,
+                    "write the middle frame pair's |dV| per pixel into DIR/<mesh>.<mode>.png "
+                    "(white 0, black >= 0.1 r̄, red jumps > 0.5 r̄, grey unmatched)");
     sub->add_option("--up", opt->up, "world axis up on screen for mesh files: y or z");
     sub->add_option("--camera", opt->camera, "start camera azimuth,elevation[,distance]");
     sub->add_flag("--validate", opt->validate, "Khronos validation layer; any message fails");
