@@ -289,6 +289,28 @@ Compare compare(const std::vector<std::uint8_t>& a, const std::vector<std::uint8
     return r;
 }
 
+// The demo tree with an analytic U (height above its lowest point) as a PARAM-like file.
+fs::path write_tree_with_u(const fs::path& dir) {
+    ramus::geometry::Mesh mesh = ramus::geometry::make_demo_vessel_tree().mesh;
+    const double zmin = mesh.V.col(2).minCoeff();
+    mesh.vertex_fields["u"] = (mesh.V.col(2).array() - zmin).matrix();
+    const fs::path ply = dir / "tree_u.ply";
+    ramus::geometry::write_mesh(ply, mesh);
+    return ply;
+}
+
+// The viewer's screenshot against a headless render: PSNR >= 40 dB, at most 0.1% of the pixels
+// off by more than 5, and not blank.
+void expect_screenshot_matches(const fs::path& shot, const ramus::frame::RenderedFrame& ref) {
+    const ramus::engine::Rgba8Image image = ramus::engine::read_png_rgba(shot);
+    ASSERT_EQ(image.width, ref.width);
+    const Compare c = compare(image.pixels, ref.rgba, std::size_t{ref.width} * ref.height);
+    ::testing::Test::RecordProperty("psnr_db", std::to_string(c.psnr));
+    EXPECT_GT(c.covered, 0.03);
+    EXPECT_GE(c.psnr, 40.0);
+    EXPECT_LE(c.failing, 0.001);
+}
+
 glm::vec2 project_px(const ramus::engine::CameraMatrices& c, glm::vec3 p, float w, float h) {
     const glm::vec4 clip = c.projection * c.view * glm::vec4(p, 1.0f);
     return {(clip.x / clip.w * 0.5f + 0.5f) * w, (clip.y / clip.w * 0.5f + 0.5f) * h};
@@ -359,12 +381,7 @@ TEST_F(ViewWindow, SavedStyleRendersLikeTheViewer) {
     REQUIRE_VIEWER_ENV();
     using namespace ramus;
     const fs::path dir = fresh_dir("style");
-    // The demo tree with an analytic U (height above its lowest point) as a PARAM-like file.
-    geometry::Mesh mesh = geometry::make_demo_vessel_tree().mesh;
-    const double zmin = mesh.V.col(2).minCoeff();
-    mesh.vertex_fields["u"] = (mesh.V.col(2).array() - zmin).matrix();
-    const fs::path ply = dir / "tree_u.ply";
-    geometry::write_mesh(ply, mesh);
+    const fs::path ply = write_tree_with_u(dir);
     {
         std::ofstream script(dir / "script.txt");
         script << "1 style style hatching,contour,isolines\n"
@@ -402,24 +419,14 @@ TEST_F(ViewWindow, SavedStyleRendersLikeTheViewer) {
         ref = renderer.render_styled(gpu, ramus::frame::resolve_vertex_scalar(back, options.scalar),
                                      fo, options);
     }
-    const engine::Rgba8Image image = engine::read_png_rgba(shot);
-    ASSERT_EQ(image.width, 320u);
-    const Compare c = compare(image.pixels, ref.rgba, std::size_t{320} * 240);
-    RecordProperty("psnr_db", std::to_string(c.psnr));
-    EXPECT_GT(c.covered, 0.03);
-    EXPECT_GE(c.psnr, 40.0);
-    EXPECT_LE(c.failing, 0.001);
+    expect_screenshot_matches(shot, ref);
 }
 
 TEST_F(ViewWindow, CoherentVSwitchedLiveSettlesToThePerFrameV) {
     REQUIRE_VIEWER_ENV();
     using namespace ramus;
     const fs::path dir = fresh_dir("coherent");
-    geometry::Mesh mesh = geometry::make_demo_vessel_tree().mesh;
-    const double zmin = mesh.V.col(2).minCoeff();
-    mesh.vertex_fields["u"] = (mesh.V.col(2).array() - zmin).matrix();
-    const fs::path ply = dir / "tree_u.ply";
-    geometry::write_mesh(ply, mesh);
+    const fs::path ply = write_tree_with_u(dir);
     {
         // Coherent V switched on live, the camera dragged (V carried between frames), then
         // still for four frames: the last one must show the per-frame V of its view.
@@ -453,11 +460,5 @@ TEST_F(ViewWindow, CoherentVSwitchedLiveSettlesToThePerFrameV) {
         ramus::frame::FrameRenderer renderer(context());
         ref = renderer.render_styled(gpu, ramus::frame::resolve_vertex_scalar(back, ""), fo, style);
     }
-    const engine::Rgba8Image image = engine::read_png_rgba(shot);
-    ASSERT_EQ(image.width, 320u);
-    const Compare c = compare(image.pixels, ref.rgba, std::size_t{320} * 240);
-    RecordProperty("psnr_db", std::to_string(c.psnr));
-    EXPECT_GT(c.covered, 0.03);
-    EXPECT_GE(c.psnr, 40.0);
-    EXPECT_LE(c.failing, 0.001);
+    expect_screenshot_matches(shot, ref);
 }
