@@ -78,15 +78,15 @@ VCoherentOutputs add_v_coherent_pass(engine::RenderGraph& graph, VCoherentKernel
     if (!(params.depth_tolerance >= 0.0f) || !std::isfinite(params.depth_tolerance)) {
         throw engine::Error("v_coherent: depth tolerance must be finite and >= 0");
     }
-    const PixelScale ps = params.pixel_scale;
-    if (!std::isfinite(ps.scale) || !std::isfinite(ps.offset) || ps.scale < 0.0f ||
-        ps.offset < 0.0f || (ps.scale == 0.0f && ps.offset == 0.0f) ||
-        !(params.key_depth_ref > 0.0f) || !(params.key_exponent >= 0.0f)) {
+    const float scale = params.pixel_scale, offset = params.pixel_offset;
+    if (!std::isfinite(scale) || !std::isfinite(offset) || scale < 0.0f || offset < 0.0f ||
+        (scale == 0.0f && offset == 0.0f) || !(params.key_depth_ref > 0.0f) ||
+        !(params.key_exponent >= 0.0f)) {
         throw engine::Error("v_coherent: invalid pixel scale or key encoding");
     }
     Push push{};
-    push.v_scale[0] = ps.scale;
-    push.v_scale[1] = ps.offset;
+    push.v_scale[0] = scale;
+    push.v_scale[1] = offset;
     push.v_scale[2] = params.key_depth_ref;
     push.v_scale[3] = 2.0f * params.key_exponent;
     for (int c = 0; c < 4; ++c) {

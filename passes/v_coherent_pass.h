@@ -16,7 +16,6 @@
 #include "engine/vulkan/descriptors.h"
 #include "engine/vulkan/handle.h"
 #include "engine/vulkan/pipeline.h"
-#include "passes/v_resolve_pass.h"
 
 #include <glm/glm.hpp>
 
@@ -45,8 +44,9 @@ struct VCoherentParams {
     float depth_tolerance = 0.0f;
     /// False: no usable history (first frame, a cut), V = this frame's V.
     bool history_valid = false;
-    /// This frame's V from the seeds, as VResolveParams.
-    PixelScale pixel_scale{};
+    /// This frame's V from the seeds, as v_resolve_pass's VResolveParams: d_p = pixel_scale · z +
+    /// pixel_offset (passes never include each other: the two floats of its PixelScale).
+    float pixel_scale = 0.0f, pixel_offset = 0.0f;
     float key_depth_ref = 1.0f;
     float key_exponent = 3.0f;
 };

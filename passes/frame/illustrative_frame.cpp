@@ -147,7 +147,8 @@ FrameOutputs add_illustrative_frame(engine::RenderGraph& graph, FrameKernels& ke
     if (view.coherent != nullptr) {
         // Computes this frame's V itself (the V resolve pass stays culled).
         passes::VCoherentParams cp = view.coherent->params;
-        cp.pixel_scale = scale;
+        cp.pixel_scale = scale.scale;
+        cp.pixel_offset = scale.offset;
         cp.key_depth_ref = jo.key_depth_ref;
         cp.key_exponent = jo.key_exponent;
         out.v.v = passes::add_v_coherent_pass(graph, kernels.v_coherent, cp,

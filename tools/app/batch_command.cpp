@@ -261,6 +261,11 @@ int run_batch(const BatchArgs& args) {
         throw geometry::IoError("batch: cannot create the output folder " + out.string());
     }
     const int jobs = args.jobs > 0 ? args.jobs : default_jobs(inputs);
+    // Jobs that fill the cores are the parallelism: each child on one thread (the two-thread
+    // stages of a lone `param` would only contend with the other jobs). Fewer jobs than cores
+    // share the rest.
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    const int child_threads = jobs >= cores ? 1 : std::max(2, cores / jobs);
     std::vector<Row> rows(inputs.size());
     std::vector<std::size_t> pending;
     for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -301,7 +306,8 @@ int run_batch(const BatchArgs& args) {
         const pid_t pid = spawn(
             {"param", job.input.string(), "--out", (job.folder / "param.ply").string(), "--report",
              (job.folder / "report.json").string(), "--tree", (job.folder / "tree.json").string(),
-             "--centerlines", (job.folder / "centerlines.vtk").string()},
+             "--centerlines", (job.folder / "centerlines.vtk").string(), "--threads",
+             std::to_string(child_threads)},
             job.folder / "log.txt");
         running.emplace(pid, job);
     };

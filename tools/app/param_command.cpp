@@ -31,6 +31,7 @@ struct ParamArgs {
     std::string tree, centerlines;
     std::string component = "largest";
     int smoothing = geometry::kDefaultFieldSmoothingIterations;
+    int threads = 0;
     bool ascii = false;
     bool verbose = false;
 };
@@ -58,6 +59,10 @@ int run_param_command(const ParamArgs& args) {
         throw std::invalid_argument("--component must be 'largest' or 'all'");
     }
     request.options.smoothing_iterations = args.smoothing;
+    if (args.threads < 0 || args.threads > 1024) {
+        throw std::invalid_argument("--threads must be within 0..1024");
+    }
+    request.threads = args.threads;
     prepare_heap(param_heap_bytes(args.mesh));
     ProgressLine progress("param");
     const ParamResult result = run_param(
@@ -141,6 +146,9 @@ void add_param_command(CLI::App& root, CommandRun& run) {
                     "Laplacian smoothing iterations of the field Z (rings)")
         ->capture_default_str()
         ->check(CLI::Range(0, 10000));
+    sub->add_option("--threads", args->threads,
+                    "threads: 0 the defaults, N the sphere test on N, 1 everything on one (ramus "
+                    "batch runs its jobs so when they fill the cores)");
     sub->add_flag("--verbose", args->verbose, "print cleaning counts and timings to stderr");
     sub->callback([&run, args] {
         run = [args] {

@@ -79,6 +79,8 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
 
     geometry::ParameterizeOptions options;
     options.u = request.options;
+    options.u.parallel = request.threads != 1;
+    options.root_detection.threads = request.threads;
     if (request.root) {
         options.root =
             geometry::cleaned_vertex_index(r.clean, input_vertices, *request.root, "--root");

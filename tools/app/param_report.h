@@ -34,6 +34,10 @@ struct ParamRequest {
     std::optional<long> root;
     geometry::ComponentSelection components = geometry::ComponentSelection::largest;
     geometry::UOptions options;
+    /// Threads: 0 = the defaults (factorization and curvature side by side, the sphere test on
+    /// every core), N = the sphere test on N, 1 = everything on one (`ramus batch` with as many
+    /// jobs as cores: the jobs are the parallelism).
+    int threads = 0;
 };
 
 struct ParamResult {
