@@ -256,13 +256,20 @@ std::uint64_t FrameRenderer::submit_styled(const engine::GpuMesh& mesh,
     } else if (history_) {
         history_->reset(); // back to coherent later: start afresh
     }
-    const FrameOutputs out = add_illustrative_frame(*graph_, kernels_, scene, view, resolved);
-    if (!dump.empty() || options.surface_sample) {
-        pending->dump = add_frame_dump(context_, *graph_, out, scene, view, resolved);
-        pending->dump_dir = dump;
-        pending->surface = options.surface_sample;
+    try {
+        const FrameOutputs out = add_illustrative_frame(*graph_, kernels_, scene, view, resolved);
+        if (!dump.empty() || options.surface_sample) {
+            pending->dump = add_frame_dump(context_, *graph_, out, scene, view, resolved);
+            pending->dump_dir = dump;
+            pending->surface = options.surface_sample;
+        }
+        return finish_submit(options, target, out.colour, slot, std::move(pending));
+    } catch (...) {
+        if (coherent) {
+            history_->reset(); // the history this frame was to write was never written
+        }
+        throw;
     }
-    return finish_submit(options, target, out.colour, slot, std::move(pending));
 }
 
 std::uint64_t FrameRenderer::finish_submit(const FrameOptions& options, const FrameTarget* target,

@@ -46,8 +46,12 @@ public:
     /// (0, 1]; `depth_tolerance` in world units. Call in submission order, once per frame.
     CoherentVFrame begin_frame(engine::RenderGraph& graph, const engine::CameraMatrices& camera,
                                VkExtent2D extent, float blend, float depth_tolerance);
-    /// The next frame starts without history.
-    void reset() { valid_ = false; }
+    /// The next frame starts without history (and takes neither image's content or layout as
+    /// known: also right after a frame that failed before it was submitted).
+    void reset() {
+        valid_ = false;
+        written_ = {false, false};
+    }
 
 private:
     engine::Context* context_;
