@@ -2,8 +2,9 @@
 // The coherent V (passes/v_coherent_pass.h): each surface pixel's world point is carried into the
 // previous frame (its camera), where the previous frame's V on the same surface (four texels
 // whose stored depth matches the point's depth there, bilinear) is the history; V moves from it
-// towards this frame's V (from the JFA seed, as v_resolve.comp) by `blend` (1 where there is no history: disocclusions, the first frame
-// after a cut). Writes the V the composite reads and this frame's (V, depth) as the next history.
+// towards this frame's V (from the JFA seed, as v_resolve.comp) by `blend`; without history
+// (disocclusions, the first frame after a cut or a still camera) it is this frame's V. Writes the
+// V the composite reads and this frame's (V, depth) as the next history.
 
 #extension GL_GOOGLE_include_directive : require
 #include "common/jfa_common.glsl"

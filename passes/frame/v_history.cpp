@@ -39,7 +39,6 @@ CoherentVFrame VHistory::begin_frame(engine::RenderGraph& graph,
             image = engine::Image(*context_, info);
         }
         written_ = {false, false};
-        valid_ = false;
     }
     const int write = next_, read = 1 - next_;
     const auto import = [&](int i, const char* name) {
@@ -59,7 +58,8 @@ CoherentVFrame VHistory::begin_frame(engine::RenderGraph& graph,
     CoherentVFrame f;
     f.read = import(read, "v.history.previous");
     f.write = import(write, "v.history");
-    const bool usable = valid_ && written_[read] && !camera_cut(camera_, camera);
+    // The image this frame reads was written by the frame before (and not dropped since).
+    const bool usable = written_[read] && !camera_cut(camera_, camera);
     f.params =
         usable ? passes::coherent_params(camera, camera_, extent) : passes::VCoherentParams{};
     f.params.extent = extent;
@@ -70,7 +70,6 @@ CoherentVFrame VHistory::begin_frame(engine::RenderGraph& graph,
     f.params.depth_tolerance = depth_tolerance;
     written_[write] = true;
     next_ = read;
-    valid_ = true;
     camera_ = camera;
     return f;
 }

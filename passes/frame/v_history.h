@@ -48,17 +48,15 @@ public:
                                VkExtent2D extent, float blend, float depth_tolerance);
     /// The next frame starts without history (and takes neither image's content or layout as
     /// known: also right after a frame that failed before it was submitted).
-    void reset() {
-        valid_ = false;
-        written_ = {false, false};
-    }
+    void reset() { written_ = {false, false}; }
 
 private:
     engine::Context* context_;
     std::array<engine::Image, 2> images_;
+    /// Each image holds a frame's history (its layout is GENERAL): the last frame's image is what
+    /// the next frame may read; reset() and a new size clear both.
     std::array<bool, 2> written_{};
     int next_ = 0; ///< the image the next frame writes
-    bool valid_ = false;
     engine::CameraMatrices camera_;
 };
 

@@ -59,10 +59,11 @@ struct Row {
 
 namespace fs = std::filesystem;
 
-// |dV| / r̄ of one frame pair as a PNG: white 0 to black at kMapTop, red where it jumps (> 0.5);
-// surface pixels without a match light grey, the background white.
+// |dV| / r̄ of one frame pair as a PNG: white 0 to black at kMapTop, red where it jumps (above
+// the meter's jump threshold); surface pixels without a match light grey, the background white.
 constexpr float kMapTop = 0.1f;
-void write_dv_map(const fs::path& path, const SurfaceSample& s, const std::vector<float>& dv) {
+void write_dv_map(const fs::path& path, const SurfaceSample& s, const std::vector<float>& dv,
+                  double jump) {
     std::vector<std::uint8_t> rgb(3 * dv.size(), 255);
     for (std::size_t i = 0; i < dv.size(); ++i) {
         std::uint8_t* p = &rgb[3 * i];
@@ -70,7 +71,7 @@ void write_dv_map(const fs::path& path, const SurfaceSample& s, const std::vecto
             if (s.depth[i] > 0.0f) {
                 p[0] = p[1] = p[2] = 215;
             }
-        } else if (dv[i] > 0.5f) {
+        } else if (dv[i] > jump) {
             p[0] = 220;
             p[1] = p[2] = 0;
         } else {
@@ -110,7 +111,8 @@ Row measure(FrameRenderer& renderer, const engine::GpuMesh& gpu, const BenchMesh
             const bool keep = !opt.maps.empty() && i == map_pair;
             meter.add(*previous, *frame.surface, keep ? &map : nullptr);
             if (keep) {
-                write_dv_map(fs::path(opt.maps) / (m.label + "." + mode + ".png"), *previous, map);
+                write_dv_map(fs::path(opt.maps) / (m.label + "." + mode + ".png"), *previous, map,
+                             co.jump);
             }
         }
         previous = std::move(frame.surface);
