@@ -2,13 +2,16 @@
 """A dataset through Ramus on Dask distributed, beyond one machine.
 
     python3 examples/dask_batch.py INPUTS... --out DIR [--scheduler ADDRESS] [--workers N]
+                                   [--threads T]
 
 The same per-mesh job as `ramus batch` (../shared/DESIGN.md), through the Python module on a
 `distributed` cluster: the scheduler given (workers started elsewhere with `dask-worker ADDRESS`,
 each able to `import ramus`), or a LocalCluster of N single-threaded worker processes. Writes the
 same layout as `ramus batch`: DIR/<name>/param.ply, report.json, tree.json, centerlines.vtk and,
 last, result.json; DIR/summary.csv (name, status, vertices, triangles, ends, seconds, error),
-rewritten as meshes finish. Resumable (meshes whose result.json says ok are skipped); a failing
+rewritten as meshes finish. Each mesh runs on T threads (`ramus.parameterize(threads=T)`; by
+default 1 when the LocalCluster's workers fill the cores, as `ramus batch` does, else the
+module's defaults). Resumable (meshes whose result.json says ok are skipped); a failing
 mesh — an error, or a worker it kills — is recorded and the rest go on; exit 1 when any failed.
 """
 import argparse
@@ -45,7 +48,7 @@ def folder_names(paths):
     return names
 
 
-def process_mesh(path, folder, name):
+def process_mesh(path, folder, name, threads=0):
     """One mesh, on a worker: the files of `ramus param --out --report --tree --centerlines`."""
     import ramus
 
@@ -55,7 +58,7 @@ def process_mesh(path, folder, name):
     os.makedirs(folder, exist_ok=True)
     try:
         V, F = ramus.read_mesh(path)
-        p = ramus.parameterize(V, F)
+        p = ramus.parameterize(V, F, threads=threads)
         tree = p.tree()
         ramus.write_param(os.path.join(folder, "param.ply"), p)
         ramus.write_centerlines(os.path.join(folder, "centerlines.vtk"), p)
@@ -106,9 +109,17 @@ def main(argv=None):
     parser.add_argument("--scheduler", help="address of a running Dask scheduler")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="worker processes of the LocalCluster (without --scheduler)")
+    parser.add_argument("--threads", type=int,
+                        help="threads per mesh (default: 1 when the LocalCluster's workers fill "
+                             "the cores, else the module's defaults)")
     args = parser.parse_args(argv)
     if args.workers < 1:
         parser.error("--workers must be at least 1")
+    if args.threads is not None and args.threads < 0:
+        parser.error("--threads must be at least 0")
+    threads = args.threads
+    if threads is None:
+        threads = 1 if not args.scheduler and args.workers >= (os.cpu_count() or 1) else 0
 
     from distributed import Client, LocalCluster, as_completed
 
@@ -142,7 +153,7 @@ def main(argv=None):
         futures = {}
         for i in todo:
             future = client.submit(process_mesh, paths[i], os.path.join(args.out, names[i]),
-                                   names[i], pure=False, retries=0)
+                                   names[i], threads, pure=False, retries=0)
             futures[future] = i
         for future in as_completed(futures):
             i = futures[future]

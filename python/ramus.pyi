@@ -44,8 +44,15 @@ def parameterize(
     F: npt.ArrayLike,
     root: Optional[int] = None,
     components: str = "largest",
+    threads: int = 0,
 ) -> Parameterization:
-    """Cleans and parameterizes a mesh as `ramus param` does. ValueError on bad input."""
+    """Cleans and parameterizes a mesh as `ramus param` does. ValueError on bad input.
+
+    threads: 0 the defaults, 1 everything on the calling thread (when the caller's own threads
+    or processes fill the cores), N the sphere test on N; the results are the same.
+
+    Tunes this process's malloc as the command line does (freed memory is kept for reuse, on
+    huge pages): the process keeps its peak heap."""
 
 def write_mesh(
     path: str,

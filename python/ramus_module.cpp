@@ -8,6 +8,7 @@
 #include "geometry/io/polyline_writer.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
+#include "geometry/memory/process_heap.h"
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/mesh_scale.h"
 #include "geometry/param/parameterize.h"
@@ -334,7 +335,10 @@ PYBIND11_MODULE(ramus, m) {
     m.def(
         "parameterize",
         [](const DoubleArray& V, const IntArray& F, std::optional<long> root,
-           const std::string& components) {
+           const std::string& components, int threads) {
+            if (threads < 0) {
+                throw std::invalid_argument("threads must be 0 (the defaults) or more");
+            }
             geometry::Mesh mesh = mesh_from(V, F);
             geometry::CleanOptions clean;
             if (components == "all") {
@@ -345,9 +349,14 @@ PYBIND11_MODULE(ramus, m) {
             PyParameterization out;
             {
                 py::gil_scoped_release release;
+                // As `ramus param` does: the solver's temporaries stay on the (huge-page) heap
+                // instead of faulting in again (process-wide; the docstring says so).
+                geometry::prepare_process_heap(
+                    geometry::pipeline_heap_bytes(static_cast<std::size_t>(mesh.F.rows())));
                 const long input_vertices = static_cast<long>(mesh.V.rows());
                 const geometry::CleanReport report = geometry::clean_mesh(mesh, clean);
                 geometry::ParameterizeOptions options;
+                options.use_threads(threads);
                 if (root) {
                     options.root =
                         geometry::cleaned_vertex_index(report, input_vertices, *root, "root");
@@ -359,9 +368,14 @@ PYBIND11_MODULE(ramus, m) {
             return out;
         },
         py::arg("V"), py::arg("F"), py::arg("root") = py::none(), py::arg("components") = "largest",
+        py::arg("threads") = 0,
         "Cleans the mesh (welding, orientation, the largest component unless components='all') "
         "and parameterizes it as `ramus param` does: root detection (or `root`, an index into "
-        "V), G, U, features, the vessel tree.");
+        "V), G, U, features, the vessel tree. threads: 0 the defaults, 1 everything on the calling "
+        "thread (when the caller's own threads or processes fill the cores), N the sphere test "
+        "on N; the results are the same. Like the command line, it tunes this process's "
+        "malloc (freed memory is kept for reuse, on huge pages): the process keeps its peak "
+        "heap.");
 
     m.def(
         "render",

@@ -46,6 +46,15 @@ struct ParameterizeOptions {
     RootDetectionOptions root_detection;
     /// Extract the U features (end-points, branch points) and count U's critical points.
     bool features = true;
+
+    /// Sets the threads one parameterization uses: 0 = the defaults (factorization and
+    /// curvature side by side, the sphere test on every core), 1 = everything on the calling
+    /// thread (for callers whose own jobs fill the cores: `ramus batch`, Dask workers, Python
+    /// threads), N = the sphere test on N. Results are the same for every count.
+    void use_threads(int threads) {
+        u.parallel = threads != 1;
+        root_detection.threads = threads;
+    }
 };
 
 /// Progress: the stage ("root detection", "factorizing", "solving U", "features") and the

@@ -151,32 +151,50 @@ def test_render_gives_an_rgba_image():
 
 
 def test_two_threads_at_once_beat_one_after_the_other():
-    # A finer tube (~60k triangles): each parameterize takes long enough to time.
-    V, F = tube(n=96, m=320, h=40.0)
-    ramus.parameterize(V, F, root=0)  # warm up (allocator, first-touch pages)
+    # A long, thin tube (64k triangles), shaped like a vessel: each call takes long enough to time,
+    # and its factorizations stay simplicial (on a fill-heavy grid CHOLMOD's supernodal backend
+    # calls OpenBLAS, which serializes its buffers across threads: measured 1.1x instead of 1.8x).
+    # threads=1: each call on its own thread only (left to its defaults, one call already keeps
+    # ~1.5 of this machine's 2 cores busy, and two at once could not show the GIL released).
+    V, F = tube(n=16, m=2000, h=400.0)
 
     def one():
-        return ramus.parameterize(V, F, root=0)
+        return ramus.parameterize(V, F, root=0, threads=1)
 
-    t0 = time.perf_counter()
-    a = one()
-    b = one()
-    sequential = time.perf_counter() - t0
-    results = [None, None]
-
-    def run(i):
-        results[i] = one()
-
-    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
-    t0 = time.perf_counter()
-    for t in threads:
+    # Warm up both ways: the process keeps its heap (parameterize tunes malloc), and two calls at
+    # once need twice one call's memory, which a first concurrent round would fault in.
+    warm = [threading.Thread(target=one) for _ in range(2)]
+    for t in warm:
         t.start()
-    for t in threads:
+    for t in warm:
         t.join()
-    concurrent = time.perf_counter() - t0
-    assert np.array_equal(results[0].u, a.u) and np.array_equal(results[1].u, b.u)
+    assert np.array_equal(one().u, ramus.parameterize(V, F, root=0).u)  # threads change nothing
+
+    # Best of three rounds each way: one thread's malloc arena is shared (parameterize tunes it
+    # as the command line does), and when both calls hit their allocation-heavy stages at once a
+    # round takes ~1.5x longer (measured: bimodal, 0.18 or 0.29 s against 0.28 s one after the
+    # other); the best round shows what the released GIL allows.
+    sequential, concurrent = float("inf"), float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        a = one()
+        b = one()
+        sequential = min(sequential, time.perf_counter() - t0)
+        results = [None, None]
+
+        def run(i):
+            results[i] = one()
+
+        threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        concurrent = min(concurrent, time.perf_counter() - t0)
+        assert np.array_equal(results[0].u, a.u) and np.array_equal(results[1].u, b.u)
     print(f"two parameterize calls: {sequential:.3f} s one after the other, "
-          f"{concurrent:.3f} s on two threads")
+          f"{concurrent:.3f} s on two threads (best of three)")
     assert concurrent < sequential
     # The GIL is free during the call: a Python thread counts on meanwhile.
     counter = [0]

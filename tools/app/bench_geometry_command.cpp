@@ -17,6 +17,7 @@
 #include "geometry/error.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
+#include "geometry/memory/process_heap.h"
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/subdivide.h"
 #include "geometry/param/parameterize.h"
@@ -125,22 +126,18 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
     return m;
 }
 
-// Heap to reserve on huge pages (prepare_heap): the pipeline peaks at 1–2 KiB per triangle
-// (2 KiB on fill-heavy grids); the reservation is virtual until touched, so 2 KiB is safe.
-// Files count as the binary PLY they hold (~13 B per triangle and 6 B of vertex).
+// Heap to reserve on huge pages: geometry::pipeline_heap_bytes of the generated triangles, or a
+// file's (param_heap_bytes).
 std::size_t bench_heap_bytes(const std::string& spec) {
-    std::uintmax_t triangles = 0;
     int nu = 0, nv = 0;
     if (grid_size(spec, "torus:", nu, nv) || grid_size(spec, "cylinder:", nu, nv)) {
-        triangles = 2ull * static_cast<std::uintmax_t>(std::max(nu, 0)) * std::max(nv, 0);
-    } else if (spec.rfind("tree:", 0) == 0) {
-        triangles = std::strtoull(spec.c_str() + 5, nullptr, 10);
-    } else {
-        std::error_code ec;
-        const std::uintmax_t bytes = std::filesystem::file_size(spec, ec);
-        triangles = ec ? 0 : bytes / 19;
+        return geometry::pipeline_heap_bytes(2 * static_cast<std::size_t>(std::max(nu, 0)) *
+                                             static_cast<std::size_t>(std::max(nv, 0)));
     }
-    return static_cast<std::size_t>(std::min<std::uintmax_t>(triangles * 2048, 4ull << 30));
+    if (spec.rfind("tree:", 0) == 0) {
+        return geometry::pipeline_heap_bytes(std::strtoull(spec.c_str() + 5, nullptr, 10));
+    }
+    return param_heap_bytes(spec);
 }
 
 nlohmann::json stage_json(const geometry::ParameterizeTimings& t) {
@@ -154,7 +151,7 @@ nlohmann::json stage_json(const geometry::ParameterizeTimings& t) {
 // One mesh, in this (fresh) process.
 int run_child(const BenchArgs& args) {
     const auto t0 = Clock::now();
-    prepare_heap(bench_heap_bytes(args.child));
+    geometry::prepare_process_heap(bench_heap_bytes(args.child));
     const geometry::Mesh mesh = load_bench_mesh(args.child);
     const double load = ms_since(t0);
     const int source = 0;
@@ -254,7 +251,7 @@ int run_child(const BenchArgs& args) {
 // One mesh file through `ramus param`'s pipeline (run_param: read, clean, automatic root, U,
 // features) in this fresh process, then new sources on its factorizations.
 int run_param_child(const BenchArgs& args) {
-    prepare_heap(param_heap_bytes(args.child));
+    geometry::prepare_process_heap(param_heap_bytes(args.child));
     ParamRequest request;
     request.mesh = args.child;
     request.options.heat.backend = geometry::parse_ldlt_backend(args.backend);

@@ -7,6 +7,7 @@
 
 #include "geometry/error.h"
 #include "geometry/io/write_mesh.h"
+#include "geometry/memory/process_heap.h"
 #include "tools/app/output_files.h"
 #include "tools/app/param_report.h"
 #include "tools/app/progress_line.h"
@@ -63,7 +64,7 @@ int run_param_command(const ParamArgs& args) {
         throw std::invalid_argument("--threads must be within 0..1024");
     }
     request.threads = args.threads;
-    prepare_heap(param_heap_bytes(args.mesh));
+    geometry::prepare_process_heap(param_heap_bytes(args.mesh));
     ProgressLine progress("param");
     const ParamResult result = run_param(
         request, [&](std::string_view stage, float fraction) { progress.update(stage, fraction); });

@@ -3,14 +3,13 @@
 #include "geometry/error.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
+#include "geometry/memory/process_heap.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <limits>
-#include <malloc.h>
 #include <stdexcept>
-#include <sys/mman.h>
 
 namespace ramus::app {
 namespace {
@@ -22,41 +21,11 @@ double ms_since(Clock::time_point t0) {
 
 } // namespace
 
-void prepare_heap(std::size_t expected_bytes) {
-    // Every block from the brk heap (glibc caps M_MMAP_THRESHOLD at 32 MiB, so mmap is turned off
-    // instead) and no trimming: freed solver temporaries are reused in place instead of being
-    // unmapped and faulted in again.
-    mallopt(M_MMAP_MAX, 0);
-    // −1: never trim (a finite threshold below the reservation would hand the whole advised
-    // block back to the kernel at the free() below, and the huge pages with it).
-    mallopt(M_TRIM_THRESHOLD, -1);
-    // One arena for every thread: the curvature and factorization workers then allocate from the
-    // prepared (huge-page, never trimmed) main heap instead of fresh mmap'd arenas that fault in
-    // 4 KiB at a time. The threads allocate rarely and in large blocks: no lock contention.
-    mallopt(M_ARENA_MAX, 1);
-    mallopt(M_TOP_PAD, 16 << 20);
-    if (expected_bytes == 0) {
-        return;
-    }
-    // Grow the heap once and advise the range as huge pages, then free it: the heap keeps it
-    // (no trim), so later allocations land on 2 MiB pages — one fault per 2 MiB instead of per
-    // 4 KiB. Untouched, it costs no resident memory.
-    void* block = std::malloc(expected_bytes);
-    if (block != nullptr) {
-        const auto page = static_cast<std::uintptr_t>(2 << 20);
-        const auto begin = (reinterpret_cast<std::uintptr_t>(block) + page - 1) & ~(page - 1);
-        const auto end = (reinterpret_cast<std::uintptr_t>(block) + expected_bytes) & ~(page - 1);
-        if (end > begin) {
-            madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-        }
-        std::free(block);
-    }
-}
-
 std::size_t param_heap_bytes(const std::filesystem::path& mesh) {
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(mesh, ec);
-    return ec ? 0 : static_cast<std::size_t>(std::min<std::uintmax_t>(size * 128, 4ull << 30));
+    // A binary PLY holds ~19 B per triangle (13 B of face, 6 B of its share of the vertices).
+    return ec ? 0 : geometry::pipeline_heap_bytes(static_cast<std::size_t>(size / 19));
 }
 
 ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeProgress& progress) {
@@ -79,8 +48,7 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
 
     geometry::ParameterizeOptions options;
     options.u = request.options;
-    options.u.parallel = request.threads != 1;
-    options.root_detection.threads = request.threads;
+    options.use_threads(request.threads);
     if (request.root) {
         options.root =
             geometry::cleaned_vertex_index(r.clean, input_vertices, *request.root, "--root");

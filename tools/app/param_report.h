@@ -2,8 +2,7 @@
 // The `ramus param` pipeline as the tools run it (shared by `param`, `render --features auto` and
 // `bench geometry`): read_mesh → clean_mesh → geometry::parameterize (the one parameterization:
 // roots, G, U, features) → the JSON report of ../shared/DESIGN.md ("param outputs"). Also the heap
-// settings that make a fresh process fast (../shared/SOLVERS.md: page faults cost ~2.7 ms/MiB on
-// these machines).
+// reservation for a mesh file (the heap settings themselves: geometry/memory/process_heap.h).
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/param/parameterize.h"
@@ -18,13 +17,9 @@
 
 namespace ramus::app {
 
-/// Keeps freed memory in the process (no trimming, large blocks from the heap) and asks for
-/// transparent huge pages on the heap, so that the solver's many large temporaries fault in once.
-/// Call once, early, before the big allocations. `expected_bytes`: a size to pre-reserve with
-/// MADV_HUGEPAGE (0 = only the mallopt settings).
-void prepare_heap(std::size_t expected_bytes);
-/// What `ramus param` reserves for a mesh file (prepare_heap): ~2 KiB per triangle covers the
-/// factorizations and temporaries of the pipeline (a binary PLY holds ~16 B per triangle).
+/// What `ramus param` reserves for a mesh file (geometry::prepare_process_heap), from its size
+/// before it is read: geometry::pipeline_heap_bytes of the triangles a binary PLY of that size
+/// holds (~19 B each).
 std::size_t param_heap_bytes(const std::filesystem::path& mesh);
 
 struct ParamRequest {
