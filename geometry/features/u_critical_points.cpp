@@ -9,8 +9,16 @@
 namespace ramus::geometry {
 
 UCriticalPoints count_critical_points(const Eigen::MatrixX3i& F, const Eigen::VectorXd& f) {
+    const Topology topo(F, f.size()); // throws InvalidInput for bad indices
+    return count_critical_points(topo, f);
+}
+
+UCriticalPoints count_critical_points(const Topology& topo, const Eigen::VectorXd& f) {
     const Eigen::Index n = f.size();
-    const Topology topo(F, n); // throws InvalidInput for bad indices
+    if (topo.vertex_count() != n) {
+        throw InvalidInput("critical points: " + std::to_string(n) + " values for " +
+                           std::to_string(topo.vertex_count()) + " vertices");
+    }
     UCriticalPoints out;
     // Plateaus: connected sets of equal finite values, flooded over one-ring edges.
     std::vector<int> plateau(static_cast<std::size_t>(n), -1);

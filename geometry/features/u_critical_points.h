@@ -8,6 +8,8 @@
 // neighbour of equal value (inside a plateau, e.g. U's zero on a source set, the index order is
 // arbitrary). On a vessel tree
 // with the source at the root, minima = 1 and maxima = the number of ends.
+#include "geometry/mesh/topology.h"
+
 #include <Eigen/Core>
 
 namespace ramus::geometry {
@@ -23,5 +25,7 @@ struct UCriticalPoints {
 /// InvalidInput for bad indices or a length mismatch.
 [[nodiscard]] UCriticalPoints count_critical_points(const Eigen::MatrixX3i& F,
                                                     const Eigen::VectorXd& f);
+/// The same on a Topology the caller has (of f.size() vertices; InvalidInput otherwise).
+[[nodiscard]] UCriticalPoints count_critical_points(const Topology& topo, const Eigen::VectorXd& f);
 
 } // namespace ramus::geometry

@@ -117,7 +117,17 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
 UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
                              const Eigen::VectorXd& principal_curvature,
                              const UFeatureOptions& options) {
+    const Topology topo(mesh.F, mesh.V.rows()); // throws InvalidInput for bad indices
+    return extract_u_features(mesh, topo, U, principal_curvature, options);
+}
+
+UFeatures extract_u_features(const Mesh& mesh, const Topology& topo, const Eigen::VectorXd& U,
+                             const Eigen::VectorXd& principal_curvature,
+                             const UFeatureOptions& options) {
     const Eigen::Index n = mesh.V.rows();
+    if (topo.vertex_count() != n || topo.face_count() != mesh.F.rows()) {
+        throw InvalidInput("u features: the topology is not the mesh's");
+    }
     if (n == 0 || mesh.F.rows() == 0) {
         throw InvalidInput("u features: mesh has no vertices or no triangles");
     }
@@ -133,7 +143,6 @@ UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
         !(options.source_exclusion >= 0.0) || !(options.rim_exclusion >= 0.0)) {
         throw InvalidInput("u features: invalid options");
     }
-    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
     // A closed fan: an interior manifold vertex, whose one-ring is cyclically ordered.
     auto closed_fan = [&](int v) {
         return topo.is_manifold_vertex(v) && !topo.is_boundary_vertex(v);

@@ -31,6 +31,7 @@
 // Input: a manifold triangle mesh (#V×3, #F×3) and U (#V, finite where defined; +inf marks
 // vertices of other components and is ignored).
 #include "geometry/mesh/mesh.h"
+#include "geometry/mesh/topology.h"
 
 #include <Eigen/Core>
 #include <vector>
@@ -73,6 +74,13 @@ struct UFeatures {
 /// caller that has the curvature does not estimate it again (~0.8 s at 878k triangles). Throws
 /// InvalidInput also when its length differs from #V.
 [[nodiscard]] UFeatures extract_u_features(const Mesh& mesh, const Eigen::VectorXd& U,
+                                           const Eigen::VectorXd& principal_curvature,
+                                           const UFeatureOptions& options = {});
+/// The same on the mesh's Topology, built by the caller (parameterize shares one between the
+/// features, the critical points and the vessel tree). Throws InvalidInput also when `topo` is
+/// not of mesh.F's size.
+[[nodiscard]] UFeatures extract_u_features(const Mesh& mesh, const Topology& topo,
+                                           const Eigen::VectorXd& U,
                                            const Eigen::VectorXd& principal_curvature,
                                            const UFeatureOptions& options = {});
 

@@ -92,7 +92,18 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
                                const std::vector<int>& roots, const std::vector<int>& source_set,
                                const Eigen::VectorXd& principal_curvature,
                                const VesselTreeOptions& options) {
+    const Topology topo(mesh.F, mesh.V.rows()); // throws InvalidInput for bad indices
+    return extract_vessel_tree(mesh, topo, U, roots, source_set, principal_curvature, options);
+}
+
+VesselTree extract_vessel_tree(const Mesh& mesh, const Topology& topo, const Eigen::VectorXd& U,
+                               const std::vector<int>& roots, const std::vector<int>& source_set,
+                               const Eigen::VectorXd& principal_curvature,
+                               const VesselTreeOptions& options) {
     const Eigen::Index n = mesh.V.rows();
+    if (topo.vertex_count() != n || topo.face_count() != mesh.F.rows()) {
+        throw InvalidInput("vessel tree: the topology is not the mesh's");
+    }
     if (n == 0 || mesh.F.rows() == 0) {
         throw InvalidInput("vessel tree: the mesh is empty");
     }
@@ -114,7 +125,6 @@ VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
             throw InvalidInput("vessel tree: source vertex " + std::to_string(v) + " out of range");
         }
     }
-    const Topology topo(mesh.F, n); // throws InvalidInput for bad indices
     const double edge = features_detail::mean_edge_length(mesh.V, topo);
     const double diagonal = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
     // Vessel radius per vertex, 1/κ (NaN where planar: a flat cap's disc says nothing).

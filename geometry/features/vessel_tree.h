@@ -30,6 +30,7 @@
 // line at each vertex's U (0 at the branch's start, its length at its end).
 #include "geometry/io/polyline_writer.h"
 #include "geometry/mesh/mesh.h"
+#include "geometry/mesh/topology.h"
 
 #include <Eigen/Core>
 #include <string>
@@ -86,6 +87,14 @@ struct VesselTree {
 /// (UCoordinateSolver::principal_curvature()). Throws InvalidInput for mismatched sizes, bad
 /// indices or options.
 [[nodiscard]] VesselTree extract_vessel_tree(const Mesh& mesh, const Eigen::VectorXd& U,
+                                             const std::vector<int>& roots,
+                                             const std::vector<int>& source_set,
+                                             const Eigen::VectorXd& principal_curvature,
+                                             const VesselTreeOptions& options = {});
+/// The same on the mesh's Topology, built by the caller (InvalidInput when it is not of
+/// mesh.F's size).
+[[nodiscard]] VesselTree extract_vessel_tree(const Mesh& mesh, const Topology& topo,
+                                             const Eigen::VectorXd& U,
                                              const std::vector<int>& roots,
                                              const std::vector<int>& source_set,
                                              const Eigen::VectorXd& principal_curvature,

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 namespace ramus::geometry {
 
@@ -33,6 +35,19 @@ struct Parameterization::Shared {
     Eigen::VectorXi vertex_component;
     std::vector<int> to_part; // mesh vertex -> its index in its component
     std::vector<Component> components;
+
+    /// The mesh's Topology for the features, U's critical points and the vessel tree (one build
+    /// instead of one per stage: ~0.1–0.3 s each at 878k triangles). Built on first use, after
+    /// the factorizations, so it does not add to their peak memory.
+    const Topology& topology() const {
+        std::call_once(topology_once,
+                       [this] { topology_ = std::make_unique<Topology>(F, vertex_count); });
+        return *topology_;
+    }
+
+private:
+    mutable std::once_flag topology_once;
+    mutable std::unique_ptr<const Topology> topology_;
 };
 
 int Parameterization::component_of(int vertex) const {
@@ -59,7 +74,11 @@ void Parameterization::update_features() {
         for (Eigen::Index v = 0; v < u.size(); ++v) {
             u[v] = U[c.to_global(int(v))];
         }
-        const UFeatures f = extract_u_features(c.part, u, c.solver->principal_curvature());
+        // One component: its part is the mesh, whose Topology the tree will use too.
+        const UFeatures f = shared_->components.size() == 1
+                                ? extract_u_features(c.part, shared_->topology(), u,
+                                                     c.solver->principal_curvature())
+                                : extract_u_features(c.part, u, c.solver->principal_curvature());
         for (int v : f.endpoints) {
             feature_endpoints.push_back(c.to_global(v));
         }
@@ -69,7 +88,7 @@ void Parameterization::update_features() {
     }
     std::sort(feature_endpoints.begin(), feature_endpoints.end());
     std::sort(branch_points.begin(), branch_points.end());
-    critical = count_critical_points(shared_->F, U);
+    critical = count_critical_points(shared_->topology(), U);
     feature.assign(std::size_t(shared_->vertex_count), std::uint8_t(Feature::none));
     for (int v : feature_endpoints) {
         feature[std::size_t(v)] = std::uint8_t(Feature::end_point);
@@ -104,7 +123,7 @@ VesselTree Parameterization::vessel_tree(const Mesh& mesh, const VesselTreeOptio
             curvature[c.to_global(int(v))] = k[v];
         }
     }
-    return extract_vessel_tree(mesh, U, roots, source_set, curvature, options);
+    return extract_vessel_tree(mesh, shared_->topology(), U, roots, source_set, curvature, options);
 }
 
 Parameterization Parameterization::reroot(int vertex, bool features) const {
