@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -227,10 +228,18 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         std::string source = "auto";
         std::vector<int> source_set;
         std::string set_kind = "vertex";
+        // Curvature does not depend on the root: estimated beside root detection (mostly one
+        // thread: the proxy's simplification and the contraction), not beside the
+        // factorizations, which already keep two threads busy.
+        std::future<UCurvature> curvature;
         if (c == user_component) {
             root = shared->to_part[std::size_t(*options.root)];
             source = "user";
         } else {
+            if (options.u.parallel) {
+                curvature = std::async(std::launch::async,
+                                       [&part = comp.part] { return u_curvature(part); });
+            }
             report("root detection", base);
             const RootDetection detection =
                 count == 1 ? detect_root(comp.part, *topology, options.root_detection)
@@ -277,7 +286,9 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         report("factorizing", base + 0.45f * span);
         UOptions u_options = options.u;
         u_options.heat.source_set = source_set;
-        comp.solver = std::make_unique<UCoordinateSolver>(comp.part, u_options);
+        comp.solver = curvature.valid() ? std::make_unique<UCoordinateSolver>(comp.part, u_options,
+                                                                              curvature.get())
+                                        : std::make_unique<UCoordinateSolver>(comp.part, u_options);
         report("solving U", base + 0.85f * span);
         const UResult u =
             source_set.empty() ? comp.solver->solve(root) : comp.solver->solve(source_set);
