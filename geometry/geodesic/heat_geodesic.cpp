@@ -265,14 +265,15 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
             throw InvalidInput("source set vertex " + std::to_string(v) + " out of range");
         }
     }
-    if (hint.size() > 1) {
+    const bool source_jobs = !options.defer_source_factorizations;
+    if (source_jobs && hint.size() > 1) {
         jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, false); });
-    } else {
+    } else if (source_jobs) {
         jobs.emplace_back([this] { (void)poisson(); });
     }
     if (phi_intrinsic && !poisson_intrinsic_) {
         jobs.emplace_back([&] { factor(poisson_phi_, dirichlet_phi_.matrix.valuePtr()); });
-        if (hint.size() > 1) {
+        if (source_jobs && hint.size() > 1) {
             jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, true); });
         }
     }

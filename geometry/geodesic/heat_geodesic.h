@@ -91,6 +91,11 @@ struct HeatGeodesicOptions {
     /// source first needs it (one factorization less for `ramus param`; the first reroot pays
     /// it). Results are the same with or without the hint.
     std::vector<int> source_set;
+    /// The source is not known yet (the root is still being detected): only what depends on the
+    /// mesh alone is factorized here (the heat step, φ's own Poisson matrix); the Poisson
+    /// matrix the first source needs (U's Neumann one, or a set's Dirichlet variants) is
+    /// factorized by that first solve. Results are the same.
+    bool defer_source_factorizations = false;
 };
 
 /// Milliseconds spent in the constructor, per stage.

@@ -174,8 +174,8 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
     auto shared = std::make_shared<Parameterization::Shared>();
     shared->F = mesh.F;
     shared->vertex_count = n;
-    // Freed before the factorizations (which set the peak memory: ~75 MB at 878k triangles);
-    // root detection on a one-component mesh takes it instead of building its own.
+    // Freed once the roots are found (~75 MB at 878k triangles); root detection on a
+    // one-component mesh takes it instead of building its own.
     auto topology = std::make_unique<const Topology>(mesh.F, n); // throws for bad indices
     const int count = topology->component_count();
     shared->vertex_component = topology->vertex_components();
@@ -228,17 +228,21 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         std::string source = "auto";
         std::vector<int> source_set;
         std::string set_kind = "vertex";
-        // Curvature does not depend on the root: estimated beside root detection (mostly one
-        // thread: the proxy's simplification and the contraction), not beside the
-        // factorizations, which already keep two threads busy.
-        std::future<UCurvature> curvature;
+        // The operators, the ordering, the heat factorization and the curvature depend on the
+        // mesh alone: they are built beside root detection (mostly one thread: the proxy's
+        // simplification, the contraction), and the Poisson matrix the source needs is
+        // factorized by the first solve.
+        std::future<std::unique_ptr<UCoordinateSolver>> early_solver;
         if (c == user_component) {
             root = shared->to_part[std::size_t(*options.root)];
             source = "user";
         } else {
             if (options.u.parallel) {
-                curvature = std::async(std::launch::async,
-                                       [&part = comp.part] { return u_curvature(part); });
+                UOptions early = options.u;
+                early.heat.defer_source_factorizations = true;
+                early_solver = std::async(std::launch::async, [&part = comp.part, early] {
+                    return std::make_unique<UCoordinateSolver>(part, early);
+                });
             }
             report("root detection", base);
             const RootDetection detection =
@@ -284,11 +288,13 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         }
         topology.reset();
         report("factorizing", base + 0.45f * span);
-        UOptions u_options = options.u;
-        u_options.heat.source_set = source_set;
-        comp.solver = curvature.valid() ? std::make_unique<UCoordinateSolver>(comp.part, u_options,
-                                                                              curvature.get())
-                                        : std::make_unique<UCoordinateSolver>(comp.part, u_options);
+        if (early_solver.valid()) {
+            comp.solver = early_solver.get();
+        } else {
+            UOptions u_options = options.u;
+            u_options.heat.source_set = source_set;
+            comp.solver = std::make_unique<UCoordinateSolver>(comp.part, u_options);
+        }
         report("solving U", base + 0.85f * span);
         const UResult u =
             source_set.empty() ? comp.solver->solve(root) : comp.solver->solve(source_set);

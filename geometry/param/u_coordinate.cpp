@@ -26,37 +26,8 @@ double ms_since(Clock::time_point t0) {
 
 UCoordinateSolver::~UCoordinateSolver() = default;
 
-UCurvature u_curvature(const Mesh& mesh) {
-    const auto t0 = Clock::now();
-    UCurvature out;
-    const Curvature k = compute_curvature(mesh.V, mesh.F);
-    out.C = face_min_curvature_direction(mesh.V, mesh.F, k, &out.anisotropy);
-    out.normals = k.normals;
-    out.mean = k.mean;
-    out.principal = k.k_min.cwiseAbs().cwiseMax(k.k_max.cwiseAbs());
-    out.milliseconds = ms_since(t0);
-    return out;
-}
-
 UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     : V_(mesh.V), options_(options) {
-    build(mesh, nullptr);
-}
-
-UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options,
-                                     UCurvature curvature)
-    : V_(mesh.V), options_(options) {
-    const Eigen::Index nv = mesh.V.rows(), nf = mesh.F.rows();
-    if (curvature.C.rows() != nf || curvature.anisotropy.size() != nf ||
-        curvature.normals.rows() != nv || curvature.mean.size() != nv ||
-        curvature.principal.size() != nv) {
-        throw InvalidInput("U: the curvature given is not of this mesh");
-    }
-    build(mesh, &curvature);
-}
-
-void UCoordinateSolver::build(const Mesh& mesh, UCurvature* given) {
-    const UOptions& options = options_;
     if (options.smoothing_iterations < 0 || options.smoothing_iterations > 100000) {
         throw InvalidInput("field smoothing iterations must be in [0, 100000]");
     }
@@ -70,29 +41,24 @@ void UCoordinateSolver::build(const Mesh& mesh, UCurvature* given) {
         throw InvalidInput("mesh has non-finite vertex coordinates");
     }
     diagonal_ = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
-    auto take = [this](UCurvature&& k) {
-        C_ = std::move(k.C);
-        anisotropy_ = std::move(k.anisotropy);
-        vertex_normals_ = std::move(k.normals);
-        mean_curvature_ = std::move(k.mean);
-        principal_curvature_ = std::move(k.principal);
-        setup_.curvature = k.milliseconds;
-    };
     // Curvature does not depend on the source: estimate it while the factorizations run.
     std::exception_ptr curvature_error;
     auto curvature_job = [&] {
         try {
-            take(u_curvature(mesh));
+            const auto t0 = Clock::now();
+            const Curvature k = compute_curvature(mesh.V, mesh.F);
+            C_ = face_min_curvature_direction(mesh.V, mesh.F, k, &anisotropy_);
+            vertex_normals_ = k.normals;
+            mean_curvature_ = k.mean;
+            principal_curvature_ = k.k_min.cwiseAbs().cwiseMax(k.k_max.cwiseAbs());
+            setup_.curvature = ms_since(t0);
         } catch (...) {
             curvature_error = std::current_exception();
         }
     };
-    if (given != nullptr) {
-        take(std::move(*given));
-    }
     const auto t0 = Clock::now();
     std::thread worker;
-    if (given == nullptr && options.parallel) {
+    if (options.parallel) {
         worker = std::thread(curvature_job);
     }
     try {
@@ -108,7 +74,7 @@ void UCoordinateSolver::build(const Mesh& mesh, UCurvature* given) {
     setup_.geodesic = ms_since(t0);
     if (worker.joinable()) {
         worker.join();
-    } else if (given == nullptr) {
+    } else {
         curvature_job();
     }
     if (curvature_error) {

@@ -54,28 +54,10 @@ struct UResult {
     UTimings timings;
 };
 
-/// What U takes from the surface's curvature, none of it depending on the source: so a caller
-/// may estimate it while it looks for the root (parameterize does, beside root detection).
-struct UCurvature {
-    Eigen::MatrixX3d C;         ///< #F×3 minimal-curvature directions (unoriented)
-    Eigen::VectorXd anisotropy; ///< #F, face_min_curvature_direction's
-    Eigen::MatrixX3d normals;   ///< #V×3 vertex normals
-    Eigen::VectorXd mean;       ///< #V mean curvature
-    Eigen::VectorXd principal;  ///< #V max(|κ_min|, |κ_max|): 1/r on a tube
-    double milliseconds = 0.0;  ///< time it took
-};
-
-/// The curvature U needs (compute_curvature, face_min_curvature_direction). Throws InvalidInput
-/// for an empty mesh or bad indices.
-[[nodiscard]] UCurvature u_curvature(const Mesh& mesh);
-
 class UCoordinateSolver {
 public:
     /// Builds operators, factorizations and curvature once. Throws InvalidInput / SolverError.
     explicit UCoordinateSolver(const Mesh& mesh, const UOptions& options = {});
-    /// The same with the curvature already estimated (u_curvature(mesh)); only the operators and
-    /// factorizations are built. Throws InvalidInput also when its sizes are not the mesh's.
-    UCoordinateSolver(const Mesh& mesh, const UOptions& options, UCurvature curvature);
     ~UCoordinateSolver();
 
     /// U for `source` (back-substitutions + O(n)). Throws InvalidInput if out of range.
@@ -107,10 +89,6 @@ private:
     UOptions options_;
     double diagonal_ = 0.0; ///< bounding-box diagonal
     std::unique_ptr<HeatGeodesicSolver> heat_;
-    /// Shared by both constructors: `given` is the caller's curvature, or null to estimate it
-    /// here beside the factorizations.
-    void build(const Mesh& mesh, UCurvature* given);
-
     Eigen::MatrixX3d C_, vertex_normals_;
     Eigen::VectorXd anisotropy_;
     Eigen::VectorXd mean_curvature_;
