@@ -311,6 +311,10 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
 }
 
 Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const {
+    if (heat_released_) {
+        throw SolverError("heat geodesic: the solver served its one solve (its heat "
+                          "factorization was released: keep_heat_factorization)");
+    }
     const Eigen::Index n = vertex_count();
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
     bool source_on_boundary = false;
@@ -433,6 +437,14 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     reliable.assign(static_cast<size_t>(n), 0);
     for (Eigen::Index v = 0; v < n; ++v) {
         reliable[v] = std::abs(u[v]) > floor ? 1 : 0;
+    }
+    // One solve only, and no continuation pass will need the heat again: let φ's Poisson
+    // factorization below reuse its memory.
+    if (!options_.keep_heat_factorization &&
+        std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
+        heat_neumann_.reset();
+        heat_dirichlet_.reset();
+        heat_released_ = true;
     }
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces;
     // faces a flip changed are replaced by their intrinsic faces below.

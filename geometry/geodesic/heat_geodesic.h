@@ -96,6 +96,11 @@ struct HeatGeodesicOptions {
     /// matrix the first source needs (U's Neumann one, or a set's Dirichlet variants) is
     /// factorized by that first solve. Results are the same.
     bool defer_source_factorizations = false;
+    /// false: the solver serves one distance() (`ramus param`): the heat factorization is
+    /// released as soon as that solve's heat step has reached every vertex, before φ's Poisson
+    /// matrix is factorized, so the two are never held at once (one factorization less at the
+    /// peak: ~200 MB at 878k triangles). A later distance() throws SolverError.
+    bool keep_heat_factorization = true;
 };
 
 /// Milliseconds spent in the constructor, per stage.
@@ -220,7 +225,10 @@ private:
     // The heat method's factors (intrinsic where flips happened) and the one Poisson factor of
     // φ and U (intrinsic where poisson_intrinsic_).
     // poisson_ is U's (solve_poisson, solve_potential) and φ's unless poisson_phi_ is set.
-    std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_, poisson_phi_;
+    std::unique_ptr<SharedPatternLdlt> poisson_phi_;
+    // Mutable: released by the first solve where !keep_heat_factorization.
+    mutable std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_;
+    mutable bool heat_released_ = false;
     mutable std::unique_ptr<SharedPatternLdlt> poisson_; // factorized by poisson() when deferred
     /// U's Neumann Poisson factor (factorized on first use after a source-set hint).
     [[nodiscard]] const SharedPatternLdlt& poisson() const;

@@ -128,6 +128,10 @@ VesselTree Parameterization::vessel_tree(const Mesh& mesh, const VesselTreeOptio
 }
 
 Parameterization Parameterization::reroot(int vertex, bool features) const {
+    if (!reusable_) {
+        throw InvalidInput("reroot: this parameterization was made for one use "
+                           "(ParameterizeOptions::reusable = false)");
+    }
     const auto t0 = Clock::now();
     const int c = component_of(vertex);
     Parameterization out = *this;
@@ -240,6 +244,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
             if (options.u.parallel) {
                 UOptions early = options.u;
                 early.heat.defer_source_factorizations = true;
+                early.heat.keep_heat_factorization = options.reusable;
                 early_solver = std::async(std::launch::async, [&part = comp.part, early] {
                     return std::make_unique<UCoordinateSolver>(part, early);
                 });
@@ -293,6 +298,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         } else {
             UOptions u_options = options.u;
             u_options.heat.source_set = source_set;
+            u_options.heat.keep_heat_factorization = options.reusable;
             comp.solver = std::make_unique<UCoordinateSolver>(comp.part, u_options);
         }
         report("solving U", base + 0.85f * span);
@@ -310,6 +316,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         p.timings.poisson += u.timings.poisson;
     }
     p.shared_ = std::move(shared);
+    p.reusable_ = options.reusable;
     if (options.features) {
         report("features", 0.95f);
         p.update_features();

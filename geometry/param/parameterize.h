@@ -46,6 +46,11 @@ struct ParameterizeOptions {
     RootDetectionOptions root_detection;
     /// Extract the U features (end-points, branch points) and count U's critical points.
     bool features = true;
+    /// false: the parameterization is used once (`ramus param`, `ramus batch`): each component's
+    /// heat factorization is released after its one solve (HeatGeodesicOptions::
+    /// keep_heat_factorization), which lowers the peak memory by one factorization; reroot()
+    /// then throws InvalidInput.
+    bool reusable = true;
 
     /// Sets the threads one parameterization uses: 0 = the defaults (factorization and
     /// curvature side by side, the sphere test on every core), 1 = everything on the calling
@@ -115,6 +120,7 @@ private:
     struct Component;
     struct Shared;
     std::shared_ptr<const Shared> shared_; ///< the mesh, its components and their solvers
+    bool reusable_ = true;                 ///< ParameterizeOptions::reusable
 };
 
 /// The per-vertex outputs of `ramus param --out` (G, U, feature codes, the tree's branch and

@@ -191,6 +191,38 @@ TEST(HeatGeodesic, SourceSetIsZeroAndTheHintChangesNothing) {
     EXPECT_THROW((void)plain.solve_potential(Z, active, {int(m.V.rows())}), InvalidInput);
 }
 
+// Deferring the source's factorizations (the root still unknown) and releasing the heat
+// factorization after one solve change no value; a released solver refuses a second solve, and
+// a solve that needs continuation passes keeps the heat it needs.
+TEST(HeatGeodesic, DeferredAndOneSolveFactorizationsChangeNothing) {
+    const Mesh m = make_bent_tube(0.5, 3.0, 1.5, M_PI / 2, 24, false, 4);
+    std::vector<int> ring;
+    for (int v = 0; v < 24; ++v) {
+        ring.push_back(v);
+    }
+    HeatGeodesicOptions deferred;
+    deferred.defer_source_factorizations = true;
+    HeatGeodesicOptions once = deferred;
+    once.keep_heat_factorization = false;
+    const HeatGeodesicSolver plain(m.V, m.F), later(m.V, m.F, deferred);
+    for (const bool set : {true, false}) {
+        const HeatGeodesicSolver one(m.V, m.F, once);
+        const Eigen::VectorXd a = set ? plain.distance(ring, true) : plain.distance(100);
+        const Eigen::VectorXd b = set ? later.distance(ring, true) : later.distance(100);
+        const Eigen::VectorXd c = set ? one.distance(ring, true) : one.distance(100);
+        EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12 * a.maxCoeff());
+        EXPECT_LT((a - c).cwiseAbs().maxCoeff(), 1e-12 * a.maxCoeff());
+        EXPECT_THROW((void)one.distance(5), SolverError);
+    }
+    // Continuation passes (heat underflow on a long tube) keep the heat factorization.
+    const Mesh tube = make_cylinder(0.05, 2000 * (2.0 * M_PI * 0.05 / 12), 12, 2000, false);
+    const HeatGeodesicSolver long_once(tube.V, tube.F, once);
+    const Eigen::VectorXd g = long_once.distance(0);
+    EXPECT_GE(long_once.last_solve_timings().passes, 3);
+    EXPECT_LT((g - HeatGeodesicSolver(tube.V, tube.F).distance(0)).cwiseAbs().maxCoeff(),
+              1e-12 * g.maxCoeff());
+}
+
 TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
     const Mesh m = make_torus(3.0, 1.0, 48, 16);
     const HeatGeodesicSolver solver(m.V, m.F);

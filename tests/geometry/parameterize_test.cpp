@@ -96,6 +96,38 @@ TEST(Parameterize, UserRootAndRerootEqualAFreshParameterization) {
     EXPECT_THROW((void)parameterize(Mesh{}), InvalidInput);
 }
 
+TEST(Parameterize, OneUseAndOneThreadGiveTheSameParameterization) {
+    // Three ways through parameterize: the default (the solver's mesh-only part built beside
+    // root detection, the source's Poisson matrix at the first solve), one use (the heat
+    // factorization released after its solve) and one thread (all in turn, the source set
+    // known before the factorizations). A capped and an open root (a cap's and a loop's
+    // Dirichlet variants).
+    for (const bool open : {false, true}) {
+        TubeTreeOptions options;
+        options.target_triangles = 8000;
+        if (open) {
+            options.open_end_indices = {0};
+        }
+        const TubeTree tree = make_tube_tree(TubeShape::binary3, options);
+        const Parameterization reference = parameterize(tree.mesh);
+        ParameterizeOptions once;
+        once.reusable = false;
+        ParameterizeOptions serial;
+        serial.use_threads(1);
+        for (const ParameterizeOptions& o : {once, serial}) {
+            const Parameterization p = parameterize(tree.mesh, o);
+            EXPECT_EQ(p.roots, reference.roots);
+            EXPECT_EQ(p.source_set, reference.source_set);
+            EXPECT_LE((p.G - reference.G).cwiseAbs().maxCoeff(), 1e-12 * reference.G.maxCoeff());
+            EXPECT_LE((p.U - reference.U).cwiseAbs().maxCoeff(), 1e-12 * reference.U.maxCoeff());
+            EXPECT_EQ(p.feature_endpoints, reference.feature_endpoints);
+        }
+        const Parameterization used = parameterize(tree.mesh, once);
+        EXPECT_THROW((void)used.reroot(3), InvalidInput);
+        EXPECT_NO_THROW((void)reference.reroot(3));
+    }
+}
+
 TEST(Parameterize, ABlobGetsTheFallbackRootAndEachComponentItsOwn) {
     // A tree and a sphere (no end-points: the fallback rule) in one mesh.
     TubeTreeOptions options;

@@ -25,6 +25,7 @@ BenchMesh load_bench_mesh(const std::string& spec, const std::string& up,
         ParamRequest request;
         request.mesh = spec;
         request.components = geometry::ComponentSelection::all;
+        request.reusable = false;
         ParamResult result = run_param(request);
         m.label = std::filesystem::path(spec).filename().string();
         m.mesh = std::move(result.mesh);

@@ -64,6 +64,7 @@ int run_param_command(const ParamArgs& args) {
         throw std::invalid_argument("--threads must be within 0..1024");
     }
     request.threads = args.threads;
+    request.reusable = false; // one solve per component: no reroot
     geometry::prepare_process_heap(param_heap_bytes(args.mesh));
     ProgressLine progress("param");
     const ParamResult result = run_param(

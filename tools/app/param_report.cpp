@@ -49,6 +49,7 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
     geometry::ParameterizeOptions options;
     options.u = request.options;
     options.use_threads(request.threads);
+    options.reusable = request.reusable;
     if (request.root) {
         options.root =
             geometry::cleaned_vertex_index(r.clean, input_vertices, *request.root, "--root");

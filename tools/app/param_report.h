@@ -33,6 +33,8 @@ struct ParamRequest {
     /// every core), N = the sphere test on N, 1 = everything on one (`ramus batch` with as many
     /// jobs as cores: the jobs are the parallelism).
     int threads = 0;
+    /// false: the result is used once (no reroot): geometry::ParameterizeOptions::reusable.
+    bool reusable = true;
 };
 
 struct ParamResult {

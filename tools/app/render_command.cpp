@@ -161,6 +161,7 @@ int run_render(const RenderArgs& args) {
         ParamRequest request;
         request.mesh = args.mesh;
         request.components = geometry::ComponentSelection::all;
+        request.reusable = false;
         ParamResult result = run_param(request);
         markers = markers_from_param(result.mesh, result.param);
         if (args.verbose) {
