@@ -5,7 +5,9 @@ import numpy as np
 import numpy.typing as npt
 
 def read_mesh(path: str) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int32]]:
-    """(V, F) of a mesh file, as the file has them. FileNotFoundError, ValueError."""
+    """(V, F) of a mesh file, as the file has them. FileNotFoundError, ValueError.
+
+    Tunes this process's malloc as parameterize does."""
 
 class Parameterization:
     @property

@@ -183,13 +183,17 @@ PYBIND11_MODULE(ramus, m) {
             geometry::Mesh mesh;
             {
                 py::gil_scoped_release release;
+                // As `ramus param` does before it reads (parameterize, the docstring).
+                geometry::prepare_process_heap(geometry::mesh_file_heap_bytes(path));
                 mesh = geometry::read_mesh(path);
             }
             return py::make_tuple(to_numpy(mesh.V), to_numpy(mesh.F));
         },
         py::arg("path"),
         "Reads a mesh (.obj .ply .stl .off .gltf .glb .vtk) as (V, F): float64 (n, 3) positions "
-        "and int32 (m, 3) triangles, as the file has them (not cleaned).");
+        "and int32 (m, 3) triangles, as the file has them (not cleaned). Tunes the process's "
+        "malloc "
+        "as parameterize does.");
 
     py::class_<PyParameterization>(m, "Parameterization",
                                    "G, U, the root, the source, features and the vessel tree of "

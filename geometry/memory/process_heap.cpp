@@ -46,4 +46,10 @@ std::size_t pipeline_heap_bytes(std::size_t triangles) {
     return std::min(triangles, cap_triangles) * kPipelineHeapBytesPerTriangle;
 }
 
+std::size_t mesh_file_heap_bytes(const std::filesystem::path& mesh) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(mesh, ec);
+    return ec ? 0 : pipeline_heap_bytes(static_cast<std::size_t>(size / 19));
+}
+
 } // namespace ramus::geometry

@@ -4,6 +4,7 @@
 // blocks back to the kernel, so each factorization and solver temporary faults in anew. One
 // place for the CLI (`ramus param`, `bench`, `batch`) and the Python module.
 #include <cstddef>
+#include <filesystem>
 
 namespace ramus::geometry {
 
@@ -23,5 +24,9 @@ void prepare_process_heap(std::size_t expected_bytes);
 
 /// The reservation for a mesh of `triangles` triangles (capped at kMaxHeapReservation).
 [[nodiscard]] std::size_t pipeline_heap_bytes(std::size_t triangles);
+/// The reservation for a mesh file, from its size before it is read: pipeline_heap_bytes of
+/// the triangles a binary PLY of that size holds (~19 B each: 13 B of face, 6 B of its share of
+/// the vertices). 0 when the size cannot be read.
+[[nodiscard]] std::size_t mesh_file_heap_bytes(const std::filesystem::path& mesh);
 
 } // namespace ramus::geometry

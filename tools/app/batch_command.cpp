@@ -8,10 +8,12 @@
 // rewritten as inputs finish and is complete when the batch ends. Resumable: an input whose
 // result.json says ok is skipped (its row kept); failed ones run again. Exit 1 when any input
 // failed. --jobs defaults to what the cores and the free memory allow (each `param` reserves
-// ~128 bytes per byte of input file); a progress line on stderr when it is a terminal.
+// geometry::mesh_file_heap_bytes: ~108 bytes per byte of input file); a progress line on stderr
+// when it is a terminal.
 #include "tools/app/commands.h"
 
 #include "geometry/error.h"
+#include "geometry/memory/process_heap.h"
 #include "tools/app/cli_options.h"
 #include "tools/app/param_report.h"
 #include "tools/app/progress_line.h"
@@ -112,7 +114,7 @@ int default_jobs(const std::vector<fs::path>& inputs) {
     const int cores = std::max(1u, std::thread::hardware_concurrency());
     std::uintmax_t largest = 0;
     for (const fs::path& p : inputs) {
-        largest = std::max<std::uintmax_t>(largest, param_heap_bytes(p));
+        largest = std::max<std::uintmax_t>(largest, geometry::mesh_file_heap_bytes(p));
     }
     const std::uintmax_t memory = available_memory();
     int by_memory = cores;

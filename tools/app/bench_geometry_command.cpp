@@ -127,7 +127,7 @@ geometry::Mesh load_bench_mesh(const std::string& spec) {
 }
 
 // Heap to reserve on huge pages: geometry::pipeline_heap_bytes of the generated triangles, or a
-// file's (param_heap_bytes).
+// file's (geometry::mesh_file_heap_bytes).
 std::size_t bench_heap_bytes(const std::string& spec) {
     int nu = 0, nv = 0;
     if (grid_size(spec, "torus:", nu, nv) || grid_size(spec, "cylinder:", nu, nv)) {
@@ -137,7 +137,7 @@ std::size_t bench_heap_bytes(const std::string& spec) {
     if (spec.rfind("tree:", 0) == 0) {
         return geometry::pipeline_heap_bytes(std::strtoull(spec.c_str() + 5, nullptr, 10));
     }
-    return param_heap_bytes(spec);
+    return geometry::mesh_file_heap_bytes(spec);
 }
 
 nlohmann::json stage_json(const geometry::ParameterizeTimings& t) {
@@ -251,7 +251,7 @@ int run_child(const BenchArgs& args) {
 // One mesh file through `ramus param`'s pipeline (run_param: read, clean, automatic root, U,
 // features) in this fresh process, then new sources on its factorizations.
 int run_param_child(const BenchArgs& args) {
-    geometry::prepare_process_heap(param_heap_bytes(args.child));
+    geometry::prepare_process_heap(geometry::mesh_file_heap_bytes(args.child));
     ParamRequest request;
     request.mesh = args.child;
     request.options.heat.backend = geometry::parse_ldlt_backend(args.backend);

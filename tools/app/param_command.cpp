@@ -65,7 +65,7 @@ int run_param_command(const ParamArgs& args) {
     }
     request.threads = args.threads;
     request.reusable = false; // one solve per component: no reroot
-    geometry::prepare_process_heap(param_heap_bytes(args.mesh));
+    geometry::prepare_process_heap(geometry::mesh_file_heap_bytes(args.mesh));
     ProgressLine progress("param");
     const ParamResult result = run_param(
         request, [&](std::string_view stage, float fraction) { progress.update(stage, fraction); });

@@ -21,13 +21,6 @@ double ms_since(Clock::time_point t0) {
 
 } // namespace
 
-std::size_t param_heap_bytes(const std::filesystem::path& mesh) {
-    std::error_code ec;
-    const std::uintmax_t size = std::filesystem::file_size(mesh, ec);
-    // A binary PLY holds ~19 B per triangle (13 B of face, 6 B of its share of the vertices).
-    return ec ? 0 : geometry::pipeline_heap_bytes(static_cast<std::size_t>(size / 19));
-}
-
 ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeProgress& progress) {
     const auto t_start = Clock::now();
     auto report = [&](std::string_view stage, float fraction) {

@@ -1,8 +1,8 @@
 #pragma once
 // The `ramus param` pipeline as the tools run it (shared by `param`, `render --features auto` and
 // `bench geometry`): read_mesh → clean_mesh → geometry::parameterize (the one parameterization:
-// roots, G, U, features) → the JSON report of ../shared/DESIGN.md ("param outputs"). Also the heap
-// reservation for a mesh file (the heap settings themselves: geometry/memory/process_heap.h).
+// roots, G, U, features) → the JSON report of ../shared/DESIGN.md ("param outputs"). The heap
+// settings it wants first: geometry/memory/process_heap.h.
 #include "geometry/mesh/clean.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/param/parameterize.h"
@@ -16,11 +16,6 @@
 #include <vector>
 
 namespace ramus::app {
-
-/// What `ramus param` reserves for a mesh file (geometry::prepare_process_heap), from its size
-/// before it is read: geometry::pipeline_heap_bytes of the triangles a binary PLY of that size
-/// holds (~19 B each).
-std::size_t param_heap_bytes(const std::filesystem::path& mesh);
 
 struct ParamRequest {
     std::filesystem::path mesh;
