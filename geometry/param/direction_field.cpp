@@ -15,6 +15,25 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 
 // z_f <- normalize(w·ĝ_f + (1 − w)·z_f) for w > 0; faces with a zero or non-finite g keep z_f.
+// Runs body(begin, end) over [0, count) split in `threads` contiguous ranges (the last on this
+// thread). Each index is written by one range only, so the result does not depend on `threads`.
+template <typename Body>
+void parallel_ranges(Eigen::Index count, int threads, const Body& body) {
+    if (threads <= 1 || count < 4096) {
+        body(Eigen::Index{0}, count);
+        return;
+    }
+    std::vector<std::thread> workers;
+    const Eigen::Index chunk = (count + threads - 1) / threads;
+    for (int t = 0; t + 1 < threads; ++t) {
+        workers.emplace_back(body, t * chunk, std::min(count, (t + 1) * chunk));
+    }
+    body((threads - 1) * chunk, count);
+    for (std::thread& w : workers) {
+        w.join();
+    }
+}
+
 void blend_towards_gradient(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G, Eigen::Index f,
                             double w) {
     const Vec3 g = gradient_G.row(f);
@@ -32,44 +51,49 @@ void blend_towards_gradient(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradien
 } // namespace
 
 Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d& gradient_G,
-                              const Eigen::VectorXd* anisotropy) {
+                              const Eigen::VectorXd* anisotropy, int threads) {
     if (C.rows() != gradient_G.rows() || (anisotropy && anisotropy->size() != C.rows())) {
         throw InvalidInput("direction field and gradient have different face counts");
     }
     Eigen::MatrixX3d Z(C.rows(), 3);
-    for (Eigen::Index f = 0; f < C.rows(); ++f) {
-        const Vec3 g = gradient_G.row(f);
-        const double d = C.row(f).dot(g);
-        Vec3 z = std::isfinite(d) && d < 0.0 ? Vec3(-C.row(f)) : Vec3(C.row(f));
-        const double glen = g.norm();
-        if (anisotropy != nullptr && glen > 0.0 && std::isfinite(glen)) {
-            // Trust C where it is anisotropic and where its sign choice is clear: the sign is
-            // ambiguous where c ⟂ g (the crotch of a junction), and there g decides. An
-            // anisotropy of 1/2 is κ_max = 3κ_min: ordinary tubes and bends keep the pure C.
-            const double a = std::clamp(2.0 * (*anisotropy)[f], 0.0, 1.0) *
-                             std::clamp(std::abs(d) / (glen * kOrientationCosine), 0.0, 1.0);
-            const Vec3 blend = a * z + (1.0 - a) * (g / glen);
-            const double len = blend.norm();
-            z = len > 1e-9 ? Vec3(blend / len) : z;
+    parallel_ranges(C.rows(), threads, [&](Eigen::Index begin, Eigen::Index end) {
+        for (Eigen::Index f = begin; f < end; ++f) {
+            const Vec3 g = gradient_G.row(f);
+            const double d = C.row(f).dot(g);
+            Vec3 z = std::isfinite(d) && d < 0.0 ? Vec3(-C.row(f)) : Vec3(C.row(f));
+            const double glen = g.norm();
+            if (anisotropy != nullptr && glen > 0.0 && std::isfinite(glen)) {
+                // Trust C where it is anisotropic and where its sign choice is clear: the sign is
+                // ambiguous where c ⟂ g (the crotch of a junction), and there g decides. An
+                // anisotropy of 1/2 is κ_max = 3κ_min: ordinary tubes and bends keep the pure C.
+                const double a = std::clamp(2.0 * (*anisotropy)[f], 0.0, 1.0) *
+                                 std::clamp(std::abs(d) / (glen * kOrientationCosine), 0.0, 1.0);
+                const Vec3 blend = a * z + (1.0 - a) * (g / glen);
+                const double len = blend.norm();
+                z = len > 1e-9 ? Vec3(blend / len) : z;
+            }
+            Z.row(f) = z;
         }
-        Z.row(f) = z;
-    }
+    });
     return Z;
 }
 
 void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
-                     const Eigen::MatrixX3i& F, const Eigen::VectorXd& G, double radius) {
+                     const Eigen::MatrixX3i& F, const Eigen::VectorXd& G, double radius,
+                     int threads) {
     if (Z.rows() != F.rows() || gradient_G.rows() != F.rows()) {
         throw InvalidInput("field and gradient have different face counts");
     }
     if (!(radius > 0.0)) {
         return;
     }
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-        const double gf = (G[F(f, 0)] + G[F(f, 1)] + G[F(f, 2)]) / 3.0;
-        const double w = std::clamp(2.0 - gf / radius, 0.0, 1.0);
-        blend_towards_gradient(Z, gradient_G, f, w);
-    }
+    parallel_ranges(F.rows(), threads, [&](Eigen::Index begin, Eigen::Index end) {
+        for (Eigen::Index f = begin; f < end; ++f) {
+            const double gf = (G[F(f, 0)] + G[F(f, 1)] + G[F(f, 2)]) / 3.0;
+            const double w = std::clamp(2.0 - gf / radius, 0.0, 1.0);
+            blend_towards_gradient(Z, gradient_G, f, w);
+        }
+    });
 }
 
 std::vector<int> spurious_minima(const Eigen::SparseMatrix<double>& adjacency,
@@ -140,25 +164,6 @@ void steer_near_vertex(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
 }
 
 namespace {
-
-// Runs body(begin, end) over [0, count) split in `threads` contiguous ranges (the last on this
-// thread). Each index is written by one range only, so the result does not depend on `threads`.
-template <typename Body>
-void parallel_ranges(Eigen::Index count, int threads, const Body& body) {
-    if (threads <= 1 || count < 4096) {
-        body(Eigen::Index{0}, count);
-        return;
-    }
-    std::vector<std::thread> workers;
-    const Eigen::Index chunk = (count + threads - 1) / threads;
-    for (int t = 0; t + 1 < threads; ++t) {
-        workers.emplace_back(body, t * chunk, std::min(count, (t + 1) * chunk));
-    }
-    body((threads - 1) * chunk, count);
-    for (std::thread& w : workers) {
-        w.join();
-    }
-}
 
 inline double dot3(const double* a, const double* b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -73,13 +73,15 @@ inline constexpr int kMinimumRepairRounds = 4;
 /// curvature is nearly isotropic (round caps, tips, flat patches) C is noise, and where c is far
 /// from ∇G its sign is a guess; the unit geodesic gradient ĝ takes over in proportion. Without
 /// it, caps and junctions produce spurious extrema of U.
+/// `threads`: faces split over that many threads (the same result for any count).
 Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d& gradient_G,
-                              const Eigen::VectorXd* anisotropy = nullptr);
+                              const Eigen::VectorXd* anisotropy = nullptr, int threads = 1);
 
 /// Within `radius` of the source (by G, per face the mean of its corners) z_f = ĝ_f, fading
 /// linearly to the given z_f at 2·radius; faces with a zero or non-finite g keep z_f. In place.
 void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
-                     const Eigen::MatrixX3i& F, const Eigen::VectorXd& G, double radius);
+                     const Eigen::MatrixX3i& F, const Eigen::VectorXd& G, double radius,
+                     int threads = 1);
 
 /// The vertices where U is below every finite one-ring neighbour (the pattern of `adjacency`,
 /// as in smooth_field), except the sources; non-finite U (other components) is skipped.

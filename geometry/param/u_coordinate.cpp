@@ -209,16 +209,18 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
     const Eigen::VectorXd* anisotropy = !options_.isotropic_blend ? nullptr
                                         : vertex_loop_.empty()    ? &anisotropy_
                                                                   : &rim_anisotropy;
-    const Eigen::MatrixX3d Z0 = orient_field(C_, gradG, anisotropy);
+    const int threads = options_.parallel ? 2 : 1;
+    const Eigen::MatrixX3d Z0 = orient_field(C_, gradG, anisotropy, threads);
     r.Z = smooth_field(V_, F, Z0, heat_->laplacian(), vertex_normals_, heat_->face_areas(),
-                       options_.smoothing_iterations, options_.parallel ? 2 : 1);
+                       options_.smoothing_iterations, threads);
     if (options_.isotropic_blend) {
         // direction_field.h: the smoothing's sign choices and the source, decided again.
-        r.Z = orient_field(r.Z, gradG, anisotropy);
+        r.Z = orient_field(r.Z, gradG, anisotropy, threads);
         // A set is a vessel end's cross-section (a rim or a cap): only the smoothing's reach.
         steer_to_source(r.Z, gradG, F, r.G,
                         set ? kSourceZoneEdges * heat_->mean_edge_length()
-                            : source_zone_radius(r.G, source));
+                            : source_zone_radius(r.G, source),
+                        threads);
     }
     r.timings.field = ms_since(t0);
 
