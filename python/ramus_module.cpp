@@ -192,8 +192,7 @@ PYBIND11_MODULE(ramus, m) {
         py::arg("path"),
         "Reads a mesh (.obj .ply .stl .off .gltf .glb .vtk) as (V, F): float64 (n, 3) positions "
         "and int32 (m, 3) triangles, as the file has them (not cleaned). Tunes the process's "
-        "malloc "
-        "as parameterize does.");
+        "malloc as parameterize does.");
 
     py::class_<PyParameterization>(m, "Parameterization",
                                    "G, U, the root, the source, features and the vessel tree of "

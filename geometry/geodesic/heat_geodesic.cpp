@@ -311,7 +311,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
 }
 
 Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const {
-    if (heat_released_) {
+    if (!heat_neumann_ && !heat_dirichlet_) {
         throw SolverError("heat geodesic: the solver served its one solve (its heat "
                           "factorization was released: keep_heat_factorization)");
     }
@@ -444,7 +444,6 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
         heat_neumann_.reset();
         heat_dirichlet_.reset();
-        heat_released_ = true;
     }
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces;
     // faces a flip changed are replaced by their intrinsic faces below.

@@ -226,9 +226,9 @@ private:
     // φ and U (intrinsic where poisson_intrinsic_).
     // poisson_ is U's (solve_poisson, solve_potential) and φ's unless poisson_phi_ is set.
     std::unique_ptr<SharedPatternLdlt> poisson_phi_;
-    // Mutable: released by the first solve where !keep_heat_factorization.
+    // Mutable: released by the first solve where !keep_heat_factorization (the constructor
+    // makes at least one, so none left means released).
     mutable std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_;
-    mutable bool heat_released_ = false;
     mutable std::unique_ptr<SharedPatternLdlt> poisson_; // factorized by poisson() when deferred
     /// U's Neumann Poisson factor (factorized on first use after a source-set hint).
     [[nodiscard]] const SharedPatternLdlt& poisson() const;

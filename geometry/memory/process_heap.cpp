@@ -18,9 +18,10 @@ void prepare_process_heap(std::size_t expected_bytes) {
     mallopt(M_TRIM_THRESHOLD, -1);
     // One arena for every thread: the curvature and factorization workers then allocate from the
     // prepared (huge-page, never trimmed) main heap instead of fresh mmap'd arenas that fault in
-    // 4 KiB at a time. The threads allocate rarely and in large blocks: no lock contention (two
-    // Python threads parameterizing at once are faster than one after the other: test_ramus.py;
-    // an arena per thread made them slower).
+    // 4 KiB at a time. One pipeline's threads allocate rarely and in large blocks. Two pipelines
+    // at once (Python threads) do contend at times (measured: their round bimodal, 0.18 or
+    // 0.29 s against 0.28 s one after the other), but an arena per thread made a call alone ~7%
+    // slower.
     mallopt(M_ARENA_MAX, 1);
     mallopt(M_TOP_PAD, 16 << 20);
     if (expected_bytes == 0) {

@@ -14,7 +14,6 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// z_f <- normalize(w·ĝ_f + (1 − w)·z_f) for w > 0; faces with a zero or non-finite g keep z_f.
 // Runs body(begin, end) over [0, count) split in `threads` contiguous ranges (the last on this
 // thread). Each index is written by one range only, so the result does not depend on `threads`.
 template <typename Body>
@@ -34,6 +33,7 @@ void parallel_ranges(Eigen::Index count, int threads, const Body& body) {
     }
 }
 
+// z_f <- normalize(w·ĝ_f + (1 − w)·z_f) for w > 0; faces with a zero or non-finite g keep z_f.
 void blend_towards_gradient(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G, Eigen::Index f,
                             double w) {
     const Vec3 g = gradient_G.row(f);

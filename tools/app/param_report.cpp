@@ -3,12 +3,8 @@
 #include "geometry/error.h"
 #include "geometry/io/read_mesh.h"
 #include "geometry/io/write_mesh.h"
-#include "geometry/memory/process_heap.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cstdlib>
-#include <limits>
 #include <stdexcept>
 
 namespace ramus::app {
