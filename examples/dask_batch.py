@@ -58,7 +58,8 @@ def process_mesh(path, folder, name, threads=0):
     os.makedirs(folder, exist_ok=True)
     try:
         V, F = ramus.read_mesh(path)
-        p = ramus.parameterize(V, F, threads=threads)
+        # One use, as `ramus batch`'s children: no reroot, so the heat factorization goes early.
+        p = ramus.parameterize(V, F, threads=threads, reusable=False)
         tree = p.tree()
         ramus.write_param(os.path.join(folder, "param.ply"), p)
         ramus.write_centerlines(os.path.join(folder, "centerlines.vtk"), p)

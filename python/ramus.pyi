@@ -47,11 +47,15 @@ def parameterize(
     root: Optional[int] = None,
     components: str = "largest",
     threads: int = 0,
+    reusable: bool = True,
 ) -> Parameterization:
     """Cleans and parameterizes a mesh as `ramus param` does. ValueError on bad input.
 
     threads: 0 the defaults, 1 everything on the calling thread (when the caller's own threads
     or processes fill the cores), N the sphere test on N; the results are the same.
+
+    reusable=False: one use, as `ramus param` (the heat factorization is released during the
+    solve: less memory and time); reroot() then raises ValueError. The results are the same.
 
     Tunes this process's malloc as the command line does (freed memory is kept for reuse, on
     huge pages): the process keeps its peak heap."""

@@ -338,7 +338,7 @@ PYBIND11_MODULE(ramus, m) {
     m.def(
         "parameterize",
         [](const DoubleArray& V, const IntArray& F, std::optional<long> root,
-           const std::string& components, int threads) {
+           const std::string& components, int threads, bool reusable) {
             if (threads < 0) {
                 throw std::invalid_argument("threads must be 0 (the defaults) or more");
             }
@@ -360,6 +360,7 @@ PYBIND11_MODULE(ramus, m) {
                 const geometry::CleanReport report = geometry::clean_mesh(mesh, clean);
                 geometry::ParameterizeOptions options;
                 options.use_threads(threads);
+                options.reusable = reusable;
                 if (root) {
                     options.root =
                         geometry::cleaned_vertex_index(report, input_vertices, *root, "root");
@@ -371,12 +372,14 @@ PYBIND11_MODULE(ramus, m) {
             return out;
         },
         py::arg("V"), py::arg("F"), py::arg("root") = py::none(), py::arg("components") = "largest",
-        py::arg("threads") = 0,
+        py::arg("threads") = 0, py::arg("reusable") = true,
         "Cleans the mesh (welding, orientation, the largest component unless components='all') "
         "and parameterizes it as `ramus param` does: root detection (or `root`, an index into "
         "V), G, U, features, the vessel tree. threads: 0 the defaults, 1 everything on the calling "
         "thread (when the caller's own threads or processes fill the cores), N the sphere test "
-        "on N; the results are the same. Like the command line, it tunes this process's "
+        "on N; the results are the same. reusable=False: one use, as `ramus param` (the heat "
+        "factorization is released during the solve: less memory and time; reroot() then raises "
+        "ValueError). Like the command line, it tunes this process's "
         "malloc (freed memory is kept for reuse, on huge pages): the process keeps its peak "
         "heap.");
 

@@ -110,6 +110,16 @@ def test_reroot_reuses_the_factorizations():
     assert p.u[0] == 0.0  # the original is unchanged
 
 
+def test_one_use_gives_the_same_parameterization_and_refuses_reroot():
+    V, F = tube()
+    p = ramus.parameterize(V, F, root=0)
+    once = ramus.parameterize(V, F, root=0, reusable=False)
+    assert np.array_equal(once.u, p.u) and np.array_equal(once.g, p.g)
+    assert np.array_equal(once.feature, p.feature)
+    with pytest.raises(ValueError, match="reroot"):
+        once.reroot(400)
+
+
 def test_bad_input_raises_with_the_command_line_message(tmp_path):
     with pytest.raises(FileNotFoundError, match="no such file"):
         ramus.read_mesh(str(tmp_path / "missing.ply"))
