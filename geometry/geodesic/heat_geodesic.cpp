@@ -271,8 +271,13 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     } else if (source_jobs) {
         jobs.emplace_back([this] { (void)poisson(); });
     }
-    if (phi_intrinsic && !poisson_intrinsic_) {
-        jobs.emplace_back([&] { factor(poisson_phi_, dirichlet_phi_.matrix.valuePtr()); });
+    phi_neumann_ = phi_intrinsic && !poisson_intrinsic_;
+    if (phi_neumann_) {
+        // φ's Neumann matrix serves vertex sources only, as U's: with a set hint or deferred,
+        // phi_poisson() factorizes it when a vertex source first needs it.
+        if (source_jobs && hint.size() <= 1) {
+            jobs.emplace_back([&] { factor(poisson_phi_, dirichlet_phi_.matrix.valuePtr()); });
+        }
         if (source_jobs && hint.size() > 1) {
             jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, true); });
         }
@@ -280,7 +285,12 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     if (want_neumann || options.boundary == HeatBoundary::average) {
         jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false).data()); });
     }
-    if (want_dirichlet) {
+    if (want_dirichlet && options.defer_source_factorizations && want_neumann) {
+        // The Dirichlet heat step serves sources off the boundary only, and a detected root on a
+        // clipped mesh is a boundary loop: heat_dirichlet() factorizes it when a source first
+        // needs it (its values kept till then: 8 bytes per pattern entry).
+        heat_dirichlet_values_ = heat_values(true);
+    } else if (want_dirichlet) {
         jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true).data()); });
     }
     std::atomic<size_t> next{0};
@@ -310,6 +320,16 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     timings_.factorize = ms_since(t0);
 }
 
+const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
+    if (!heat_dirichlet_) {
+        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
+        factor->factorize(heat_dirichlet_values_.data());
+        heat_dirichlet_ = std::move(factor);
+        heat_dirichlet_values_ = {};
+    }
+    return *heat_dirichlet_;
+}
+
 Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const {
     if (!heat_neumann_ && !heat_dirichlet_) {
         throw SolverError("heat geodesic: the solver served its one solve (its heat "
@@ -318,20 +338,27 @@ Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const 
     const Eigen::Index n = vertex_count();
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
     bool source_on_boundary = false;
+    // The same value on every source (a set's heat as with 1 each, scaled): u ≤ ~kHeatPeak,
+    // since u_s ≤ δ_s / m_s.
+    double smallest_mass = std::numeric_limits<double>::infinity();
     for (int s : sources) {
-        delta[s] = 1.0;
+        smallest_mass = std::min(smallest_mass, mass_[s]);
         source_on_boundary = source_on_boundary || boundary_[s];
     }
-    const bool use_dirichlet = heat_dirichlet_ && !source_on_boundary;
+    for (int s : sources) {
+        delta[s] = kHeatPeak * smallest_mass;
+    }
+    const bool use_dirichlet =
+        (heat_dirichlet_ || !heat_dirichlet_values_.empty()) && !source_on_boundary;
     if (heat_neumann_ && (!use_dirichlet || options_.boundary == HeatBoundary::average)) {
         Eigen::VectorXd u = heat_neumann_->solve(delta);
         if (use_dirichlet) {
-            u = 0.5 * (u + heat_dirichlet_->solve(delta));
+            u = 0.5 * (u + heat_dirichlet().solve(delta));
         }
         return u;
     }
     if (use_dirichlet) {
-        return heat_dirichlet_->solve(delta);
+        return heat_dirichlet().solve(delta);
     }
     throw SolverError("no heat factorization applies to a source on the boundary with "
                       "Dirichlet-only conditions");
@@ -360,10 +387,10 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
         return G;
     }
     // The heat did not reach every vertex of the sources' components with usable precision
-    // (it decays like exp(−d/√t): at t = h² it underflows ~700 edges from the source; a 1M-
-    // triangle tube tree or a long clipped vessel is deeper). Continue from an isoline inside
-    // the reached region: distances beyond it are its level plus the distance to the isoline
-    // (every path out crosses it), so each pass extends G by most of one pass's reach.
+    // (it decays like exp(−d/√t): at t = h² it underflows ~1,360 edges from the source, see
+    // kHeatPeak; a subdivided tree or a long clipped vessel is deeper). Continue from an
+    // isoline inside the reached region: distances beyond it are its level plus the distance to
+    // the isoline (every path out crosses it), so each pass extends G by most of one pass's reach.
     const int* outer = L_.outerIndexPtr();
     const int* inner = L_.innerIndexPtr();
     const double inf = std::numeric_limits<double>::infinity();
@@ -430,13 +457,12 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     const Eigen::VectorXd u = heat(sources);
     solve_timings_.heat += ms_since(t0);
     t0 = Clock::now();
-    // Heat values this far below the peak carry no usable direction (near double underflow).
+    // Heat values this small carry no usable direction (near double underflow).
     // Negative values (the cotan Laplacian of obtuse triangles is no M-matrix) still point the
     // way out on the meshes measured; only magnitudes near underflow are cut.
-    const double floor = kReliableHeat * u.cwiseAbs().maxCoeff();
     reliable.assign(static_cast<size_t>(n), 0);
     for (Eigen::Index v = 0; v < n; ++v) {
-        reliable[v] = std::abs(u[v]) > floor ? 1 : 0;
+        reliable[v] = std::abs(u[v]) > kReliableHeat ? 1 : 0;
     }
     // One solve only, and no continuation pass will need the heat again: let φ's Poisson
     // factorization below reuse its memory.
@@ -444,6 +470,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
         heat_neumann_.reset();
         heat_dirichlet_.reset();
+        heat_dirichlet_values_ = {};
     }
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces;
     // faces a flip changed are replaced by their intrinsic faces below.
@@ -459,13 +486,16 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         }
         const Eigen::RowVector3d g0 = basis_.row(3 * f), g1 = basis_.row(3 * f + 1),
                                  g2 = basis_.row(3 * f + 2);
-        Eigen::RowVector3d g = u[a] * g0 + u[b] * g1 + u[c] * g2;
-        // Scaled first: |g|² of a far face (u ~ 1e-160) would underflow to 0.
-        const double scale = g.cwiseAbs().maxCoeff();
+        // Scaled first: u near kHeatPeak times a basis gradient (1/h) could overflow, and |g|²
+        // of a far face (u ~ 1e-160) would underflow to 0.
+        const double scale = std::max({std::abs(u[a]), std::abs(u[b]), std::abs(u[c])});
         if (!(scale > 0.0) || !std::isfinite(scale)) {
             continue;
         }
-        g /= scale;
+        Eigen::RowVector3d g = (u[a] / scale) * g0 + (u[b] / scale) * g1 + (u[c] / scale) * g2;
+        if (!(g.squaredNorm() > 0.0)) {
+            continue;
+        }
         const Eigen::RowVector3d x = (-areas_[f] / g.norm()) * g;
         div[a] -= g0.dot(x);
         div[b] -= g1.dot(x);
@@ -509,7 +539,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
         }
         phi = dirichlet_factor(set, true).solve(-div);
     } else {
-        phi = poisson_phi_ ? poisson_phi_->solve(-div) : poisson().solve(-div);
+        phi = phi_poisson().solve(-div);
     }
     // Other components get +inf; the shift uses the sources' own components.
     const std::vector<int>& comp = components_;
@@ -552,6 +582,18 @@ const SharedPatternLdlt& HeatGeodesicSolver::poisson() const {
         poisson_ = std::move(factor);
     }
     return *poisson_;
+}
+
+const SharedPatternLdlt& HeatGeodesicSolver::phi_poisson() const {
+    if (!phi_neumann_) {
+        return poisson();
+    }
+    if (!poisson_phi_) {
+        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
+        factor->factorize(dirichlet_phi_.matrix.valuePtr());
+        poisson_phi_ = std::move(factor);
+    }
+    return *poisson_phi_;
 }
 
 const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<int>& zero,
@@ -659,7 +701,7 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         }
         return dirichlet_factor(set, phi_factors).solve(-rhs);
     }
-    return phi_factors ? poisson_phi_->solve(-rhs) : poisson().solve(-rhs);
+    return phi_factors ? phi_poisson().solve(-rhs) : poisson().solve(-rhs);
 }
 
 Eigen::VectorXd heat_geodesic(const Mesh& mesh, int source, const HeatGeodesicOptions& options) {

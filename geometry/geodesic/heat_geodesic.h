@@ -92,9 +92,10 @@ struct HeatGeodesicOptions {
     /// it). Results are the same with or without the hint.
     std::vector<int> source_set;
     /// The source is not known yet (the root is still being detected): only what depends on the
-    /// mesh alone is factorized here (the heat step, φ's own Poisson matrix); the Poisson
-    /// matrix the first source needs (U's Neumann one, or a set's Dirichlet variants) is
-    /// factorized by that first solve. Results are the same.
+    /// mesh alone is factorized here (the Neumann heat step); what the first source needs (U's
+    /// and φ's Neumann Poisson matrices, or a set's Dirichlet variants, and on a mesh with
+    /// boundary the Dirichlet heat step unless the source lies on the boundary) is factorized
+    /// by that first solve. Results are the same.
     bool defer_source_factorizations = false;
     /// false: the solver serves one distance() (`ramus param`): the heat factorization is
     /// released as soon as that solve's heat step has reached every vertex, before φ's Poisson
@@ -123,9 +124,16 @@ struct HeatGeodesicSolveTimings {
     int passes = 1;         ///< heat passes (more where the heat underflowed; see distance())
 };
 
-/// Heat values below this fraction of the peak count as unreached (double precision ends near
-/// 1e-308; the margin keeps the gradient's direction exact).
-inline constexpr double kReliableHeat = 1e-280;
+/// The heat step starts at kHeatPeak · (the smallest source mass) on every source vertex, so u
+/// peaks near kHeatPeak instead of near 1/area: u decays like exp(−d/√t) and its usable range is
+/// what ends a pass (double precision ends near 1e-308), so starting high doubles a pass's reach,
+/// from ~640 to ~1,360 √t (a 2,000-ring tube: 2 passes instead of 4, the same error). The
+/// triangular solves of the heat matrix (an M-matrix on the intrinsic Delaunay triangulation) add
+/// only non-negative terms, so the far values keep their relative precision.
+inline constexpr double kHeatPeak = 1e300;
+/// Heat values below this count as unreached (absolute: ~18 orders above double's smallest
+/// normal, so the gradient's direction stays exact).
+inline constexpr double kReliableHeat = 1e-290;
 /// Each continuation pass restarts from the isoline at this fraction of the reached distance.
 inline constexpr double kPassAdvance = 0.8;
 inline constexpr int kMaxDistancePasses = 64;
@@ -143,7 +151,7 @@ public:
 
     /// Geodesic distance (#V, length units) from vertex `source`; G(source) = 0.
     /// Throws InvalidInput when source is out of range. Not thread-safe (shared scratch).
-    /// Where the heat step underflows (beyond ~700 mean edges from the source at t = h²), the
+    /// Where the heat step underflows (beyond ~1,360 mean edges from the source at t = h²), the
     /// distance continues in further passes from an isoline of the reached region (multi-source
     /// heat from its vertices, plus the isoline's value): each costs one more heat, normalize
     /// and Poisson step on the same factorizations.
@@ -181,7 +189,7 @@ public:
     /// Whether solve_potential(..., on_intrinsic = true) differs from the input mesh's: flips
     /// happened and φ's Poisson matrix is the intrinsic one (kIntrinsicPoissonFraction).
     [[nodiscard]] bool has_intrinsic_potential() const {
-        return !face_changed_.empty() && (poisson_intrinsic_ || poisson_phi_ != nullptr);
+        return !face_changed_.empty() && (poisson_intrinsic_ || phi_neumann_);
     }
 
     [[nodiscard]] Eigen::Index vertex_count() const { return mass_.size(); }
@@ -224,11 +232,19 @@ private:
     mutable HeatGeodesicSolveTimings solve_timings_;
     // The heat method's factors (intrinsic where flips happened) and the one Poisson factor of
     // φ and U (intrinsic where poisson_intrinsic_).
-    // poisson_ is U's (solve_poisson, solve_potential) and φ's unless poisson_phi_ is set.
-    std::unique_ptr<SharedPatternLdlt> poisson_phi_;
+    // poisson_ is U's (solve_poisson, solve_potential) and φ's unless phi_neumann_: φ's own
+    // (intrinsic) Neumann matrix, factorized by phi_poisson() where a set hint or deferral left
+    // it for the first vertex source.
+    bool phi_neumann_ = false;
+    mutable std::unique_ptr<SharedPatternLdlt> poisson_phi_;
+    [[nodiscard]] const SharedPatternLdlt& phi_poisson() const;
     // Mutable: released by the first solve where !keep_heat_factorization (the constructor
     // makes at least one, so none left means released).
     mutable std::unique_ptr<SharedPatternLdlt> heat_neumann_, heat_dirichlet_;
+    // The Dirichlet heat matrix's values while its factorization is deferred (see
+    // defer_source_factorizations); heat_dirichlet() factorizes it on first use.
+    mutable std::vector<double> heat_dirichlet_values_;
+    [[nodiscard]] const SharedPatternLdlt& heat_dirichlet() const;
     mutable std::unique_ptr<SharedPatternLdlt> poisson_; // factorized by poisson() when deferred
     /// U's Neumann Poisson factor (factorized on first use after a source-set hint).
     [[nodiscard]] const SharedPatternLdlt& poisson() const;

@@ -125,15 +125,15 @@ TEST(HeatGeodesic, OpenAndCappedCylinderUnrolledDistanceAndConverges) {
 
 TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
     // An open tube 2,000 edges long, source on the bottom rim: one heat pass (t = h²) underflows
-    // some 700 edges out; the continuation passes must keep G = the unrolled distance to the far
-    // end (without them G went flat there).
+    // some 1,360 edges out (kHeatPeak); the continuation passes must keep G = the unrolled
+    // distance to the far end (without them G went flat there).
     const double r = 0.05;
     const int segments = 12, stacks = 2000;
     const double height = stacks * (2.0 * M_PI * r / segments);
     const Mesh m = make_cylinder(r, height, segments, stacks, false);
     const HeatGeodesicSolver solver(m.V, m.F);
     const Eigen::VectorXd G = solver.distance(0);
-    EXPECT_GE(solver.last_solve_timings().passes, 3);
+    EXPECT_GE(solver.last_solve_timings().passes, 2);
     double worst = 0.0;
     for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
         const double dth = std::abs(std::atan2(m.V(i, 1), m.V(i, 0)));
@@ -218,7 +218,7 @@ TEST(HeatGeodesic, DeferredAndOneSolveFactorizationsChangeNothing) {
     const Mesh tube = make_cylinder(0.05, 2000 * (2.0 * M_PI * 0.05 / 12), 12, 2000, false);
     const HeatGeodesicSolver long_once(tube.V, tube.F, once);
     const Eigen::VectorXd g = long_once.distance(0);
-    EXPECT_GE(long_once.last_solve_timings().passes, 3);
+    EXPECT_GE(long_once.last_solve_timings().passes, 2);
     EXPECT_LT((g - HeatGeodesicSolver(tube.V, tube.F).distance(0)).cwiseAbs().maxCoeff(),
               1e-12 * g.maxCoeff());
 }
