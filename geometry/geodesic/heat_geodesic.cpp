@@ -33,6 +33,14 @@ double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// A numeric factorization of `values` (in the ordering's pattern).
+std::unique_ptr<SharedPatternLdlt>
+factorized(const std::shared_ptr<const SharedPatternOrdering>& ordering, const double* values) {
+    auto factor = std::make_unique<SharedPatternLdlt>(ordering);
+    factor->factorize(values);
+    return factor;
+}
+
 // Connected components of the vertex graph of F (union-find with path halving).
 std::vector<int> vertex_components(const Eigen::MatrixX3i& F, Eigen::Index n) {
     std::vector<int> parent(static_cast<size_t>(n));
@@ -231,10 +239,6 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         }
         return values;
     };
-    auto factor = [&](std::unique_ptr<SharedPatternLdlt>& out, const double* values) {
-        out = std::make_unique<SharedPatternLdlt>(ordering);
-        out->factorize(values);
-    };
     // The independent factorizations, taken in turn by up to two threads: U's Poisson matrix
     // (input mesh), the heat step(s), and φ's own Poisson matrix where it is the intrinsic one.
     std::vector<std::function<void()>> jobs;
@@ -273,17 +277,16 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     }
     phi_neumann_ = phi_intrinsic && !poisson_intrinsic_;
     if (phi_neumann_) {
-        // φ's Neumann matrix serves vertex sources only, as U's: with a set hint or deferred,
-        // phi_poisson() factorizes it when a vertex source first needs it.
-        if (source_jobs && hint.size() <= 1) {
-            jobs.emplace_back([&] { factor(poisson_phi_, dirichlet_phi_.matrix.valuePtr()); });
-        }
+        // As U's above: φ's Neumann matrix serves vertex sources only (with a set hint or
+        // deferred, phi_poisson() factorizes it when a vertex source first needs it).
         if (source_jobs && hint.size() > 1) {
             jobs.emplace_back([this, hint] { (void)dirichlet_factor(hint, true); });
+        } else if (source_jobs) {
+            jobs.emplace_back([this] { (void)phi_poisson(); });
         }
     }
     if (want_neumann || options.boundary == HeatBoundary::average) {
-        jobs.emplace_back([&] { factor(heat_neumann_, heat_values(false).data()); });
+        jobs.emplace_back([&] { heat_neumann_ = factorized(ordering, heat_values(false).data()); });
     }
     if (want_dirichlet && options.defer_source_factorizations && want_neumann) {
         // The Dirichlet heat step serves sources off the boundary only, and a detected root on a
@@ -291,7 +294,8 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         // needs it (its values kept till then: 8 bytes per pattern entry).
         heat_dirichlet_values_ = heat_values(true);
     } else if (want_dirichlet) {
-        jobs.emplace_back([&] { factor(heat_dirichlet_, heat_values(true).data()); });
+        jobs.emplace_back(
+            [&] { heat_dirichlet_ = factorized(ordering, heat_values(true).data()); });
     }
     std::atomic<size_t> next{0};
     std::vector<std::exception_ptr> errors(jobs.size());
@@ -322,9 +326,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
 
 const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
     if (!heat_dirichlet_) {
-        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
-        factor->factorize(heat_dirichlet_values_.data());
-        heat_dirichlet_ = std::move(factor);
+        heat_dirichlet_ = factorized(ordering_, heat_dirichlet_values_.data());
         heat_dirichlet_values_ = {};
     }
     return *heat_dirichlet_;
@@ -577,9 +579,7 @@ Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) co
 
 const SharedPatternLdlt& HeatGeodesicSolver::poisson() const {
     if (!poisson_) {
-        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
-        factor->factorize(dirichlet_u_.matrix.valuePtr());
-        poisson_ = std::move(factor);
+        poisson_ = factorized(ordering_, dirichlet_u_.matrix.valuePtr());
     }
     return *poisson_;
 }
@@ -589,9 +589,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::phi_poisson() const {
         return poisson();
     }
     if (!poisson_phi_) {
-        auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
-        factor->factorize(dirichlet_phi_.matrix.valuePtr());
-        poisson_phi_ = std::move(factor);
+        poisson_phi_ = factorized(ordering_, dirichlet_phi_.matrix.valuePtr());
     }
     return *poisson_phi_;
 }
@@ -622,9 +620,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<
             }
         }
     }
-    auto factor = std::make_unique<SharedPatternLdlt>(ordering_);
-    factor->factorize(values.data());
-    variant.factor = std::move(factor);
+    variant.factor = factorized(ordering_, values.data());
     variant.set = zero;
     return *variant.factor;
 }
