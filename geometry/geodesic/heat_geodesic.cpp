@@ -332,7 +332,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
     return *heat_dirichlet_;
 }
 
-Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const {
+Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources, bool continuation) const {
     if (!heat_neumann_ && !heat_dirichlet_) {
         throw SolverError("heat geodesic: the solver served its one solve (its heat "
                           "factorization was released: keep_heat_factorization)");
@@ -350,8 +350,13 @@ Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources) const 
     for (int s : sources) {
         delta[s] = kHeatPeak * smallest_mass;
     }
-    const bool use_dirichlet =
-        (heat_dirichlet_ || !heat_dirichlet_values_.empty()) && !source_on_boundary;
+    // A continuation pass starts from an isoline far inside the surface, and its result is used
+    // only beyond that isoline: there the boundary conditions matter near the rims it reaches,
+    // and Neumann alone (as CGAL's heat method has it everywhere) keeps the Dirichlet heat step
+    // from being factorized for it (a clipped tree's root loop never needs it otherwise; at 1.3M
+    // triangles that is ~380 MB and ~1 s).
+    const bool use_dirichlet = (heat_dirichlet_ || !heat_dirichlet_values_.empty()) &&
+                               !source_on_boundary && !(continuation && heat_neumann_);
     if (heat_neumann_ && (!use_dirichlet || options_.boundary == HeatBoundary::average)) {
         Eigen::VectorXd u = heat_neumann_->solve(delta);
         if (use_dirichlet) {
@@ -384,7 +389,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
     }
     solve_timings_ = {};
     std::vector<char> reliable;
-    Eigen::VectorXd G = distance_pass(sources, reliable, zero_on_sources);
+    Eigen::VectorXd G = distance_pass(sources, reliable, zero_on_sources, false);
     if (std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
         return G;
     }
@@ -445,18 +450,18 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
             break;
         }
         offset += level;
-        G = distance_pass(front, reliable);
+        G = distance_pass(front, reliable, false, true);
         solve_timings_.passes = pass + 1;
     }
     return result;
 }
 
 Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& sources,
-                                                  std::vector<char>& reliable,
-                                                  bool zero_on_sources) const {
+                                                  std::vector<char>& reliable, bool zero_on_sources,
+                                                  bool continuation) const {
     const Eigen::Index n = vertex_count();
     auto t0 = Clock::now();
-    const Eigen::VectorXd u = heat(sources);
+    const Eigen::VectorXd u = heat(sources, continuation);
     solve_timings_.heat += ms_since(t0);
     t0 = Clock::now();
     // Heat values this small carry no usable direction (near double underflow).

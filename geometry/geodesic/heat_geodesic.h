@@ -25,8 +25,9 @@
 // boundary vertices and conditions are the input's.
 //
 // Meshes with boundary: the heat step is solved with Neumann and with zero-Dirichlet conditions
-// and the two are averaged (the paper's recommendation, Sec. 3.2); a source on the boundary uses
-// the Neumann solution alone. All factorizations are computed once in the constructor (one
+// and the two are averaged (the paper's recommendation, Sec. 3.2); a source on the boundary,
+// and a continuation pass of distance() (its source an isoline far inside), use the Neumann
+// solution alone. All factorizations are computed once in the constructor (one
 // fill-reducing ordering, on the union of both triangulations' edges, shared by every matrix;
 // Eigen's simplicial LDLᵀ or, for fill-heavy meshes, nested dissection and CHOLMOD's supernodal
 // LLᵀ — shared_pattern_ldlt.h; independent factorizations run on two threads): each new source
@@ -214,10 +215,11 @@ public:
     }
 
 private:
-    Eigen::VectorXd heat(const std::vector<int>& sources) const;
+    /// `continuation`: a later pass of distance(), Neumann conditions alone where they exist.
+    Eigen::VectorXd heat(const std::vector<int>& sources, bool continuation) const;
     /// One heat-method pass; `reliable` marks vertices whose heat was above kReliableHeat.
     Eigen::VectorXd distance_pass(const std::vector<int>& sources, std::vector<char>& reliable,
-                                  bool zero_on_sources = false) const;
+                                  bool zero_on_sources, bool continuation) const;
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;

@@ -145,6 +145,33 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
     std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f\n", stacks,
                 solver.last_solve_timings().passes, worst);
     EXPECT_LT(worst, 0.02);
+    // From the middle of a longer open tube (2,000 edges each way): the first pass averages the
+    // Neumann and Dirichlet heat, the continuation passes start from interior isolines and use
+    // the Neumann heat alone; G stays the unrolled distance both ways.
+    {
+        const int long_stacks = 4000;
+        const double long_height = long_stacks * (2.0 * M_PI * r / segments);
+        const Mesh tube = make_cylinder(r, long_height, segments, long_stacks, false);
+        const int mid = segments * (long_stacks / 2);
+        ASSERT_FALSE(HeatGeodesicSolver(tube.V, tube.F).boundary_vertices()[mid]);
+        const HeatGeodesicSolver mid_solver(tube.V, tube.F);
+        const Eigen::VectorXd Gm = mid_solver.distance(mid);
+        EXPECT_GE(mid_solver.last_solve_timings().passes, 2);
+        const double a0 = std::atan2(tube.V(mid, 1), tube.V(mid, 0));
+        double mid_worst = 0.0;
+        for (Eigen::Index i = 0; i < tube.V.rows(); ++i) {
+            const double dth =
+                std::remainder(std::atan2(tube.V(i, 1), tube.V(i, 0)) - a0, 2.0 * M_PI);
+            const double exact = std::hypot(r * dth, tube.V(i, 2) - tube.V(mid, 2));
+            if (exact > 0.05 * long_height) {
+                mid_worst = std::max(mid_worst, std::abs(Gm[i] - exact) / exact);
+            }
+        }
+        std::printf("[geodesic] long tube from its middle (%d edges each way): %d passes, worst "
+                    "relative error %.4f\n",
+                    long_stacks / 2, mid_solver.last_solve_timings().passes, mid_worst);
+        EXPECT_LT(mid_worst, 0.02);
+    }
     // Dirichlet-only heat continues from interior vertices only (it cannot start on the rim).
     HeatGeodesicOptions dirichlet;
     dirichlet.boundary = HeatBoundary::dirichlet;
