@@ -2,7 +2,9 @@
 # CGAL's heat method (Debian libcgal-dev) beside `ramus bench geometry`, the comparison issues 13
 # and 15 state their speed targets in: builds tools/cgal-compare into build-cgal once, then per
 # mesh prints CGAL's Direct and intrinsic-Delaunay build + solve times (JSON lines) and the U
-# pipeline's stages. Ratio = ramus U-pipeline total / CGAL total_ms.
+# pipeline's stages. Ratio = ramus U-pipeline total / CGAL total_ms. It also builds
+# build-cgal/cgal_heat_unregularized (the same, without the 1e-8 CGAL adds to φ's diagonal) for
+# accuracy comparisons: same arguments, --out writes the distances.
 #   tools/compare-cgal.sh MESH... [--repeats N]   (needs `apt-get install libcgal-dev`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +18,7 @@ while [[ $# -gt 0 ]]; do
 done
 [[ ${#meshes[@]} -gt 0 ]] || { echo "usage: tools/compare-cgal.sh MESH... [--repeats N]" >&2; exit 2; }
 [[ -x build/ramus ]] || { echo "compare-cgal: build ramus first (build/ramus)" >&2; exit 1; }
-if [[ ! -x build-cgal/cgal_heat ]]; then
+if [[ ! -x build-cgal/cgal_heat || ! -x build-cgal/cgal_heat_unregularized ]]; then
     cmake -S tools/cgal-compare -B build-cgal -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build build-cgal >/dev/null
 fi

@@ -10,12 +10,17 @@
 // That screening shrinks long distances, which here come out a little long; adding it here
 // reproduced CGAL's numbers (measured: aortic_arch_open 0.63%, carotid 1.89%, fertility 0.91%,
 // coronary_tree_closed 3.92%, pulmonary_tree_capped 0.54%), but its relative effect grows with
-// (diameter / h)², so it is not taken over.
+// (diameter / h)², so it is not taken over. The other way round, CGAL heat-idt with that shift
+// taken out (build-cgal/cgal_heat_unregularized, tools/compare-cgal.sh) gives this implementation's
+// figures to the third decimal on all five (0.633, 1.907, 4.004, 0.916, 0.629%): the methods are
+// the same.
 #include "geometry/geodesic/heat_geodesic.h"
 #include "geometry/io/read_mesh.h"
+#include "geometry/mesh/subdivide.h"
 #include "tests/support/shared_data.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <string>
@@ -60,25 +65,20 @@ int local_minima(const Mesh& m, const std::vector<double>& f) {
     return count;
 }
 
-RefResult reference_error(const RefCase& c) {
-    const auto mesh_path = test::shared_mesh(std::string(c.name) + ".ply");
-    const auto ref_path = test::shared_reference(std::string(c.name) + ".exact_from_v0.txt");
-    const Mesh m = read_mesh(mesh_path);
-    HeatGeodesicOptions options;
-    options.intrinsic_delaunay = true;
-    const HeatGeodesicSolver solver(m.V, m.F, options);
-    const Eigen::VectorXd G = solver.distance(0);
+std::vector<double> read_exact(const std::filesystem::path& path) {
     std::vector<double> exact;
-    {
-        std::ifstream in(ref_path);
-        std::string line;
-        std::getline(in, line); // '#' header
-        while (std::getline(in, line)) {
-            exact.push_back(std::stod(line));
-        }
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line); // '#' header
+    while (std::getline(in, line)) {
+        exact.push_back(std::stod(line));
     }
-    EXPECT_EQ(static_cast<Eigen::Index>(exact.size()), G.size())
-        << "reference length differs from the mesh";
+    return exact;
+}
+
+// Mean relative error of G against the exact distances over the first exact.size() vertices
+// (all of them; on a midpoint-subdivided mesh, the input's, which it keeps first).
+double mean_relative_error(const Eigen::VectorXd& G, const std::vector<double>& exact) {
     double sum = 0.0;
     long count = 0;
     for (Eigen::Index i = 0; i < G.size() && i < static_cast<Eigen::Index>(exact.size()); ++i) {
@@ -91,8 +91,22 @@ RefResult reference_error(const RefCase& c) {
         }
     }
     EXPECT_GT(count, 0);
+    return sum / static_cast<double>(std::max<long>(count, 1));
+}
+
+RefResult reference_error(const RefCase& c) {
+    const auto mesh_path = test::shared_mesh(std::string(c.name) + ".ply");
+    const auto ref_path = test::shared_reference(std::string(c.name) + ".exact_from_v0.txt");
+    const Mesh m = read_mesh(mesh_path);
+    HeatGeodesicOptions options;
+    options.intrinsic_delaunay = true;
+    const HeatGeodesicSolver solver(m.V, m.F, options);
+    const Eigen::VectorXd G = solver.distance(0);
+    const std::vector<double> exact = read_exact(ref_path);
+    EXPECT_EQ(static_cast<Eigen::Index>(exact.size()), G.size())
+        << "reference length differs from the mesh";
     RefResult r;
-    r.mean_relative_error = sum / static_cast<double>(std::max<long>(count, 1));
+    r.mean_relative_error = mean_relative_error(G, exact);
     r.flips = solver.setup_timings().flips;
     r.minima = local_minima(m, std::vector<double>(G.data(), G.data() + G.size()));
     r.exact_minima = local_minima(m, exact);
@@ -131,6 +145,30 @@ INSTANTIATE_TEST_SUITE_P(
                       RefCase{"octopus", 0.0199, 0.0199},
                       RefCase{"pulmonary_tree_capped", 0.0054, 0.0065}), // 0.629%
     [](const ::testing::TestParamInfo<RefCase>& info) { return std::string(info.param.name); });
+
+// G converges with the mesh: midpoint subdivision keeps the surface, so the exact distances at
+// the input's vertices stay the reference, and G's error there must fall (measured, source 0:
+// carotid 1.907% → 0.874%, fertility 0.916% → 0.484%). A regularization of absolute size in φ's
+// Poisson matrix (CGAL's 1e-8 per face corner) fails this: its pull grows with the vertex count
+// (pulmonary_tree_capped: 0.54% → 0.54%, signed −0.33%, where the unregularized 0.63% → 0.22%).
+TEST(GeodesicReferenceConvergence, ErrorFallsWhenTheMeshIsSubdivided) {
+    for (const char* name : {"carotid_bifurcation_open", "fertility"}) {
+        const auto mesh_path = test::shared_mesh(std::string(name) + ".ply");
+        const auto ref_path = test::shared_reference(std::string(name) + ".exact_from_v0.txt");
+        RAMUS_REQUIRE_SHARED_FILE(mesh_path);
+        RAMUS_REQUIRE_SHARED_FILE(ref_path);
+        const Mesh coarse = read_mesh(mesh_path);
+        const Mesh fine = subdivide_midpoint(coarse, 1);
+        const std::vector<double> exact = read_exact(ref_path);
+        const double e0 =
+            mean_relative_error(HeatGeodesicSolver(coarse.V, coarse.F).distance(0), exact);
+        const double e1 =
+            mean_relative_error(HeatGeodesicSolver(fine.V, fine.F).distance(0), exact);
+        std::printf("[geodesic-ref] %s: mean relative error %.3f%%, subdivided once %.3f%%\n", name,
+                    100.0 * e0, 100.0 * e1);
+        EXPECT_LT(e1, 0.6 * e0) << name;
+    }
+}
 
 } // namespace
 } // namespace ramus::geometry

@@ -9,3 +9,24 @@ add_executable(cgal_heat cgal_heat.cpp)
 target_compile_features(cgal_heat PRIVATE cxx_std_17)
 target_link_libraries(cgal_heat PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_compile_definitions(cgal_heat PRIVATE CGAL_EIGEN3_ENABLED)
+
+# The same with CGAL's φ regularization taken out: its build() adds an absolute 1e-8 per face
+# corner to the cotan matrix's diagonal, which pulls long distances down by an amount that grows
+# with the vertex count (tests/geometry/geodesic_reference_test.cpp). A copy of its
+# Heat_method_3 headers with 1e-16 instead, found before the installed ones.
+find_path(CGAL_HEAT_METHOD_HEADER CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h
+          HINTS ${CGAL_INCLUDE_DIRS} REQUIRED)
+set(patched ${CMAKE_CURRENT_BINARY_DIR}/unregularized)
+file(COPY ${CGAL_HEAT_METHOD_HEADER}/CGAL/Heat_method_3 DESTINATION ${patched}/CGAL)
+file(READ ${patched}/CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h heat_method)
+string(REGEX REPLACE "add_coef\\(([ijk]),([ijk]), 1e-8\\)" "add_coef(\\1,\\2, 1e-16)" patched_method
+       "${heat_method}")
+if(patched_method STREQUAL heat_method)
+    message(FATAL_ERROR "cgal-compare: CGAL's 1e-8 diagonal term was not found to patch")
+endif()
+file(WRITE ${patched}/CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h "${patched_method}")
+add_executable(cgal_heat_unregularized cgal_heat.cpp)
+target_compile_features(cgal_heat_unregularized PRIVATE cxx_std_17)
+target_include_directories(cgal_heat_unregularized BEFORE PRIVATE ${patched})
+target_link_libraries(cgal_heat_unregularized PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(cgal_heat_unregularized PRIVATE CGAL_EIGEN3_ENABLED)
