@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -389,7 +390,12 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
     }
     solve_timings_ = {};
     std::vector<char> reliable;
-    Eigen::VectorXd G = distance_pass(sources, reliable, zero_on_sources, false);
+    const std::vector<int> zero_set =
+        zero_on_sources && sources.size() > 1 ? sorted_unique(sources) : std::vector<int>{};
+    const double decay_length =
+        static_cast<double>(zero_set.size()) * h_ / (2.0 * std::numbers::pi);
+    Eigen::VectorXd G =
+        distance_pass(sources, reliable, zero_set.empty() ? nullptr : &zero_set, false);
     if (std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
         return G;
     }
@@ -450,14 +456,20 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
             break;
         }
         offset += level;
-        G = distance_pass(front, reliable, false, true);
+        // φ of a continuation: on the set's Dirichlet factor once the isoline is far from the set
+        // (kFarFromZeroSet; the factor is there already, the Neumann one need not be made).
+        G = distance_pass(front, reliable,
+                          !zero_set.empty() && offset >= kFarFromZeroSet * decay_length ? &zero_set
+                                                                                        : nullptr,
+                          true);
         solve_timings_.passes = pass + 1;
     }
     return result;
 }
 
 Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& sources,
-                                                  std::vector<char>& reliable, bool zero_on_sources,
+                                                  std::vector<char>& reliable,
+                                                  const std::vector<int>* zero_set,
                                                   bool continuation) const {
     const Eigen::Index n = vertex_count();
     auto t0 = Clock::now();
@@ -538,13 +550,12 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     solve_timings_.normalize += ms_since(t0);
     t0 = Clock::now();
     Eigen::VectorXd phi;
-    if (zero_on_sources && sources.size() > 1) {
+    if (zero_set != nullptr) {
         // φ = 0 on the whole set (Dirichlet on φ's Poisson matrix): the distance to the set.
-        const std::vector<int> set = sorted_unique(sources);
-        for (const int v : set) {
+        for (const int v : *zero_set) {
             div[v] = 0.0;
         }
-        phi = dirichlet_factor(set, true).solve(-div);
+        phi = dirichlet_factor(*zero_set, true).solve(-div);
     } else {
         phi = phi_poisson().solve(-div);
     }

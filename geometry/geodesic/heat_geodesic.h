@@ -137,6 +137,13 @@ inline constexpr double kHeatPeak = 1e300;
 inline constexpr double kReliableHeat = 1e-290;
 /// Each continuation pass restarts from the isoline at this fraction of the reached distance.
 inline constexpr double kPassAdvance = 0.8;
+/// A continuation pass of a source set's distance solves φ on the set's Dirichlet factor (no
+/// Neumann factorization) once its isoline lies this many decay lengths from the set. Beyond
+/// the isoline the two solutions differ by a constant plus a harmonic term set by how far φ
+/// strays from constant on the set, which decays like exp(−2π·d / P) along a tube whose rim,
+/// of length P, is the set; P is taken as (set size) · h, at least a loop's length (for a cap,
+/// more than its rim's). At 12 the term is below 1e-5 of that stray.
+inline constexpr double kFarFromZeroSet = 12.0;
 inline constexpr int kMaxDistancePasses = 64;
 
 class HeatGeodesicSolver {
@@ -218,8 +225,10 @@ private:
     /// `continuation`: a later pass of distance(), Neumann conditions alone where they exist.
     Eigen::VectorXd heat(const std::vector<int>& sources, bool continuation) const;
     /// One heat-method pass; `reliable` marks vertices whose heat was above kReliableHeat.
+    /// `zero_set` (sorted, or null): φ's Poisson step takes it as its Dirichlet set (the
+    /// sources' own for a set's distance; the first pass's for a continuation far from it).
     Eigen::VectorXd distance_pass(const std::vector<int>& sources, std::vector<char>& reliable,
-                                  bool zero_on_sources, bool continuation) const;
+                                  const std::vector<int>* zero_set, bool continuation) const;
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;

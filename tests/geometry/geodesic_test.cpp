@@ -145,6 +145,36 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
     std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f\n", stacks,
                 solver.last_solve_timings().passes, worst);
     EXPECT_LT(worst, 0.02);
+    // The whole bottom rim as the source set, as parameterize's detected root loop (deferred,
+    // one solve): the continuation solves φ on the rim's Dirichlet factor once it is far from the
+    // rim (kFarFromZeroSet) instead of factorizing the Neumann matrix; G = height above the rim.
+    {
+        std::vector<int> rim;
+        for (int v = 0; v < segments; ++v) {
+            rim.push_back(v);
+        }
+        HeatGeodesicOptions as_param;
+        as_param.defer_source_factorizations = true;
+        as_param.keep_heat_factorization = false;
+        as_param.source_set = rim;
+        const HeatGeodesicSolver set_solver(m.V, m.F, as_param);
+        const Eigen::VectorXd Gs = set_solver.distance(rim, true);
+        EXPECT_GE(set_solver.last_solve_timings().passes, 2);
+        double set_worst = 0.0;
+        for (Eigen::Index i = 0; i < m.V.rows(); ++i) {
+            const double exact = m.V(i, 2) - m.V(0, 2);
+            if (exact > 0.1 * height) {
+                set_worst = std::max(set_worst, std::abs(Gs[i] - exact) / exact);
+            }
+        }
+        std::printf("[geodesic] long tube from its rim as a set: %d passes, worst relative error "
+                    "%.4f\n",
+                    set_solver.last_solve_timings().passes, set_worst);
+        EXPECT_LT(set_worst, 0.02);
+        for (const int v : rim) {
+            EXPECT_EQ(Gs[v], 0.0);
+        }
+    }
     // From the middle of a longer open tube (2,000 edges each way): the first pass averages the
     // Neumann and Dirichlet heat, the continuation passes start from interior isolines and use
     // the Neumann heat alone; G stays the unrolled distance both ways.
