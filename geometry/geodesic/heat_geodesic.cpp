@@ -593,7 +593,30 @@ Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) co
     return poisson().solve(-rhs);
 }
 
+void HeatGeodesicSolver::release_factorizations() {
+    heat_neumann_.reset();
+    heat_dirichlet_.reset();
+    heat_dirichlet_values_ = {};
+    poisson_.reset();
+    poisson_phi_.reset();
+    for (DirichletVariant* variant : {&dirichlet_u_, &dirichlet_phi_}) {
+        variant->factor.reset();
+        variant->matrix = {};
+        variant->set = {};
+    }
+    ordering_.reset();
+    released_ = true;
+}
+
+void HeatGeodesicSolver::require_factorizations() const {
+    if (released_) {
+        throw SolverError("heat geodesic: the solver served its use (its factorizations were "
+                          "released)");
+    }
+}
+
 const SharedPatternLdlt& HeatGeodesicSolver::poisson() const {
+    require_factorizations();
     if (!poisson_) {
         poisson_ = factorized(ordering_, dirichlet_u_.matrix.valuePtr());
     }
@@ -601,6 +624,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::poisson() const {
 }
 
 const SharedPatternLdlt& HeatGeodesicSolver::phi_poisson() const {
+    require_factorizations();
     if (!phi_neumann_) {
         return poisson();
     }
@@ -612,6 +636,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::phi_poisson() const {
 
 const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<int>& zero,
                                                               bool phi) const {
+    require_factorizations();
     // (Not poisson_phi_: that one may still be factorizing on the other constructor thread.)
     const DirichletVariant& variant =
         phi && dirichlet_phi_.matrix.nonZeros() > 0 ? dirichlet_phi_ : dirichlet_u_;

@@ -192,6 +192,11 @@ public:
                                                   const std::vector<char>& active,
                                                   const std::vector<int>& zero = {},
                                                   bool on_intrinsic = false) const;
+    /// Frees every factorization, the ordering and the matrices they are made from: the solver
+    /// has served its use (parameterize's one-use mode, after U). Operators, masses and the
+    /// accessors below stay; a later distance(), solve_poisson() or solve_potential() throws
+    /// SolverError. At 1.3M triangles this is ~0.5 GB that outputs and features can reuse.
+    void release_factorizations();
     /// Whether U's Poisson matrix is the intrinsic triangulation's (intrinsic_potential).
     [[nodiscard]] bool poisson_is_intrinsic() const { return poisson_intrinsic_; }
     /// Whether solve_potential(..., on_intrinsic = true) differs from the input mesh's: flips
@@ -278,6 +283,9 @@ private:
                                                             bool phi) const;
     std::shared_ptr<const SharedPatternOrdering> ordering_;
     DirichletVariant dirichlet_u_, dirichlet_phi_;
+    bool released_ = false; ///< release_factorizations() ran
+    /// Throws SolverError once release_factorizations() ran.
+    void require_factorizations() const;
     // intrinsic_potential: the flip record (input edges and flip_log only) and the positions.
     IntrinsicTriangulation one_form_;
     Eigen::MatrixX3d positions_;

@@ -304,6 +304,11 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         report("solving U", base + 0.85f * span);
         const UResult u =
             source_set.empty() ? comp.solver->solve(root) : comp.solver->solve(source_set);
+        if (!options.reusable) {
+            // One use: what the features, the tree and the caller's outputs allocate next can
+            // take the factors' memory (~0.5 GB at 1.3M triangles) instead of growing the heap.
+            comp.solver->release_factorizations();
+        }
         for (Eigen::Index v = 0; v < comp.part.V.rows(); ++v) {
             const int g = comp.to_global(int(v));
             p.G[g] = u.G[v];

@@ -68,6 +68,10 @@ public:
     /// an empty set or a vertex out of range.
     [[nodiscard]] UResult solve(const std::vector<int>& sources) const;
 
+    /// Frees the geodesic solver's factorizations once no further solve will come
+    /// (HeatGeodesicSolver::release_factorizations); a later solve throws SolverError.
+    void release_factorizations() { heat_->release_factorizations(); }
+
     /// Time the constructor spent: geodesic = operators + factorizations, curvature = C.
     [[nodiscard]] const UTimings& setup_timings() const { return setup_; }
     [[nodiscard]] const HeatGeodesicSolver& geodesic() const { return *heat_; }

@@ -125,6 +125,14 @@ TEST(Parameterize, OneUseAndOneThreadGiveTheSameParameterization) {
         const Parameterization used = parameterize(tree.mesh, once);
         EXPECT_THROW((void)used.reroot(3), InvalidInput);
         EXPECT_NO_THROW((void)reference.reroot(3));
+        // One use frees every factorization after U: the solver refuses another solve, and
+        // what needs no factor (the tree, the curvature) still works.
+        EXPECT_THROW((void)used.solver(0).geodesic().distance(3), SolverError);
+        EXPECT_THROW((void)used.solver(0).geodesic().solve_poisson(
+                         Eigen::VectorXd::Zero(tree.mesh.V.rows())),
+                     SolverError);
+        EXPECT_EQ(used.vessel_tree(tree.mesh).nodes.size(),
+                  reference.vessel_tree(tree.mesh).nodes.size());
     }
 }
 
