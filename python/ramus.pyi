@@ -55,7 +55,8 @@ def parameterize(
     or processes fill the cores), N the sphere test on N; the results are the same.
 
     reusable=False: one use, as `ramus param` (the heat factorization is released during the
-    solve: less memory and time); reroot() then raises ValueError. The results are the same.
+    solve and every other once U is solved: less memory and time); reroot() then raises
+    ValueError. The results are the same.
 
     Tunes this process's malloc as the command line does (freed memory is kept for reuse, on
     huge pages): the process keeps its peak heap."""

@@ -378,10 +378,10 @@ PYBIND11_MODULE(ramus, m) {
         "V), G, U, features, the vessel tree. threads: 0 the defaults, 1 everything on the calling "
         "thread (when the caller's own threads or processes fill the cores), N the sphere test "
         "on N; the results are the same. reusable=False: one use, as `ramus param` (the heat "
-        "factorization is released during the solve: less memory and time; reroot() then raises "
-        "ValueError). Like the command line, it tunes this process's "
-        "malloc (freed memory is kept for reuse, on huge pages): the process keeps its peak "
-        "heap.");
+        "factorization is released during the solve and every other once U is solved: less memory "
+        "and time; reroot() then raises ValueError). Like the command line, it tunes this "
+        "process's malloc (freed memory is kept for reuse, on huge pages): the process keeps its "
+        "peak heap.");
 
     m.def(
         "render",
