@@ -334,6 +334,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
 }
 
 Eigen::VectorXd HeatGeodesicSolver::heat(const std::vector<int>& sources, bool continuation) const {
+    require_factorizations();
     if (!heat_neumann_ && !heat_dirichlet_) {
         throw SolverError("heat geodesic: the solver served its one solve (its heat "
                           "factorization was released: keep_heat_factorization)");
@@ -605,11 +606,10 @@ void HeatGeodesicSolver::release_factorizations() {
         variant->set = {};
     }
     ordering_.reset();
-    released_ = true;
 }
 
 void HeatGeodesicSolver::require_factorizations() const {
-    if (released_) {
+    if (!ordering_) {
         throw SolverError("heat geodesic: the solver served its use (its factorizations were "
                           "released)");
     }

@@ -283,8 +283,8 @@ private:
                                                             bool phi) const;
     std::shared_ptr<const SharedPatternOrdering> ordering_;
     DirichletVariant dirichlet_u_, dirichlet_phi_;
-    bool released_ = false; ///< release_factorizations() ran
-    /// Throws SolverError once release_factorizations() ran.
+    /// Throws SolverError once release_factorizations() ran (it drops the ordering, which the
+    /// constructor always sets).
     void require_factorizations() const;
     // intrinsic_potential: the flip record (input edges and flip_log only) and the positions.
     IntrinsicTriangulation one_form_;

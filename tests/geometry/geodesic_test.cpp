@@ -183,8 +183,8 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
         const double long_height = long_stacks * (2.0 * M_PI * r / segments);
         const Mesh tube = make_cylinder(r, long_height, segments, long_stacks, false);
         const int mid = segments * (long_stacks / 2);
-        ASSERT_FALSE(HeatGeodesicSolver(tube.V, tube.F).boundary_vertices()[mid]);
         const HeatGeodesicSolver mid_solver(tube.V, tube.F);
+        ASSERT_FALSE(mid_solver.boundary_vertices()[mid]);
         const Eigen::VectorXd Gm = mid_solver.distance(mid);
         EXPECT_GE(mid_solver.last_solve_timings().passes, 2);
         const double a0 = std::atan2(tube.V(mid, 1), tube.V(mid, 0));
@@ -208,8 +208,8 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
     const Eigen::VectorXd Gd = HeatGeodesicSolver(m.V, m.F, dirichlet).distance(segments * 5);
     EXPECT_GT(Gd.maxCoeff(), 0.9 * height);
     // A short tube needs one pass, and the continuation changes nothing there.
-    const HeatGeodesicSolver short_solver(make_cylinder(r, 1.0, segments, 50, false).V,
-                                          make_cylinder(r, 1.0, segments, 50, false).F);
+    const Mesh short_tube = make_cylinder(r, 1.0, segments, 50, false);
+    const HeatGeodesicSolver short_solver(short_tube.V, short_tube.F);
     (void)short_solver.distance(0);
     EXPECT_EQ(short_solver.last_solve_timings().passes, 1);
 }

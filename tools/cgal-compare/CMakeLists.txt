@@ -6,9 +6,6 @@ project(ramus_cgal_compare LANGUAGES CXX)
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_executable(cgal_heat cgal_heat.cpp)
-target_compile_features(cgal_heat PRIVATE cxx_std_17)
-target_link_libraries(cgal_heat PRIVATE CGAL::CGAL Eigen3::Eigen)
-target_compile_definitions(cgal_heat PRIVATE CGAL_EIGEN3_ENABLED)
 
 # The same with CGAL's φ regularization taken out: its build() adds an absolute 1e-8 per face
 # corner to the cotan matrix's diagonal, which pulls long distances down by an amount that grows
@@ -26,7 +23,10 @@ if(patched_method STREQUAL heat_method)
 endif()
 file(WRITE ${patched}/CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h "${patched_method}")
 add_executable(cgal_heat_unregularized cgal_heat.cpp)
-target_compile_features(cgal_heat_unregularized PRIVATE cxx_std_17)
 target_include_directories(cgal_heat_unregularized BEFORE PRIVATE ${patched})
-target_link_libraries(cgal_heat_unregularized PRIVATE CGAL::CGAL Eigen3::Eigen)
-target_compile_definitions(cgal_heat_unregularized PRIVATE CGAL_EIGEN3_ENABLED)
+
+foreach(target cgal_heat cgal_heat_unregularized)
+    target_compile_features(${target} PRIVATE cxx_std_17)
+    target_link_libraries(${target} PRIVATE CGAL::CGAL Eigen3::Eigen)
+    target_compile_definitions(${target} PRIVATE CGAL_EIGEN3_ENABLED)
+endforeach()
