@@ -123,43 +123,83 @@ std::vector<int> spurious_minima(const Eigen::SparseMatrix<double>& adjacency,
     return minima;
 }
 
-void steer_near_vertex(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
-                       const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                       const Eigen::SparseMatrix<double>& adjacency, int center, double radius) {
+void steer_near_vertices(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
+                         const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                         const Eigen::SparseMatrix<double>& adjacency,
+                         const std::vector<int>& centers, const std::vector<double>& radii) {
     if (Z.rows() != F.rows() || gradient_G.rows() != F.rows()) {
         throw InvalidInput("field and gradient have different face counts");
     }
-    if (!(radius > 0.0) || center < 0 || center >= V.rows()) {
-        return;
+    if (centers.size() != radii.size()) {
+        throw InvalidInput("steering needs one radius per centre");
     }
-    // The ball of 2·radius grown over one-rings from the centre: a neighbouring vessel that
-    // passes close by is not in it.
-    const double reach = 2.0 * radius;
-    std::vector<double> distance(static_cast<size_t>(V.rows()),
-                                 std::numeric_limits<double>::infinity());
-    std::vector<int> queue{center};
-    distance[static_cast<size_t>(center)] = 0.0;
-    const Vec3 c = V.row(center);
-    for (size_t head = 0; head < queue.size(); ++head) {
-        const int v = queue[head];
-        for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, v); it; ++it) {
-            const auto u = static_cast<size_t>(it.row());
-            if (std::isfinite(distance[u])) {
-                continue;
-            }
-            const double d = (Vec3(V.row(it.row())) - c).norm();
-            if (d <= reach) {
-                distance[u] = d;
-                queue.push_back(static_cast<int>(it.row()));
+    // Each ball of 2·radius grown over one-rings from its centre (a neighbouring vessel that
+    // passes close by is not in it), kept as a list per vertex: (centre index, distance).
+    struct Reach {
+        int centre;
+        double distance;
+        int next; // the vertex's next entry, −1 at the end
+    };
+    std::vector<Reach> reach;
+    std::vector<int> first(static_cast<size_t>(V.rows()), -1);
+    std::vector<int> queue;
+    for (size_t i = 0; i < centers.size(); ++i) {
+        const int center = centers[i];
+        if (!(radii[i] > 0.0) || center < 0 || center >= V.rows()) {
+            continue;
+        }
+        const double limit = 2.0 * radii[i];
+        const auto mark = [&](int v, double d) {
+            reach.push_back({static_cast<int>(i), d, first[static_cast<size_t>(v)]});
+            first[static_cast<size_t>(v)] = static_cast<int>(reach.size()) - 1;
+        };
+        // Entries of this ball are the newest of their vertex: "reached" = the head is ours.
+        const auto reached = [&](int v) {
+            const int head = first[static_cast<size_t>(v)];
+            return head >= 0 && reach[static_cast<size_t>(head)].centre == static_cast<int>(i);
+        };
+        queue.assign(1, center);
+        mark(center, 0.0);
+        const Vec3 c = V.row(center);
+        for (size_t head = 0; head < queue.size(); ++head) {
+            const int v = queue[head];
+            for (Eigen::SparseMatrix<double>::InnerIterator it(adjacency, v); it; ++it) {
+                const int u = static_cast<int>(it.row());
+                if (reached(u)) {
+                    continue;
+                }
+                const double d = (Vec3(V.row(u)) - c).norm();
+                if (d <= limit) {
+                    mark(u, d);
+                    queue.push_back(u);
+                }
             }
         }
     }
+    if (reach.empty()) {
+        return;
+    }
+    std::vector<std::pair<int, double>> near; // (centre, nearest corner's distance) of a face
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
-        const double d = std::min({distance[static_cast<size_t>(F(f, 0))],
-                                   distance[static_cast<size_t>(F(f, 1))],
-                                   distance[static_cast<size_t>(F(f, 2))]});
-        const double w = std::clamp(2.0 - d / radius, 0.0, 1.0);
-        blend_towards_gradient(Z, gradient_G, f, w);
+        near.clear();
+        for (int k = 0; k < 3; ++k) {
+            for (int e = first[static_cast<size_t>(F(f, k))]; e >= 0;
+                 e = reach[static_cast<size_t>(e)].next) {
+                const Reach& r = reach[static_cast<size_t>(e)];
+                const auto same = std::find_if(near.begin(), near.end(),
+                                               [&](const auto& p) { return p.first == r.centre; });
+                if (same == near.end()) {
+                    near.emplace_back(r.centre, r.distance);
+                } else {
+                    same->second = std::min(same->second, r.distance);
+                }
+            }
+        }
+        std::sort(near.begin(), near.end()); // the centres in their order
+        for (const auto& [centre, d] : near) {
+            const double w = std::clamp(2.0 - d / radii[static_cast<size_t>(centre)], 0.0, 1.0);
+            blend_towards_gradient(Z, gradient_G, f, w);
+        }
     }
 }
 

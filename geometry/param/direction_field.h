@@ -29,7 +29,7 @@
 //   - What is left after these: weak minima mid-branch (pulmonary_tree_capped: U = 0.43·max U,
 //     its neighbours 0.02–0.17% of max U higher; octopus; 4 with a source inside the pulmonary
 //     tree), where C's orientation flips along a stretch that ∇G crosses obliquely. The solver
-//     finds them in U (spurious_minima) and makes Z = ∇G/|∇G| around each (steer_near_vertex,
+//     finds them in U (spurious_minima) and makes Z = ∇G/|∇G| around each (steer_near_vertices,
 //     one local vessel radius, doubled while one remains), then solves Eq. (2) again: the same
 //     factorization, a new right-hand side. A minimum that survives sits where the input mesh's
 //     cotan weights are negative (no discrete maximum principle: octopus with a source inside):
@@ -61,7 +61,7 @@ inline constexpr double kSourceZoneEdges = 3.0;
 inline constexpr double kSourceZoneRadii = 2.0;
 inline constexpr double kSourceZoneMaxFraction = 0.25;
 /// U's repair of spurious minima (UCoordinateSolver::solve): at most this many rounds of
-/// steer_near_vertex + Eq. (2), the radius doubling from one local vessel radius each round.
+/// steer_near_vertices + Eq. (2), the radius doubling from one local vessel radius each round.
 inline constexpr int kMinimumRepairRounds = 4;
 
 /// Eq. (1): per face (#F×3), C flipped where it disagrees with ∇G (g_f). Faces with a zero or
@@ -88,12 +88,15 @@ void steer_to_source(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
 std::vector<int> spurious_minima(const Eigen::SparseMatrix<double>& adjacency,
                                  const Eigen::VectorXd& U, const std::vector<int>& sources);
 
-/// z_f = ĝ_f on the faces with a corner within `radius` (Euclidean) of vertex `center`, fading
-/// linearly to the given z_f at 2·radius; the ball is grown over one-rings (`adjacency`), so a
-/// vessel passing close by is not in it. Faces with a zero or non-finite g keep z_f. In place.
-void steer_near_vertex(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
-                       const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
-                       const Eigen::SparseMatrix<double>& adjacency, int center, double radius);
+/// For each centre i in turn: z_f = ĝ_f on the faces with a corner within `radii[i]`
+/// (Euclidean) of vertex `centers[i]`, fading linearly to the given z_f at 2·radii[i]; each ball
+/// is grown over one-rings (`adjacency`), so a vessel passing close by is not in it. Faces with a
+/// zero or non-finite g keep z_f. In place; one pass over the faces for all centres (the same
+/// result as one centre after the other).
+void steer_near_vertices(Eigen::MatrixX3d& Z, const Eigen::MatrixX3d& gradient_G,
+                         const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                         const Eigen::SparseMatrix<double>& adjacency,
+                         const std::vector<int>& centers, const std::vector<double>& radii);
 
 /// Smooths an oriented face field Z (#F×3) as described above and returns unit face vectors.
 /// `adjacency`: any #V×#V matrix whose column v stores v's one-ring (e.g. the cotan Laplacian's

@@ -248,10 +248,11 @@ UResult UCoordinateSolver::solve(const std::vector<int>& sources) const {
         const auto repair = [&](Eigen::MatrixX3d& Z, Eigen::VectorXd& U, bool on_intrinsic,
                                 std::vector<int> minima) {
             for (int round = 0; round < kMinimumRepairRounds && !minima.empty(); ++round) {
+                std::vector<double> radii;
                 for (const int m : minima) {
-                    steer_near_vertex(Z, gradG, V_, F, adjacency, m,
-                                      std::ldexp(local_vessel_radius(m, max_g), round));
+                    radii.push_back(std::ldexp(local_vessel_radius(m, max_g), round));
                 }
+                steer_near_vertices(Z, gradG, V_, F, adjacency, minima, radii);
                 U = heat_->solve_potential(Z, active, zero_set, on_intrinsic);
                 minima = spurious_minima(adjacency, U, sources);
             }

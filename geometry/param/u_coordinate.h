@@ -86,7 +86,7 @@ private:
     /// steer_to_source's radius for a source with distance G (direction_field.h).
     [[nodiscard]] double source_zone_radius(const Eigen::VectorXd& G, int source) const;
     /// The vessel radius at vertex v (1/κ over its one-ring), within [kSourceZoneEdges edges,
-    /// kSourceZoneMaxFraction·max_g]: steer_near_vertex's radius for a minimum at v.
+    /// kSourceZoneMaxFraction·max_g]: steer_near_vertices' radius for a minimum at v.
     [[nodiscard]] double local_vessel_radius(int v, double max_g) const;
 
     Eigen::MatrixX3d V_;

@@ -181,7 +181,7 @@ TEST(UMinimumRepair, SpuriousMinimaAreTheOneRingMinimaOtherThanTheSources) {
     EXPECT_TRUE(spurious_minima(L, f, {centre}).empty());
 }
 
-// steer_near_vertex: on two parallel open tubes 0.5 apart, the faces of the first within the
+// steer_near_vertices: on two parallel open tubes 0.5 apart, the faces of the first within the
 // radius take ĝ exactly, the fade ends at twice the radius, and the second tube (closer than the
 // radius in space, but not connected) keeps its field.
 TEST(UMinimumRepair, SteerNearVertexTakesTheGradientInsideAConnectedBall) {
@@ -199,7 +199,7 @@ TEST(UMinimumRepair, SteerNearVertexTakesTheGradientInsideAConnectedBall) {
     g.rowwise() = Eigen::RowVector3d(0.0, 0.0, 2.0);
     const int centre = 20 * 16; // side ring 20 (z = 2) of the first tube, at angle 0 (x = 0.2)
     const double radius = 0.6;
-    steer_near_vertex(Z, g, m.V, m.F, L, centre, radius);
+    steer_near_vertices(Z, g, m.V, m.F, L, {centre}, {radius});
     int steered = 0, faded = 0;
     for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
         double d = std::numeric_limits<double>::infinity();
@@ -218,6 +218,28 @@ TEST(UMinimumRepair, SteerNearVertexTakesTheGradientInsideAConnectedBall) {
     }
     EXPECT_GT(steered, 50);
     EXPECT_GT(faded, 50);
+}
+
+// Several centres in one pass give what one centre after the other gives, overlapping balls
+// included (the blends of a face shared by two balls are applied in the centres' order).
+TEST(UMinimumRepair, SteeringSeveralCentresAtOnceEqualsOneAfterTheOther) {
+    const Mesh m = make_cylinder(0.2, 4.0, 16, 40, false);
+    const Eigen::SparseMatrix<double> L = cotan_laplacian(m.V, m.F);
+    Eigen::MatrixX3d Z(m.F.rows(), 3), g(m.F.rows(), 3);
+    for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+        const double a = 0.01 * static_cast<double>(f);
+        Z.row(f) = Eigen::RowVector3d(std::cos(a), std::sin(a), 0.0);
+        g.row(f) = Eigen::RowVector3d(0.1 * std::sin(a), 0.0, 1.0 + 0.5 * std::cos(a));
+    }
+    const std::vector<int> centres{10 * 16, 12 * 16 + 3, 30 * 16 + 8};
+    const std::vector<double> radii{0.5, 0.4, 0.3}; // the first two overlap
+    Eigen::MatrixX3d together = Z, in_turn = Z;
+    steer_near_vertices(together, g, m.V, m.F, L, centres, radii);
+    for (size_t i = 0; i < centres.size(); ++i) {
+        steer_near_vertices(in_turn, g, m.V, m.F, L, {centres[i]}, {radii[i]});
+    }
+    EXPECT_EQ(together, in_turn);
+    EXPECT_NE(together, Z);
 }
 
 } // namespace
