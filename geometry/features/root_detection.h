@@ -71,8 +71,12 @@ struct Endpoint {
 /// contraction and the sphere test run on the proxy, whose vertices are input vertices; the rim
 /// ends (loops, flat caps), the representatives' curvature and the root choice stay on the input.
 struct RootProxyOptions {
-    /// Meshes with at least this many triangles use the proxy (0: never; 1: always).
-    long min_triangles = 100000;
+    /// Meshes with at least this many triangles use the proxy (0: never; 1: always). Forced on
+    /// every real vessel mesh (root_detection_test) it finds the same ends and root, and the
+    /// whole detection takes 609 → 297 ms on the cerebral tree (81k triangles), 331 → 55 ms on
+    /// the aortic arch (41k). Below 50k it is not used: fertility (46k, not a vessel) loses an
+    /// end on its proxy, and octopus (34k) fails u_real_test's U checks from the proxy's root.
+    long min_triangles = 50000;
     /// The proxy's geometric error bound as a fraction of the mean vessel radius r̄ = 2|V|/A
     /// (geometry/mesh/mesh_scale.h): thin vessels keep their shape, wide smooth ones simplify.
     /// At 0.005 every real mesh of ../shared gives the ends and root of the full mesh

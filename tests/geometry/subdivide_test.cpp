@@ -61,8 +61,13 @@ TEST(SubdivideMidpoint, FinerTreeGivesTheSameParameterizationAtSharedVertices) {
     options.target_triangles = 6000;
     const Mesh coarse = make_tube_tree(TubeShape::binary3, options).mesh;
     const Mesh fine = subdivide_midpoint(coarse, 1);
-    const Parameterization a = parameterize(coarse);
-    const Parameterization b = parameterize(fine);
+    // Root detection on the whole of both (the fine mesh's 72k triangles would take the proxy,
+    // whose tip vertex may sit an edge or two from the full detection's: a root-detection
+    // difference, tested in root_detection_test, not a discretization one).
+    ParameterizeOptions options_full;
+    options_full.root_detection.proxy.min_triangles = 0;
+    const Parameterization a = parameterize(coarse, options_full);
+    const Parameterization b = parameterize(fine, options_full);
     ASSERT_EQ(a.source_kind, b.source_kind);
     ASSERT_EQ(a.endpoints.size(), b.endpoints.size());
     const Eigen::Index n = coarse.V.rows();
