@@ -390,107 +390,221 @@ Eigen::VectorXd HeatGeodesicSolver::distance(const std::vector<int>& sources,
         }
     }
     solve_timings_ = {};
-    std::vector<char> reliable;
     const std::vector<int> zero_set =
         zero_on_sources && sources.size() > 1 ? sorted_unique(sources) : std::vector<int>{};
     const double decay_length =
         static_cast<double>(zero_set.size()) * h_ / (2.0 * std::numbers::pi);
-    Eigen::VectorXd G =
-        distance_pass(sources, reliable, zero_set.empty() ? nullptr : &zero_set, false);
-    if (std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
-        return G;
+    // Other components than the sources' stay at +inf: nothing to reach there.
+    std::vector<char> reached_comp(static_cast<size_t>(n), 0);
+    for (const int s : sources) {
+        reached_comp[static_cast<size_t>(components_[static_cast<size_t>(s)])] = 1;
     }
-    // The heat did not reach every vertex of the sources' components with usable precision
-    // (it decays like exp(−d/√t): at t = h² it underflows ~1,360 edges from the source, see
-    // kHeatPeak; a subdivided tree or a long clipped vessel is deeper). Continue from an
-    // isoline inside the reached region: distances beyond it are its level plus the distance to
-    // the isoline (every path out crosses it), so each pass extends G by most of one pass's reach.
+    std::vector<char> done(static_cast<size_t>(n));
+    for (Eigen::Index v = 0; v < n; ++v) {
+        done[v] = reached_comp[static_cast<size_t>(components_[v])] ? 0 : 1;
+    }
     const int* outer = L_.outerIndexPtr();
     const int* inner = L_.innerIndexPtr();
-    const double inf = std::numeric_limits<double>::infinity();
-    Eigen::VectorXd result = Eigen::VectorXd::Constant(n, inf);
-    std::vector<char> done(static_cast<size_t>(n), 0);
-    double offset = 0.0;
-    for (int pass = 1;; ++pass) {
-        double reach = 0.0;
+
+    // 1. Every heat pass first. The heat decays like exp(−d/√t) and underflows ~1,360 mean edges
+    // from its sources (kHeatPeak): log |u| falls linearly with the distance, so its fraction λ
+    // of the usable range (peak to kReliableHeat) is that fraction of the pass's reach. Where a
+    // pass did not reach every vertex (a subdivided tree, a long clipped vessel), it gives G up
+    // to λ = kPassStart, the next pass starts from the vertices just outside that level set, and
+    // G blends into the next pass's over kPassStart < λ < kPassAdvance. The sources of every pass
+    // come from the heat, not from φ, so a one-use solver frees the heat factorization before
+    // φ's Poisson matrix is factorized: the two are never held at once (~380 MB at 1.3M
+    // triangles).
+    struct Pass {
+        std::vector<int> sources;
+        Eigen::VectorXd u;
+        std::vector<char> fixes;     // the vertices whose G this pass gives
+        std::vector<float> handover; // the next pass's weight beyond (0 at kPassStart, 1 past
+                                     // kPassAdvance and where the heat did not reach)
+    };
+    std::vector<Pass> passes;
+    std::vector<int> next_sources = sources;
+    for (int pass = 0;; ++pass) {
+        Pass p;
+        p.sources = std::move(next_sources);
+        next_sources = {};
+        const auto t0 = Clock::now();
+        p.u = heat(p.sources, pass > 0);
+        solve_timings_.heat += ms_since(t0);
+        double peak = 0.0;
         bool all_reached = true;
         for (Eigen::Index v = 0; v < n; ++v) {
             if (!done[v]) {
-                all_reached = all_reached && reliable[v];
-                reach = reliable[v] ? std::max(reach, G[v]) : reach;
+                const double a = std::abs(p.u[v]);
+                peak = std::max(peak, a);
+                all_reached = all_reached && a > kReliableHeat;
             }
         }
-        // The last pass takes every remaining vertex (also when a pass reaches no further than a
-        // couple of edges: a pocket the heat cannot enter keeps its smooth Poisson value).
-        const bool last = all_reached || pass == kMaxDistancePasses || !(reach > 2.0 * h_);
-        const double level = last ? inf : kPassAdvance * reach;
-        // This pass fixes G inside the isoline G = level (everything, in the last pass). An
-        // unreached vertex inside it is a pocket the heat could not enter, not a far one (far
-        // ones sit on the plateau beyond the reached distance): it keeps this pass's value.
-        std::vector<char> inside(static_cast<size_t>(n), 0);
+        bool last = all_reached || pass + 1 == kMaxDistancePasses || !(peak > kReliableHeat);
+        const double log_peak = last ? 0.0 : std::log(peak);
+        const double log_range = last ? 1.0 : std::log(kReliableHeat) - log_peak;
+        const auto fraction = [&](Eigen::Index v) { // λ; 1 where the heat did not reach
+            const double a = std::abs(p.u[v]);
+            return a > kReliableHeat ? (std::log(a) - log_peak) / log_range : 1.0;
+        };
+        p.fixes.assign(static_cast<size_t>(n), 0);
+        size_t fixed = 0;
         for (Eigen::Index v = 0; v < n; ++v) {
-            if (!done[v] && std::isfinite(G[v]) && G[v] <= level) {
-                result[v] = offset + G[v];
-                inside[v] = 1;
+            if (!done[v] && (last || fraction(v) <= kPassStart)) {
+                p.fixes[v] = 1;
+                ++fixed;
             }
         }
-        // The next pass starts just outside the isoline: vertices next to one fixed now.
-        std::vector<int> front;
-        for (Eigen::Index v = 0; v < n && !last; ++v) {
-            if (done[v] || inside[v] || !reliable[v] || !std::isfinite(G[v])) {
-                continue;
+        if (!last) {
+            for (Eigen::Index v = 0; v < n; ++v) {
+                if (done[v] || p.fixes[v] || !(std::abs(p.u[v]) > kReliableHeat)) {
+                    continue;
+                }
+                if (!heat_neumann_ && boundary_[v]) {
+                    continue; // Dirichlet-only heat cannot start on the boundary
+                }
+                for (int k = outer[v]; k < outer[v + 1]; ++k) {
+                    if (p.fixes[inner[k]]) {
+                        next_sources.push_back(static_cast<int>(v));
+                        break;
+                    }
+                }
             }
-            if (!heat_neumann_ && boundary_[v]) {
-                continue; // Dirichlet-only heat cannot start on the boundary
+            if (next_sources.empty() || fixed <= p.sources.size()) {
+                // A pocket the heat cannot leave, or a pass no further than its own sources:
+                // this pass takes every remaining vertex (they keep its smooth Poisson value).
+                for (Eigen::Index v = 0; v < n; ++v) {
+                    p.fixes[v] = p.fixes[v] || !done[v];
+                }
+                last = true;
             }
-            for (int k = outer[v]; k < outer[v + 1]; ++k) {
-                if (inside[inner[k]]) {
-                    front.push_back(static_cast<int>(v));
-                    break;
+        }
+        if (!last) {
+            p.handover.assign(static_cast<size_t>(n), 1.0f);
+            for (Eigen::Index v = 0; v < n; ++v) {
+                if (!done[v] && !p.fixes[v]) {
+                    p.handover[v] = static_cast<float>(std::clamp(
+                        (fraction(v) - kPassStart) / (kPassAdvance - kPassStart), 0.0, 1.0));
                 }
             }
         }
         for (Eigen::Index v = 0; v < n; ++v) {
-            done[v] = done[v] || inside[v];
+            done[v] = done[v] || p.fixes[v];
         }
-        if (last || front.empty()) {
+        passes.push_back(std::move(p));
+        if (last) {
             break;
         }
-        offset += level;
-        // φ of a continuation: on the set's Dirichlet factor once the isoline is far from the set
-        // (kFarFromZeroSet; the factor is there already, the Neumann one need not be made).
-        G = distance_pass(front, reliable,
-                          !zero_set.empty() && offset >= kFarFromZeroSet * decay_length ? &zero_set
-                                                                                        : nullptr,
-                          true);
-        solve_timings_.passes = pass + 1;
+    }
+    solve_timings_.passes = static_cast<int>(passes.size());
+    if (!options_.keep_heat_factorization) {
+        // One solve only, and its heat is all computed: φ's Poisson factorization below can
+        // reuse the memory.
+        heat_neumann_.reset();
+        heat_dirichlet_.reset();
+        heat_dirichlet_values_ = {};
+    }
+
+    // 2. φ of each pass. A continuation's φ is the distance to its sources plus, per connected
+    // part of the region left to it (a subtree beyond the level set), the constant that best
+    // matches the previous pass's G over the hand-over band (least squares: the mean
+    // difference). The level set of u is not quite one of G (G varies along it by a fraction of
+    // an edge): the blend over the band spreads that mismatch over ~140 edges.
+    const double inf = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd result = Eigen::VectorXd::Constant(n, inf);
+    Eigen::VectorXd previous;
+    std::vector<char> before(static_cast<size_t>(n), 0); // fixed by an earlier pass
+    for (size_t k = 0; k < passes.size(); ++k) {
+        Pass& p = passes[k];
+        // φ of a continuation: on the set's Dirichlet factor once its sources are far from the
+        // set (kFarFromZeroSet; the factor is there already, the Neumann one need not be made).
+        const std::vector<int>* zero = nullptr;
+        if (!zero_set.empty()) {
+            double front = k == 0 ? 0.0 : inf;
+            for (size_t i = 0; k > 0 && i < p.sources.size(); ++i) {
+                front = std::min(front, previous[p.sources[i]]);
+            }
+            zero = k == 0 || front >= kFarFromZeroSet * decay_length ? &zero_set : nullptr;
+        }
+        Eigen::VectorXd phi = distance_from_heat(p.u, p.sources, zero);
+        p.u = Eigen::VectorXd();
+        const std::vector<float>* handover = k > 0 ? &passes[k - 1].handover : nullptr;
+        if (handover != nullptr) {
+            // The region's parts: labels over the vertex graph of the vertices not fixed yet.
+            std::vector<int> part(static_cast<size_t>(n), -1);
+            std::vector<int> stack;
+            int parts = 0;
+            for (Eigen::Index s = 0; s < n; ++s) {
+                if (before[s] || part[s] >= 0 ||
+                    !reached_comp[static_cast<size_t>(components_[s])]) {
+                    continue;
+                }
+                part[s] = parts;
+                stack.assign(1, static_cast<int>(s));
+                while (!stack.empty()) {
+                    const int v = stack.back();
+                    stack.pop_back();
+                    for (int e = outer[v]; e < outer[v + 1]; ++e) {
+                        const int w = inner[e];
+                        if (!before[w] && part[w] < 0) {
+                            part[w] = parts;
+                            stack.push_back(w);
+                        }
+                    }
+                }
+                ++parts;
+            }
+            // Matched over the band (weight below 1), or failing that on the sources.
+            std::vector<double> sum(static_cast<size_t>(parts), 0.0);
+            std::vector<long> count(static_cast<size_t>(parts), 0);
+            double all_sum = 0.0;
+            long all_count = 0;
+            for (Eigen::Index v = 0; v < n; ++v) {
+                if (part[v] >= 0 && (*handover)[v] < 1.0f) {
+                    const double d = previous[v] - phi[v];
+                    sum[static_cast<size_t>(part[v])] += d;
+                    ++count[static_cast<size_t>(part[v])];
+                    all_sum += d;
+                    ++all_count;
+                }
+            }
+            if (all_count == 0) {
+                for (const int f : p.sources) {
+                    all_sum += previous[f] - phi[f];
+                    ++all_count;
+                }
+            }
+            const double all_mean = all_sum / static_cast<double>(all_count);
+            for (Eigen::Index v = 0; v < n; ++v) {
+                if (part[v] >= 0) {
+                    const auto c = static_cast<size_t>(part[v]);
+                    phi[v] += count[c] > 0 ? sum[c] / static_cast<double>(count[c]) : all_mean;
+                }
+            }
+        }
+        for (Eigen::Index v = 0; v < n; ++v) {
+            if (p.fixes[v]) {
+                const double w = handover != nullptr ? (*handover)[v] : 1.0;
+                result[v] = w < 1.0 ? (1.0 - w) * previous[v] + w * phi[v] : phi[v];
+                before[v] = 1;
+            }
+        }
+        previous = std::move(phi);
     }
     return result;
 }
 
-Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& sources,
-                                                  std::vector<char>& reliable,
-                                                  const std::vector<int>* zero_set,
-                                                  bool continuation) const {
+Eigen::VectorXd HeatGeodesicSolver::distance_from_heat(const Eigen::VectorXd& u,
+                                                       const std::vector<int>& sources,
+                                                       const std::vector<int>* zero_set) const {
     const Eigen::Index n = vertex_count();
     auto t0 = Clock::now();
-    const Eigen::VectorXd u = heat(sources, continuation);
-    solve_timings_.heat += ms_since(t0);
-    t0 = Clock::now();
     // Heat values this small carry no usable direction (near double underflow).
     // Negative values (the cotan Laplacian of obtuse triangles is no M-matrix) still point the
     // way out on the meshes measured; only magnitudes near underflow are cut.
-    reliable.assign(static_cast<size_t>(n), 0);
+    std::vector<char> reliable(static_cast<size_t>(n), 0);
     for (Eigen::Index v = 0; v < n; ++v) {
         reliable[v] = std::abs(u[v]) > kReliableHeat ? 1 : 0;
-    }
-    // One solve only, and no continuation pass will need the heat again: let φ's Poisson
-    // factorization below reuse its memory.
-    if (!options_.keep_heat_factorization &&
-        std::all_of(reliable.begin(), reliable.end(), [](char r) { return r != 0; })) {
-        heat_neumann_.reset();
-        heat_dirichlet_.reset();
-        heat_dirichlet_values_ = {};
     }
     // X = −∇u/|∇u| and its integrated divergence −Gᵀ·A·X, fused in one pass over the faces;
     // faces a flip changed are replaced by their intrinsic faces below.
@@ -575,7 +689,6 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     for (Eigen::Index v = 0; v < n; ++v) {
         if (!reached_comp[comp[v]]) {
             phi[v] = std::numeric_limits<double>::infinity();
-            reliable[v] = 1; // nothing to reach there
             continue;
         }
         phi[v] -= comp_shift[comp[v]];
@@ -586,7 +699,6 @@ Eigen::VectorXd HeatGeodesicSolver::distance_pass(const std::vector<int>& source
     solve_timings_.poisson += ms_since(t0);
     return phi;
 }
-
 Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) const {
     if (rhs.size() != vertex_count()) {
         throw InvalidInput("Poisson right-hand side has the wrong length");

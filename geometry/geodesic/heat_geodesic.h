@@ -99,9 +99,9 @@ struct HeatGeodesicOptions {
     /// by that first solve. Results are the same.
     bool defer_source_factorizations = false;
     /// false: the solver serves one distance() (`ramus param`): the heat factorization is
-    /// released as soon as that solve's heat step has reached every vertex, before φ's Poisson
-    /// matrix is factorized, so the two are never held at once (one factorization less at the
-    /// peak: ~200 MB at 878k triangles). A later distance() throws SolverError.
+    /// released once that solve's heat passes are done, before φ's Poisson matrix is
+    /// factorized, so the two are never held at once (one factorization less at the peak:
+    /// ~200 MB at 878k triangles, ~380 MB at 1.3M). A later distance() throws SolverError.
     bool keep_heat_factorization = true;
 };
 
@@ -135,7 +135,11 @@ inline constexpr double kHeatPeak = 1e300;
 /// Heat values below this count as unreached (absolute: ~18 orders above double's smallest
 /// normal, so the gradient's direction stays exact).
 inline constexpr double kReliableHeat = 1e-290;
-/// Each continuation pass restarts from the isoline at this fraction of the reached distance.
+/// A continuation pass starts from the level set of the previous pass's heat at kPassStart of
+/// its usable range in log u (log u falls linearly with the distance: that fraction of the
+/// reached distance), and G hands over from the previous pass's to its own linearly up to
+/// kPassAdvance (HeatGeodesicSolver::distance).
+inline constexpr double kPassStart = 0.7;
 inline constexpr double kPassAdvance = 0.8;
 /// A continuation pass of a source set's distance solves φ on the set's Dirichlet factor (no
 /// Neumann factorization) once its isoline lies this many decay lengths from the set. Beyond
@@ -160,9 +164,10 @@ public:
     /// Geodesic distance (#V, length units) from vertex `source`; G(source) = 0.
     /// Throws InvalidInput when source is out of range. Not thread-safe (shared scratch).
     /// Where the heat step underflows (beyond ~1,360 mean edges from the source at t = h²), the
-    /// distance continues in further passes from an isoline of the reached region (multi-source
-    /// heat from its vertices, plus the isoline's value): each costs one more heat, normalize
-    /// and Poisson step on the same factorizations.
+    /// distance continues in further passes from a level set of the reached heat (multi-source
+    /// heat from the vertices just outside it, plus, per part of the region beyond, the previous
+    /// pass's distance there): each costs one more heat, normalize and Poisson step on the same
+    /// factorizations.
     [[nodiscard]] Eigen::VectorXd distance(int source) const;
     /// Distance to the nearest of several sources (min over sources is 0). With
     /// `zero_on_sources`, G = 0 on every source: φ's Poisson step takes them as its Dirichlet
@@ -229,11 +234,12 @@ public:
 private:
     /// `continuation`: a later pass of distance(), Neumann conditions alone where they exist.
     Eigen::VectorXd heat(const std::vector<int>& sources, bool continuation) const;
-    /// One heat-method pass; `reliable` marks vertices whose heat was above kReliableHeat.
-    /// `zero_set` (sorted, or null): φ's Poisson step takes it as its Dirichlet set (the
-    /// sources' own for a set's distance; the first pass's for a continuation far from it).
-    Eigen::VectorXd distance_pass(const std::vector<int>& sources, std::vector<char>& reliable,
-                                  const std::vector<int>* zero_set, bool continuation) const;
+    /// The normalize and Poisson steps of one pass: φ from the heat u of `sources` (0 at the
+    /// nearest source, +inf on other components). `zero_set` (sorted, or null): φ's Poisson
+    /// step takes it as its Dirichlet set (the sources' own for a set's distance; the first
+    /// pass's for a continuation far from it).
+    Eigen::VectorXd distance_from_heat(const Eigen::VectorXd& u, const std::vector<int>& sources,
+                                       const std::vector<int>* zero_set) const;
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;

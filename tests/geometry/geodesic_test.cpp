@@ -142,9 +142,25 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
             worst = std::max(worst, std::abs(G[i] - exact) / exact);
         }
     }
-    std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f\n", stacks,
-                solver.last_solve_timings().passes, worst);
+    // No kink where one pass hands over to the next: G's rise from ring to ring along the line
+    // through the source (angle 0: the exact rise is the ring spacing) stays the spacing. Passes
+    // that restarted from an isoline of G with its level as the offset rose 11% short there
+    // (58% from the rim as a set).
+    const auto worst_ring_step = [&](const Eigen::VectorXd& g) {
+        double step_error = 0.0;
+        for (int s = stacks / 10; s < stacks; ++s) {
+            const double exact = m.V((s + 1) * segments, 2) - m.V(s * segments, 2);
+            step_error = std::max(
+                step_error, std::abs(g[(s + 1) * segments] - g[s * segments] - exact) / exact);
+        }
+        return step_error;
+    };
+    const double step = worst_ring_step(G);
+    std::printf("[geodesic] long tube (%d edges): %d passes, worst relative error %.4f, worst "
+                "ring-to-ring rise error %.4f\n",
+                stacks, solver.last_solve_timings().passes, worst, step);
     EXPECT_LT(worst, 0.02);
+    EXPECT_LT(step, 0.01);
     // The whole bottom rim as the source set, as parameterize's detected root loop (deferred,
     // one solve): the continuation solves φ on the rim's Dirichlet factor once it is far from the
     // rim (kFarFromZeroSet) instead of factorizing the Neumann matrix; G = height above the rim.
@@ -167,10 +183,12 @@ TEST(HeatGeodesic, ContinuesPastHeatUnderflowOnALongTube) {
                 set_worst = std::max(set_worst, std::abs(Gs[i] - exact) / exact);
             }
         }
+        const double set_step = worst_ring_step(Gs);
         std::printf("[geodesic] long tube from its rim as a set: %d passes, worst relative error "
-                    "%.4f\n",
-                    set_solver.last_solve_timings().passes, set_worst);
+                    "%.4f, worst ring-to-ring rise error %.4f\n",
+                    set_solver.last_solve_timings().passes, set_worst, set_step);
         EXPECT_LT(set_worst, 0.02);
+        EXPECT_LT(set_step, 0.01);
         for (const int v : rim) {
             EXPECT_EQ(Gs[v], 0.0);
         }
@@ -249,8 +267,8 @@ TEST(HeatGeodesic, SourceSetIsZeroAndTheHintChangesNothing) {
 }
 
 // Deferring the source's factorizations (the root still unknown) and releasing the heat
-// factorization after one solve change no value; a released solver refuses a second solve, and
-// a solve that needs continuation passes keeps the heat it needs.
+// factorization after one solve change no value; a released solver refuses a second solve, also
+// after a solve that needed continuation passes (all its heat passes come before φ).
 TEST(HeatGeodesic, DeferredAndOneSolveFactorizationsChangeNothing) {
     const Mesh m = make_bent_tube(0.5, 3.0, 1.5, M_PI / 2, 24, false, 4);
     std::vector<int> ring;
@@ -271,13 +289,15 @@ TEST(HeatGeodesic, DeferredAndOneSolveFactorizationsChangeNothing) {
         EXPECT_LT((a - c).cwiseAbs().maxCoeff(), 1e-12 * a.maxCoeff());
         EXPECT_THROW((void)one.distance(5), SolverError);
     }
-    // Continuation passes (heat underflow on a long tube) keep the heat factorization.
+    // Continuation passes (heat underflow on a long tube): the same values, and the heat
+    // factorization is gone afterwards all the same.
     const Mesh tube = make_cylinder(0.05, 2000 * (2.0 * M_PI * 0.05 / 12), 12, 2000, false);
     const HeatGeodesicSolver long_once(tube.V, tube.F, once);
     const Eigen::VectorXd g = long_once.distance(0);
     EXPECT_GE(long_once.last_solve_timings().passes, 2);
     EXPECT_LT((g - HeatGeodesicSolver(tube.V, tube.F).distance(0)).cwiseAbs().maxCoeff(),
               1e-12 * g.maxCoeff());
+    EXPECT_THROW((void)long_once.distance(5), SolverError);
 }
 
 TEST(HeatGeodesic, NewSourceReusesFactorizationAndMatchesOneShot) {
