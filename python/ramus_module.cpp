@@ -344,6 +344,7 @@ PYBIND11_MODULE(ramus, m) {
             }
             geometry::Mesh mesh = mesh_from(V, F);
             geometry::CleanOptions clean;
+            clean.keep_topology = true; // parameterize takes it, as `ramus param`
             if (components == "all") {
                 clean.components = geometry::ComponentSelection::all;
             } else if (components != "largest") {
@@ -357,7 +358,7 @@ PYBIND11_MODULE(ramus, m) {
                 geometry::prepare_process_heap(
                     geometry::pipeline_heap_bytes(static_cast<std::size_t>(mesh.F.rows())));
                 const long input_vertices = static_cast<long>(mesh.V.rows());
-                const geometry::CleanReport report = geometry::clean_mesh(mesh, clean);
+                geometry::CleanReport report = geometry::clean_mesh(mesh, clean);
                 geometry::ParameterizeOptions options;
                 options.use_threads(threads);
                 options.reusable = reusable;
@@ -365,7 +366,7 @@ PYBIND11_MODULE(ramus, m) {
                     options.root =
                         geometry::cleaned_vertex_index(report, input_vertices, *root, "root");
                 }
-                out.param = geometry::parameterize(mesh, options);
+                out.param = geometry::parameterize(mesh, std::move(report.topology), options);
                 out.tree = out.param.vessel_tree(mesh);
                 out.mesh = std::make_shared<const geometry::Mesh>(std::move(mesh));
             }

@@ -546,6 +546,12 @@ CleanReport clean_mesh(Mesh& mesh, const CleanOptions& options) {
     mesh.F = F;
     report.vertices_out = mesh.V.rows();
     report.faces_out = mesh.F.rows();
+    if (options.keep_topology && count == nv && report.faces_flipped == 0 &&
+        report.faces_flipped_to_outward == 0) {
+        // Built on F before the orientation steps, which changed nothing, over the same
+        // vertices: the output's.
+        report.topology = std::move(topology);
+    }
     return report;
 }
 

@@ -7,9 +7,12 @@
 // the same. Vertex fields follow their vertices through welding and removal.
 #include "geometry/mesh/mesh.h"
 
+#include <memory>
 #include <string>
 
 namespace ramus::geometry {
+
+class Topology;
 
 enum class ComponentSelection {
     largest, ///< keep the component with the most triangles (first one on ties)
@@ -31,6 +34,10 @@ struct CleanOptions {
     /// Split non-manifold vertices, one copy per fan (split_non_manifold.h); off: they stay and
     /// the report counts them.
     bool split_non_manifold = true;
+    /// Hand the Topology that cleaning builds to the caller (CleanReport::topology) where it is
+    /// the output mesh's (no face flipped, no vertex dropped): parameterize can take it instead
+    /// of building its own (~0.3 s at 1.3M triangles).
+    bool keep_topology = false;
 };
 
 struct CleanReport {
@@ -61,6 +68,9 @@ struct CleanReport {
     /// #V_out: the input vertex every output vertex stands for (the lowest-numbered of those
     /// welded into it); split copies name the vertex they were split from.
     Eigen::VectorXi input_vertex;
+    /// With CleanOptions::keep_topology: the output mesh's Topology where cleaning's own is it
+    /// (null where faces were flipped or vertices dropped).
+    std::shared_ptr<const Topology> topology;
 
     /// Multi-line human-readable summary (for --verbose).
     [[nodiscard]] std::string to_string() const;

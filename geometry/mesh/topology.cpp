@@ -150,6 +150,18 @@ void Topology::build_edges() {
     }
 }
 
+bool Topology::describes(const Eigen::MatrixX3i& F, Eigen::Index vertex_count) const {
+    if (vertex_count != vertex_count_ || F.rows() != F_.rows()) {
+        return false;
+    }
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+        if (F(f, 0) != F_(f, 0) || F(f, 1) != F_(f, 1) || F(f, 2) != F_(f, 2)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 int Topology::find_edge(int a, int b) const {
     if (a < 0 || b < 0 || a >= vertex_count_ || b >= vertex_count_) {
         return -1;

@@ -161,6 +161,12 @@ Parameterization Parameterization::reroot(int vertex, bool features) const {
 
 Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& options,
                               const ParameterizeProgress& progress) {
+    return parameterize(mesh, nullptr, options, progress);
+}
+
+Parameterization parameterize(const Mesh& mesh, std::shared_ptr<const Topology> given,
+                              const ParameterizeOptions& options,
+                              const ParameterizeProgress& progress) {
     const auto t_start = Clock::now();
     const Eigen::Index n = mesh.V.rows();
     if (n == 0 || mesh.F.rows() == 0) {
@@ -180,7 +186,11 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
     shared->vertex_count = n;
     // Freed once the roots are found (~75 MB at 878k triangles); root detection on a
     // one-component mesh takes it instead of building its own.
-    auto topology = std::make_unique<const Topology>(mesh.F, n); // throws for bad indices
+    std::shared_ptr<const Topology> topology =
+        given && given->describes(mesh.F, n)
+            ? std::move(given)
+            : std::make_shared<const Topology>(mesh.F, n); // throws for bad indices
+    given.reset();
     const int count = topology->component_count();
     shared->vertex_component = topology->vertex_components();
     const Eigen::VectorXi& fcomp = topology->face_components();
@@ -220,6 +230,20 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         }
     }
 
+    // Each component's boundary loops in its own indices: its solver's rims, without a Topology
+    // of its own.
+    std::vector<std::vector<std::vector<int>>> loops(static_cast<std::size_t>(count));
+    for (const std::vector<int>& loop : topology->boundary_loops()) {
+        if (loop.empty()) {
+            continue;
+        }
+        auto& mine = loops[std::size_t(shared->vertex_component[loop.front()])];
+        mine.emplace_back();
+        for (const int v : loop) {
+            mine.back().push_back(shared->to_part[std::size_t(v)]);
+        }
+    }
+
     Parameterization p;
     p.G = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
     p.U = p.G;
@@ -243,6 +267,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
         } else {
             if (options.u.parallel) {
                 UOptions early = options.u;
+                early.boundary_loops = loops[std::size_t(c)];
                 early.heat.defer_source_factorizations = true;
                 early.heat.keep_heat_factorization = options.reusable;
                 early_solver = std::async(std::launch::async, [&part = comp.part, early] {
@@ -297,6 +322,7 @@ Parameterization parameterize(const Mesh& mesh, const ParameterizeOptions& optio
             comp.solver = early_solver.get();
         } else {
             UOptions u_options = options.u;
+            u_options.boundary_loops = std::move(loops[std::size_t(c)]);
             u_options.heat.source_set = source_set;
             u_options.heat.keep_heat_factorization = options.reusable;
             comp.solver = std::make_unique<UCoordinateSolver>(comp.part, u_options);

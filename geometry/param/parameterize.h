@@ -115,8 +115,8 @@ public:
                                          const VesselTreeOptions& options = {}) const;
 
 private:
-    friend Parameterization parameterize(const Mesh&, const ParameterizeOptions&,
-                                         const ParameterizeProgress&);
+    friend Parameterization parameterize(const Mesh&, std::shared_ptr<const Topology>,
+                                         const ParameterizeOptions&, const ParameterizeProgress&);
     struct Component;
     struct Shared;
     std::shared_ptr<const Shared> shared_; ///< the mesh, its components and their solvers
@@ -130,6 +130,13 @@ private:
 /// Parameterizes a cleaned mesh. Throws InvalidInput for an empty mesh or a root out of range;
 /// solver errors as SolverError.
 [[nodiscard]] Parameterization parameterize(const Mesh& mesh,
+                                            const ParameterizeOptions& options = {},
+                                            const ParameterizeProgress& progress = {});
+/// The same with the mesh's Topology at hand (clean_mesh's: CleanOptions::keep_topology), which
+/// saves building it (~0.3 s at 1.3M triangles): used where it describes this mesh (else one is
+/// built), and let go once the roots are found (its memory then serves the solve).
+[[nodiscard]] Parameterization parameterize(const Mesh& mesh,
+                                            std::shared_ptr<const Topology> topology,
                                             const ParameterizeOptions& options = {},
                                             const ParameterizeProgress& progress = {});
 

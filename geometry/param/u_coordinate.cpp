@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -85,11 +86,18 @@ UCoordinateSolver::UCoordinateSolver(const Mesh& mesh, const UOptions& options)
     // except on the loop through the source, where ∇G runs along the rim (solve()).
     rim_loop_.assign(static_cast<size_t>(mesh.F.rows()), -1);
     if (heat_->has_boundary()) {
-        const Topology topology(mesh.F, mesh.V.rows());
+        std::optional<Topology> own;
+        if (!options.boundary_loops) {
+            own.emplace(mesh.F, mesh.V.rows());
+        }
         vertex_loop_.assign(static_cast<size_t>(mesh.V.rows()), -1);
-        const auto& loops = topology.boundary_loops();
+        const auto& loops = own ? own->boundary_loops() : *options.boundary_loops;
         for (size_t l = 0; l < loops.size(); ++l) {
             for (const int v : loops[l]) {
+                if (v < 0 || v >= mesh.V.rows()) {
+                    throw InvalidInput("boundary loop vertex " + std::to_string(v) +
+                                       " out of range");
+                }
                 vertex_loop_[static_cast<size_t>(v)] = static_cast<int>(l);
             }
         }

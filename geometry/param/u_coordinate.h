@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ramus::geometry {
@@ -29,6 +30,10 @@ struct UOptions {
     bool isotropic_blend = true;
     /// Factorize and estimate curvature on two threads (the stages are independent).
     bool parallel = true;
+    /// The mesh's boundary loops where the caller has them (Topology::boundary_loops() of
+    /// exactly this mesh: parameterize passes its own), so the solver builds no Topology for its
+    /// rims; found by the solver when unset.
+    std::optional<std::vector<std::vector<int>>> boundary_loops;
 };
 
 /// Wall-clock milliseconds per stage. In the one-shot compute_u (or a solver's first solve) the

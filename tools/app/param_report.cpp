@@ -31,6 +31,7 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
     const long input_vertices = static_cast<long>(r.mesh.V.rows());
     geometry::CleanOptions clean_options;
     clean_options.components = request.components;
+    clean_options.keep_topology = true; // parameterize takes it (no second build)
     r.clean = geometry::clean_mesh(r.mesh, clean_options);
     r.boundary_loops = r.clean.boundary_loops;
     r.load_ms = ms_since(t_start);
@@ -43,9 +44,10 @@ ParamResult run_param(const ParamRequest& request, const geometry::ParameterizeP
         options.root =
             geometry::cleaned_vertex_index(r.clean, input_vertices, *request.root, "--root");
     }
-    r.param = geometry::parameterize(r.mesh, options, [&](std::string_view stage, float f) {
-        report(stage, kLoadShare + (1.0f - kLoadShare) * f);
-    });
+    r.param = geometry::parameterize(r.mesh, std::move(r.clean.topology), options,
+                                     [&](std::string_view stage, float f) {
+                                         report(stage, kLoadShare + (1.0f - kLoadShare) * f);
+                                     });
     report("vessel tree", 1.0f);
     const auto t_tree = Clock::now();
     r.tree = r.param.vessel_tree(r.mesh);
