@@ -251,6 +251,39 @@ TEST(MeshClean, InconsistentFacesAreMadeConsistent) {
     EXPECT_EQ(m.F, test::octahedron().F);
 }
 
+// keep_topology hands cleaning's Topology over only where it is the output's: an unchanged mesh
+// yes; a welded one (a vertex dropped after the Topology was built), one with flipped faces or
+// an unreferenced vertex no.
+TEST(MeshClean, KeptTopologyIsTheOutputsOrNone) {
+    CleanOptions keep;
+    keep.keep_topology = true;
+    Mesh plain = test::octahedron();
+    const CleanReport a = clean_mesh(plain, keep);
+    ASSERT_NE(a.topology, nullptr);
+    EXPECT_TRUE(a.topology->describes(plain.F, plain.V.rows()));
+    EXPECT_EQ(a.topology->edge_count(), Topology(plain.F, plain.V.rows()).edge_count());
+    EXPECT_EQ(clean_mesh(plain).topology, nullptr); // not asked
+    Mesh welded = test::octahedron();
+    welded.V.conservativeResize(welded.V.rows() + 1, 3);
+    welded.V.row(welded.V.rows() - 1) = welded.V.row(0);
+    welded.F(0, 0) = static_cast<int>(welded.V.rows() - 1); // a duplicate of vertex 0 in use
+    const CleanReport b = clean_mesh(welded, keep);
+    EXPECT_EQ(b.vertices_welded, 1);
+    ASSERT_EQ(welded.V.rows(), 6);
+    EXPECT_EQ(b.topology, nullptr); // built over 7 vertices, the welded-away one dropped since
+    Mesh flipped = test::octahedron();
+    std::swap(flipped.F(2, 1), flipped.F(2, 2));
+    const CleanReport c = clean_mesh(flipped, keep);
+    EXPECT_EQ(c.faces_flipped, 1);
+    EXPECT_EQ(c.topology, nullptr);
+    Mesh extra = test::octahedron();
+    extra.V.conservativeResize(extra.V.rows() + 1, 3);
+    extra.V.row(extra.V.rows() - 1) << 5.0, 5.0, 5.0; // in no triangle
+    const CleanReport d = clean_mesh(extra, keep);
+    EXPECT_EQ(d.vertices_removed_unreferenced, 1);
+    EXPECT_EQ(d.topology, nullptr);
+}
+
 TEST(MeshClean, OpenInwardTubeKeepsTwoLoopsAndTurnsOutward) {
     Mesh m = inward_tube(16, 5);
     const CleanReport r = clean_mesh(m);

@@ -3,6 +3,8 @@
 // several components, and reroot on the kept factorizations.
 #include "geometry/error.h"
 #include "geometry/features/u_critical_points.h"
+#include "geometry/mesh/clean.h"
+#include "geometry/mesh/topology.h"
 #include "geometry/param/parameterize.h"
 #include "geometry/shapes/primitives.h"
 #include "geometry/shapes/tube_tree.h"
@@ -133,6 +135,30 @@ TEST(Parameterize, OneUseAndOneThreadGiveTheSameParameterization) {
                      SolverError);
         EXPECT_EQ(used.vessel_tree(tree.mesh).nodes.size(),
                   reference.vessel_tree(tree.mesh).nodes.size());
+    }
+}
+
+// clean_mesh's Topology handed to parameterize (as `ramus param` does) changes nothing, and one
+// that describes another mesh is not used.
+TEST(Parameterize, CleaningsTopologyGivesTheSameParameterization) {
+    TubeTreeOptions options;
+    options.target_triangles = 8000;
+    options.open_end_indices = {0};
+    Mesh mesh = make_tube_tree(TubeShape::binary3, options).mesh;
+    CleanOptions keep;
+    keep.keep_topology = true;
+    CleanReport cleaned = clean_mesh(mesh, keep);
+    ASSERT_NE(cleaned.topology, nullptr);
+    const Parameterization reference = parameterize(mesh);
+    const Parameterization given = parameterize(mesh, cleaned.topology);
+    const Parameterization other =
+        parameterize(mesh, std::make_shared<const Topology>(make_icosphere(1.0, 2).F));
+    for (const Parameterization* p : {&given, &other}) {
+        EXPECT_EQ(p->roots, reference.roots);
+        EXPECT_EQ(p->source_set, reference.source_set);
+        EXPECT_EQ(p->G, reference.G);
+        EXPECT_EQ(p->U, reference.U);
+        EXPECT_EQ(p->feature, reference.feature);
     }
 }
 
