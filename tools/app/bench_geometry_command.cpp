@@ -249,21 +249,24 @@ int run_child(const BenchArgs& args) {
 }
 
 // One mesh file through `ramus param`'s pipeline (run_param: read, clean, automatic root, U,
-// features) in this fresh process, then new sources on its factorizations.
+// features; one use, as `ramus param` runs it) in this fresh process, its peak memory read, then
+// new sources on the factorizations of a reusable solver of the same mesh.
 int run_param_child(const BenchArgs& args) {
     geometry::prepare_process_heap(geometry::mesh_file_heap_bytes(args.child));
     ParamRequest request;
     request.mesh = args.child;
     request.options.heat.backend = geometry::parse_ldlt_backend(args.backend);
     request.options.heat.ordering = geometry::parse_fill_ordering(args.ordering);
+    request.reusable = false;
     const ParamResult r = run_param(request);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::vector<double> again;
     const Eigen::Index n = r.mesh.V.rows();
+    const geometry::UCoordinateSolver solver(r.mesh, request.options);
     for (int i = 0; i < std::max(3, args.repeats); ++i) {
         const int s = static_cast<int>((static_cast<long long>(i + 1) * 7919) % n);
-        again.push_back(r.param.reroot(s, false).timings.total);
+        again.push_back(solver.solve(s).timings.total);
     }
     const geometry::ParameterizeTimings& t = r.param.timings;
     const nlohmann::json out = {{"mesh", args.child},
