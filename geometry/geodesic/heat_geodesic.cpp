@@ -42,6 +42,15 @@ factorized(const std::shared_ptr<const SharedPatternOrdering>& ordering, const d
     return factor;
 }
 
+// The same, the values freed before the numeric factorization allocates the factor.
+std::unique_ptr<SharedPatternLdlt>
+factorized(const std::shared_ptr<const SharedPatternOrdering>& ordering,
+           std::vector<double>&& values) {
+    auto factor = std::make_unique<SharedPatternLdlt>(ordering);
+    factor->factorize(std::move(values));
+    return factor;
+}
+
 // Connected components of the vertex graph of F (union-find with path halving).
 std::vector<int> vertex_components(const Eigen::MatrixX3i& F, Eigen::Index n) {
     std::vector<int> parent(static_cast<size_t>(n));
@@ -97,7 +106,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
     assembler->assemble(V);
     L_ = assembler->matrix();
     const std::vector<int> diag = assembler->diagonal_slots();
-    basis_ = geometry::gradient_basis(V, F);
+    basis_ = CompactGradientBasis(V, F);
     // Areas (as face_areas(), mass_matrix.h), lumped masses and h in one pass over the faces.
     areas_.resize(F.rows());
     mass_ = Eigen::VectorXd::Zero(n);
@@ -287,7 +296,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         }
     }
     if (want_neumann || options.boundary == HeatBoundary::average) {
-        jobs.emplace_back([&] { heat_neumann_ = factorized(ordering, heat_values(false).data()); });
+        jobs.emplace_back([&] { heat_neumann_ = factorized(ordering, heat_values(false)); });
     }
     if (want_dirichlet && options.defer_source_factorizations && want_neumann) {
         // The Dirichlet heat step serves sources off the boundary only, and a detected root on a
@@ -295,8 +304,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
         // needs it (its values kept till then: 8 bytes per pattern entry).
         heat_dirichlet_values_ = heat_values(true);
     } else if (want_dirichlet) {
-        jobs.emplace_back(
-            [&] { heat_dirichlet_ = factorized(ordering, heat_values(true).data()); });
+        jobs.emplace_back([&] { heat_dirichlet_ = factorized(ordering, heat_values(true)); });
     }
     std::atomic<size_t> next{0};
     std::vector<std::exception_ptr> errors(jobs.size());
@@ -327,7 +335,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
 
 const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
     if (!heat_dirichlet_) {
-        heat_dirichlet_ = factorized(ordering_, heat_dirichlet_values_.data());
+        heat_dirichlet_ = factorized(ordering_, std::move(heat_dirichlet_values_));
         heat_dirichlet_values_ = {};
     }
     return *heat_dirichlet_;
@@ -618,15 +626,15 @@ Eigen::VectorXd HeatGeodesicSolver::distance_from_heat(const Eigen::VectorXd& u,
         if (!reliable[a] && !reliable[b] && !reliable[c]) {
             continue; // underflowed (or noise): no direction to normalize
         }
-        const Eigen::RowVector3d g0 = basis_.row(3 * f), g1 = basis_.row(3 * f + 1),
-                                 g2 = basis_.row(3 * f + 2);
+        const Eigen::RowVector3d g1 = basis_(f, 1), g2 = basis_(f, 2), g0 = -(g1 + g2);
         // Scaled first: u near kHeatPeak times a basis gradient (1/h) could overflow, and |g|²
         // of a far face (u ~ 1e-160) would underflow to 0.
         const double scale = std::max({std::abs(u[a]), std::abs(u[b]), std::abs(u[c])});
         if (!(scale > 0.0) || !std::isfinite(scale)) {
             continue;
         }
-        Eigen::RowVector3d g = (u[a] / scale) * g0 + (u[b] / scale) * g1 + (u[c] / scale) * g2;
+        // Differences (CompactGradientBasis): a constant has no gradient exactly.
+        const Eigen::RowVector3d g = ((u[b] - u[a]) / scale) * g1 + ((u[c] - u[a]) / scale) * g2;
         if (!(g.squaredNorm() > 0.0)) {
             continue;
         }
@@ -773,7 +781,7 @@ const SharedPatternLdlt& HeatGeodesicSolver::dirichlet_factor(const std::vector<
             }
         }
     }
-    variant.factor = factorized(ordering_, values.data());
+    variant.factor = factorized(ordering_, std::move(values));
     variant.set = zero;
     return *variant.factor;
 }
@@ -803,7 +811,7 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
         }
         const Eigen::RowVector3d x = areas_[f] * Z.row(f);
         for (int c = 0; c < 3; ++c) {
-            rhs[F_(f, c)] -= basis_.row(3 * f + c).dot(x);
+            rhs[F_(f, c)] -= basis_(f, c).dot(x);
         }
     }
     if (intrinsic) {

@@ -42,6 +42,7 @@
 #include "geometry/geodesic/shared_pattern_ldlt.h"
 #include "geometry/mesh/mesh.h"
 #include "geometry/operators/cotan_laplacian.h"
+#include "geometry/operators/gradient.h"
 
 #include <Eigen/Core>
 #include <memory>
@@ -212,8 +213,8 @@ public:
 
     [[nodiscard]] Eigen::Index vertex_count() const { return mass_.size(); }
     [[nodiscard]] const Eigen::MatrixX3i& faces() const { return F_; }
-    /// ∇φ_c per face (#F·3×3, row 3f+c), see geometry/operators/gradient.h.
-    [[nodiscard]] const Eigen::MatrixX3d& gradient_basis() const { return basis_; }
+    /// ∇φ_c per face, see geometry/operators/gradient.h (CompactGradientBasis).
+    [[nodiscard]] const CompactGradientBasis& gradient_basis() const { return basis_; }
     /// Face areas (#F) and lumped vertex masses (#V), guarded as in the operators.
     [[nodiscard]] const Eigen::VectorXd& face_areas() const { return areas_; }
     [[nodiscard]] const Eigen::VectorXd& mass() const { return mass_; }
@@ -243,7 +244,7 @@ private:
 
     Eigen::MatrixX3i F_;
     Eigen::SparseMatrix<double> L_;
-    Eigen::MatrixX3d basis_;
+    CompactGradientBasis basis_;
     Eigen::VectorXd areas_, mass_;
     std::vector<char> boundary_;
     std::vector<int> components_; // per vertex: a representative vertex of its component

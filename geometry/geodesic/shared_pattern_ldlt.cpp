@@ -190,12 +190,22 @@ SharedPatternLdlt::SharedPatternLdlt(std::shared_ptr<const SharedPatternOrdering
 SharedPatternLdlt::~SharedPatternLdlt() = default;
 
 void SharedPatternLdlt::factorize(const double* values) {
+    std::vector<double> none;
+    factorize_from(values, none);
+}
+
+void SharedPatternLdlt::factorize(std::vector<double>&& values) {
+    factorize_from(values.data(), values);
+}
+
+void SharedPatternLdlt::factorize_from(const double* values, std::vector<double>& owner) {
     const std::vector<int>& map = ordering_->value_map();
     if (cholmod_) {
         std::vector<double> permuted(map.size());
         for (size_t k = 0; k < map.size(); ++k) {
             permuted[k] = values[map[k]];
         }
+        owner = std::vector<double>();
         cholmod_->factorize(ordering_->permuted_upper(), permuted.data());
         return;
     }
@@ -203,6 +213,7 @@ void SharedPatternLdlt::factorize(const double* values) {
     for (size_t k = 0; k < map.size(); ++k) {
         dst[k] = values[map[k]];
     }
+    owner = std::vector<double>();
     ldlt_.factorize(upper_);
     if (ldlt_.info() != Eigen::Success || !(ldlt_.vectorD().minCoeff() > 0.0)) {
         throw SolverError("sparse LDLT factorization failed (matrix not positive definite)");

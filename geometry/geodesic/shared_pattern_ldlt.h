@@ -108,6 +108,9 @@ public:
     /// Factorizes the matrix whose values (in the original pattern's order) are `values`.
     /// Throws SolverError when the matrix is not numerically positive definite.
     void factorize(const double* values);
+    /// The same, taking the values: they are freed once copied into the ordering's layout,
+    /// before the numeric factorization (which sets the peak memory) allocates its factor.
+    void factorize(std::vector<double>&& values);
     /// Solves A x = b (b and x of length size(); may not alias).
     void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
     [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
@@ -116,6 +119,8 @@ public:
     void solve(const Eigen::MatrixX3d& B, Eigen::MatrixX3d& X) const;
 
 private:
+    // `owner`: the values' vector where factorize took them (emptied once they are copied).
+    void factorize_from(const double* values, std::vector<double>& owner);
     /// L·D·Lᵀ y = b in place on a right-hand side already in the factor's order (simplicial).
     void simplicial_solve_in_place(Eigen::Ref<Eigen::VectorXd> y) const;
 
