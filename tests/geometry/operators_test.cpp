@@ -155,6 +155,30 @@ TEST(Gradient, SparseMatrixMatchesFunctionForm) {
     }
 }
 
+// The solvers' compact basis (two single-precision rows per face): the full basis's gradients to
+// single precision, the three rows summing to 0 (to rounding), a constant far from zero without
+// any gradient at all.
+TEST(Gradient, CompactBasisMatchesTheFullOneToSinglePrecision) {
+    for (const Mesh& m : test_meshes()) {
+        const CompactGradientBasis compact(m.V, m.F);
+        ASSERT_EQ(compact.face_count(), m.F.rows());
+        const Eigen::MatrixX3d full = gradient_basis(m.V, m.F);
+        for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+            const double scale = full.middleRows<3>(3 * f).norm();
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_LE((compact(f, c) - full.row(3 * f + c)).norm(), 2e-7 * scale);
+            }
+            EXPECT_LE((compact(f, 0) + compact(f, 1) + compact(f, 2)).norm(), 1e-15 * scale);
+        }
+        const Eigen::VectorXd u = (m.V * Eigen::Vector3d(0.3, -1.2, 0.7)).array() + 1e6;
+        const Eigen::MatrixX3d g = face_gradient_from_basis(compact, m.F, u);
+        const Eigen::MatrixX3d exact = face_gradient(m.V, m.F, u);
+        EXPECT_LE((g - exact).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+        const Eigen::VectorXd constant = Eigen::VectorXd::Constant(m.V.rows(), 1e6);
+        EXPECT_EQ(face_gradient_from_basis(compact, m.F, constant).cwiseAbs().maxCoeff(), 0.0);
+    }
+}
+
 TEST(Divergence, IsMinusGradientTransposeTimesAreasAndMatchesCotanFormula) {
     std::mt19937 rng(11);
     std::normal_distribution<double> nd;
