@@ -707,6 +707,7 @@ Eigen::VectorXd HeatGeodesicSolver::distance_from_heat(const Eigen::VectorXd& u,
     solve_timings_.poisson += ms_since(t0);
     return phi;
 }
+
 Eigen::VectorXd HeatGeodesicSolver::solve_poisson(const Eigen::VectorXd& rhs) const {
     if (rhs.size() != vertex_count()) {
         throw InvalidInput("Poisson right-hand side has the wrong length");

@@ -56,23 +56,39 @@ Eigen::MatrixX3d orient_field(const Eigen::MatrixX3d& C, const Eigen::MatrixX3d&
         throw InvalidInput("direction field and gradient have different face counts");
     }
     Eigen::MatrixX3d Z(C.rows(), 3);
+    // On the columns (the matrices are column-major): a row gathered into a Vec3 per face took
+    // ~2.5× as long at 878k triangles.
+    const double *c0 = C.col(0).data(), *c1 = C.col(1).data(), *c2 = C.col(2).data();
+    const double *g0 = gradient_G.col(0).data(), *g1 = gradient_G.col(1).data(),
+                 *g2 = gradient_G.col(2).data();
+    double *z0 = Z.col(0).data(), *z1 = Z.col(1).data(), *z2 = Z.col(2).data();
+    const double* an = anisotropy != nullptr ? anisotropy->data() : nullptr;
     parallel_ranges(C.rows(), threads, [&](Eigen::Index begin, Eigen::Index end) {
         for (Eigen::Index f = begin; f < end; ++f) {
-            const Vec3 g = gradient_G.row(f);
-            const double d = C.row(f).dot(g);
-            Vec3 z = std::isfinite(d) && d < 0.0 ? Vec3(-C.row(f)) : Vec3(C.row(f));
-            const double glen = g.norm();
-            if (anisotropy != nullptr && glen > 0.0 && std::isfinite(glen)) {
+            const double gx = g0[f], gy = g1[f], gz = g2[f];
+            const double d = c0[f] * gx + c1[f] * gy + c2[f] * gz;
+            const double s = std::isfinite(d) && d < 0.0 ? -1.0 : 1.0;
+            double zx = s * c0[f], zy = s * c1[f], zz = s * c2[f];
+            const double glen = std::sqrt(gx * gx + gy * gy + gz * gz);
+            if (an != nullptr && glen > 0.0 && std::isfinite(glen)) {
                 // Trust C where it is anisotropic and where its sign choice is clear: the sign is
                 // ambiguous where c ⟂ g (the crotch of a junction), and there g decides. An
                 // anisotropy of 1/2 is κ_max = 3κ_min: ordinary tubes and bends keep the pure C.
-                const double a = std::clamp(2.0 * (*anisotropy)[f], 0.0, 1.0) *
+                const double a = std::clamp(2.0 * an[f], 0.0, 1.0) *
                                  std::clamp(std::abs(d) / (glen * kOrientationCosine), 0.0, 1.0);
-                const Vec3 blend = a * z + (1.0 - a) * (g / glen);
-                const double len = blend.norm();
-                z = len > 1e-9 ? Vec3(blend / len) : z;
+                const double bx = a * zx + (1.0 - a) * (gx / glen);
+                const double by = a * zy + (1.0 - a) * (gy / glen);
+                const double bz = a * zz + (1.0 - a) * (gz / glen);
+                const double len = std::sqrt(bx * bx + by * by + bz * bz);
+                if (len > 1e-9) {
+                    zx = bx / len;
+                    zy = by / len;
+                    zz = bz / len;
+                }
             }
-            Z.row(f) = z;
+            z0[f] = zx;
+            z1[f] = zy;
+            z2[f] = zz;
         }
     });
     return Z;
