@@ -335,8 +335,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Eigen::MatrixX3d& V, const Eigen::M
 
 const SharedPatternLdlt& HeatGeodesicSolver::heat_dirichlet() const {
     if (!heat_dirichlet_) {
-        heat_dirichlet_ = factorized(ordering_, std::move(heat_dirichlet_values_));
-        heat_dirichlet_values_ = {};
+        heat_dirichlet_ = factorized(ordering_, std::move(heat_dirichlet_values_)); // empties it
     }
     return *heat_dirichlet_;
 }
@@ -811,9 +810,10 @@ Eigen::VectorXd HeatGeodesicSolver::solve_potential(const Eigen::MatrixX3d& Z,
             continue;
         }
         const Eigen::RowVector3d x = areas_[f] * Z.row(f);
-        for (int c = 0; c < 3; ++c) {
-            rhs[F_(f, c)] -= basis_(f, c).dot(x);
-        }
+        const Eigen::RowVector3d g1 = basis_(f, 1), g2 = basis_(f, 2);
+        rhs[F_(f, 0)] -= (-(g1 + g2)).dot(x);
+        rhs[F_(f, 1)] -= g1.dot(x);
+        rhs[F_(f, 2)] -= g2.dot(x);
     }
     if (intrinsic) {
         // A flipped face's edges are not input edges: Z's line integrals ω along the input edges

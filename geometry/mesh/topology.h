@@ -22,8 +22,6 @@ public:
     explicit Topology(const FaceMatrix& F, Eigen::Index vertex_count = -1);
 
     [[nodiscard]] int vertex_count() const { return vertex_count_; }
-    /// The faces it was built from (#F×3).
-    [[nodiscard]] const FaceMatrix& faces() const { return F_; }
     /// Whether it is the topology of faces F over `vertex_count` vertices.
     [[nodiscard]] bool describes(const Eigen::MatrixX3i& F, Eigen::Index vertex_count) const;
     [[nodiscard]] int face_count() const { return static_cast<int>(F_.rows()); }
